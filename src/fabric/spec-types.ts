@@ -1,0 +1,75 @@
+/**
+ * FabricSpec v1 (DESIGN.md "Contracts"): one JSON document describes a fabric everywhere —
+ * UI state, `?spec=` in a URL, a postMessage payload, a saved project, a CLI input.
+ * `FabricSpecInput` is what a user writes (most keys optional); `FabricSpec` is the
+ * normalized form with every default filled in, produced by `parseSpec` in spec.ts.
+ */
+
+export type FabricKind = 'weft-knit' | 'warp-knit' | 'woven';
+export type YarnModel = 'tube' | 'ribbon' | 'grooved-ribbon';
+export type ReplicateMode = 'auto' | 'never' | 'always';
+export type ViewName = 'front' | 'back' | 'side' | 'iso';
+export type LightingPreset = 'none' | 'ambient' | 'directional' | 'vsm';
+
+export interface YarnSpec {
+  /** referenced by the structure (courses, bars, ends, picks). */
+  id: string;
+  model: YarnModel;
+  /** core diameter 2r in mm. */
+  coreDiameter: number;
+  /** fuzz width on each side of the core in mm: texture width H = coreDiameter + 2·fuzzWidth. */
+  fuzzWidth: number;
+  /** which appearance (map set) the yarn uses: "builtin:fuzzy", "builtin:smooth", … */
+  appearance: string;
+  /** sRGB hex tint multiplied into the albedo ("#ffffff" keeps the photo's colour). */
+  color: string;
+}
+
+export interface LoopSpec {
+  /** wale spacing: distance between neighbouring loops of a course, mm. */
+  width: number;
+  /** course spacing: how far each course sits above the previous one, mm. */
+  height: number;
+  /** loop depth: z amplitude of the interlacing (legs in front, head and sinker behind), mm. */
+  depth: number;
+}
+
+export interface MeshSpec {
+  /** centerline samples per loop (per 8 control points). */
+  samplesPerLoop: number;
+  /** segments around a tube section. */
+  radialSegments: number;
+}
+
+export interface RenderSpec {
+  view: ViewName;
+  lighting: LightingPreset;
+  /** CSS colour of the background. */
+  background: string;
+}
+
+export interface FabricSpec {
+  version: 1;
+  kind: 'weft-knit';
+  wales: number;
+  courses: number;
+  loop: LoopSpec;
+  yarns: YarnSpec[];
+  mesh: MeshSpec;
+  replicate: ReplicateMode;
+  seed: number;
+  render: RenderSpec;
+}
+
+/** The statistics object of DESIGN.md (`--stats`, `window.yarnlab.stats()`). */
+export interface FabricStats {
+  kind: FabricKind;
+  loops: number;
+  yarns: number;
+  controlPoints: number;
+  vertices: number;
+  triangles: number;
+  replicated: boolean;
+  tile: { wales: number; courses: number } | null;
+  buildMs: number;
+}

@@ -1,0 +1,186 @@
+import { defaultWeftLoop } from '../loops/weft-loop';
+import { SpecError, describeValue } from './spec-error';
+import { isObject, join, readEnum, readInteger, readNumber, readObject, readString, type JsonObject } from './spec-reader';
+import type { FabricSpec, LightingPreset, LoopSpec, ReplicateMode, ViewName, YarnModel, YarnSpec } from './spec-types';
+
+export { SpecError } from './spec-error';
+
+/** Limits a user can rely on (README "Spec format"). */
+export const SPEC_LIMITS = {
+  size: { min: 1, max: 2000 },
+  yarns: { max: 16 },
+  coreDiameter: { min: 0.05, max: 20 },
+  fuzzWidth: { min: 0, max: 40 },
+  loopSize: { min: 0.05, max: 200 },
+  samplesPerLoop: { min: 4, max: 128 },
+  radialSegments: { min: 3, max: 64 },
+  /** a loop-by-loop build beyond this many vertices would not fit a browser tab. */
+  maxVertices: 20_000_000,
+} as const;
+
+const TOP_KEYS = ['version', 'kind', 'wales', 'courses', 'loop', 'yarns', 'mesh', 'replicate', 'seed', 'render'] as const;
+const YARN_KEYS = ['id', 'model', 'coreDiameter', 'fuzzWidth', 'appearance', 'color'] as const;
+const LOOP_KEYS = ['width', 'height', 'depth'] as const;
+const MESH_KEYS = ['samplesPerLoop', 'radialSegments'] as const;
+const RENDER_KEYS = ['view', 'lighting', 'background'] as const;
+const MODELS: readonly YarnModel[] = ['tube', 'ribbon', 'grooved-ribbon'];
+const VIEWS: readonly ViewName[] = ['front', 'back', 'side', 'iso'];
+const LIGHTINGS: readonly LightingPreset[] = ['none', 'ambient', 'directional', 'vsm'];
+const REPLICATE: readonly ReplicateMode[] = ['auto', 'never', 'always'];
+const HEX_COLOR = /^#[0-9a-fA-F]{6}$/;
+const APPEARANCE_ID = /^builtin:[a-z0-9-]+$/;
+
+/** Default fuzz width relative to the core diameter. */
+export const DEFAULT_FUZZ_RATIO = 0.6;
+
+/** The built-in sample: a jersey of the fuzzy built-in yarn in the grooved-ribbon model. */
+export const DEFAULT_SPEC_INPUT = {
+  version: 1,
+  kind: 'weft-knit',
+  wales: 16,
+  courses: 12,
+  yarns: [{ id: 'mohair', model: 'grooved-ribbon', coreDiameter: 1.0, fuzzWidth: 0.7, appearance: 'builtin:fuzzy' }],
+  mesh: { samplesPerLoop: 24, radialSegments: 8 },
+  replicate: 'never',
+  seed: 1,
+  render: { view: 'front', lighting: 'vsm' },
+} as const;
+
+/** Parse and validate a FabricSpec document, filling every default. Throws SpecError. */
+export function parseSpec(input: unknown): FabricSpec {
+  const top = readObject(input, '', TOP_KEYS);
+  if (top.version !== 1) throw new SpecError('version', `version must be 1, got ${describeValue(top.version)}.`);
+  const kind = readEnum(top, 'kind', '', ['weft-knit', 'warp-knit', 'woven'] as const, 'weft-knit');
+  if (kind !== 'weft-knit') {
+    throw new SpecError('kind', `kind "${kind}" is not built yet; this version builds "weft-knit".`);
+  }
+  const wales = readInteger(top, 'wales', '', SPEC_LIMITS.size.min, SPEC_LIMITS.size.max, 20);
+  const courses = readInteger(top, 'courses', '', SPEC_LIMITS.size.min, SPEC_LIMITS.size.max, 20);
+  const yarns = readYarns(top);
+  const mesh = readMesh(top);
+  const replicate = readEnum(top, 'replicate', '', REPLICATE, 'never');
+  if (replicate !== 'never') {
+    throw new SpecError('replicate', `replicate "${replicate}" needs minimal-period replication, which this version does not build yet; use "never".`);
+  }
+  const seed = readInteger(top, 'seed', '', 0, 0xffffffff, 1);
+  const maxCore = Math.max(...yarns.map((y) => y.coreDiameter));
+  const loop = readLoop(top, maxCore);
+  const render = readRender(top);
+  const spec: FabricSpec = { version: 1, kind, wales, courses, loop, yarns, mesh, replicate, seed, render };
+  checkSize(spec);
+  return spec;
+}
+
+function readYarns(top: JsonObject): YarnSpec[] {
+  const raw = top.yarns;
+  if (raw === undefined) return [defaultYarn()];
+  if (!Array.isArray(raw) || raw.length === 0 || raw.length > SPEC_LIMITS.yarns.max) {
+    throw new SpecError('yarns', `yarns must be an array of 1–${SPEC_LIMITS.yarns.max} yarns, got ${describeValue(raw)}${Array.isArray(raw) ? ` of ${raw.length}` : ''}.`);
+  }
+  const seen = new Set<string>();
+  return raw.map((item, i) => {
+    const path = join('yarns', i);
+    const o = readObject(item, path, YARN_KEYS);
+    const id = readString(o, 'id', path, /^[A-Za-z0-9_-]{1,32}$/, 'a name of 1–32 letters, digits, "-" or "_"');
+    if (seen.has(id)) throw new SpecError(join(path, 'id'), `${join(path, 'id')} "${id}" is used by an earlier yarn; yarn ids must be unique.`);
+    seen.add(id);
+    const model = readEnum(o, 'model', path, MODELS, 'grooved-ribbon');
+    const coreDiameter = readNumber(o, 'coreDiameter', path, SPEC_LIMITS.coreDiameter.min, SPEC_LIMITS.coreDiameter.max, 1.0);
+    const fuzzWidth = readNumber(o, 'fuzzWidth', path, SPEC_LIMITS.fuzzWidth.min, SPEC_LIMITS.fuzzWidth.max, DEFAULT_FUZZ_RATIO * coreDiameter);
+    const appearance = readString(o, 'appearance', path, APPEARANCE_ID, 'a built-in appearance such as "builtin:fuzzy"', 'builtin:fuzzy');
+    const color = readString(o, 'color', path, HEX_COLOR, 'a hex colour like "#ffffff"', '#ffffff');
+    return { id, model, coreDiameter, fuzzWidth, appearance, color };
+  });
+}
+
+function defaultYarn(): YarnSpec {
+  return { id: 'a', model: 'grooved-ribbon', coreDiameter: 1.0, fuzzWidth: DEFAULT_FUZZ_RATIO, appearance: 'builtin:fuzzy', color: '#ffffff' };
+}
+
+function readLoop(top: JsonObject, coreDiameter: number): LoopSpec {
+  const defaults = defaultWeftLoop(coreDiameter);
+  if (top.loop === undefined) return defaults;
+  const o = readObject(top.loop, 'loop', LOOP_KEYS);
+  const { min, max } = SPEC_LIMITS.loopSize;
+  return {
+    width: readNumber(o, 'width', 'loop', min, max, defaults.width),
+    height: readNumber(o, 'height', 'loop', min, max, defaults.height),
+    depth: readNumber(o, 'depth', 'loop', 0, max, defaults.depth),
+  };
+}
+
+function readMesh(top: JsonObject): FabricSpec['mesh'] {
+  const o = top.mesh === undefined ? {} : readObject(top.mesh, 'mesh', MESH_KEYS);
+  return {
+    samplesPerLoop: readInteger(o, 'samplesPerLoop', 'mesh', SPEC_LIMITS.samplesPerLoop.min, SPEC_LIMITS.samplesPerLoop.max, 24),
+    radialSegments: readInteger(o, 'radialSegments', 'mesh', SPEC_LIMITS.radialSegments.min, SPEC_LIMITS.radialSegments.max, 8),
+  };
+}
+
+function readRender(top: JsonObject): FabricSpec['render'] {
+  const o = top.render === undefined ? {} : readObject(top.render, 'render', RENDER_KEYS);
+  return {
+    view: readEnum(o, 'view', 'render', VIEWS, 'front'),
+    lighting: readEnum(o, 'lighting', 'render', LIGHTINGS, 'vsm'),
+    background: readString(o, 'background', 'render', HEX_COLOR, 'a hex colour like "#1e2226"', '#1e2226'),
+  };
+}
+
+/** Points across one swept section, the most any yarn model uses (for the size limit). */
+function sectionPoints(model: YarnModel, radialSegments: number): number {
+  if (model === 'tube') return radialSegments + 1;
+  if (model === 'ribbon') return 2;
+  return 8;
+}
+
+function checkSize(spec: FabricSpec): void {
+  const ring = Math.max(...spec.yarns.map((y) => sectionPoints(y.model, spec.mesh.radialSegments)));
+  const vertices = spec.courses * (spec.wales * spec.mesh.samplesPerLoop + 1) * ring;
+  if (vertices > SPEC_LIMITS.maxVertices) {
+    throw new SpecError(
+      'wales',
+      `wales × courses = ${spec.wales} × ${spec.courses} would need ${vertices.toLocaleString('en-US')} vertices, over the limit of ${SPEC_LIMITS.maxVertices.toLocaleString('en-US')} for a loop-by-loop build; lower wales, courses or mesh.samplesPerLoop.`,
+    );
+  }
+}
+
+/** The built-in sample, normalized. */
+export const DEFAULT_SPEC: FabricSpec = parseSpec(DEFAULT_SPEC_INPUT);
+
+/**
+ * Apply a `--set key=value` override to a spec document (not normalized) and return a copy.
+ * Keys are JSON paths with dots and indices: `wales=100`, `yarns[0].model=ribbon`,
+ * `render.view=side`. The value is read as JSON when it parses (numbers, true, objects) and as a
+ * plain string otherwise.
+ */
+export function applyOverride(input: unknown, assignment: string): JsonObject {
+  const eq = assignment.indexOf('=');
+  if (eq <= 0) throw new SpecError('', `--set needs key=value, got "${assignment}".`);
+  const key = assignment.slice(0, eq).trim();
+  const text = assignment.slice(eq + 1);
+  let value: unknown;
+  try {
+    value = JSON.parse(text);
+  } catch {
+    value = text;
+  }
+  const parts = key.replace(/\[(\d+)\]/g, '.$1').split('.').filter((s) => s.length > 0);
+  if (parts.length === 0) throw new SpecError('', `--set needs key=value, got "${assignment}".`);
+  const root: JsonObject = isObject(input) ? structuredClone(input) : {};
+  let node: unknown = root;
+  for (let i = 0; i < parts.length - 1; i++) {
+    const part = parts[i];
+    const container = node as Record<string, unknown>;
+    let next = container[part];
+    if (next === undefined) {
+      next = /^\d+$/.test(parts[i + 1]) ? [] : {};
+      container[part] = next;
+    }
+    if (typeof next !== 'object' || next === null) {
+      throw new SpecError(parts.slice(0, i + 1).join('.'), `--set ${key}: ${parts.slice(0, i + 1).join('.')} is not an object or array.`);
+    }
+    node = next;
+  }
+  (node as Record<string, unknown>)[parts[parts.length - 1]] = value;
+  return root;
+}

@@ -1,0 +1,69 @@
+import { FRAME_STRIDE, fabricAlignedFrames, rotationMinimizingFrames } from '../../loops/frames';
+import type { YarnAppearance } from '../../yarn/appearance';
+import { repeatLengthMm } from '../../yarn/appearance';
+import { mapCoreBandToCore } from '../../yarn/core-band-mapping';
+import type { CrossSection } from '../../yarn/cross-section';
+import type { MeshData } from '../../yarn/mesh-data';
+import { sectionForModel } from '../../yarn/section-for-model';
+import { sweepIndexCount, sweepInto, sweepVertexCount } from '../../yarn/sweep';
+import type { BuiltYarn } from '../built-fabric';
+import type { FabricSpec, YarnSpec } from '../spec-types';
+import { jerseyCenterlines } from './jersey-centerlines';
+
+/** What the builder needs to know of a yarn's appearance (the rest is for render/). */
+export type AppearanceInfo = Pick<YarnAppearance, 'aspect' | 'coreRatio'>;
+
+export interface WeftKnitGeometry {
+  yarns: BuiltYarn[];
+  controlPoints: number;
+}
+
+/** The section a yarn is swept with, its texture core band mapped onto its geometric core. */
+export function yarnSection(yarn: YarnSpec, radialSegments: number, appearance: AppearanceInfo): CrossSection {
+  const section = sectionForModel({ model: yarn.model, coreDiameter: yarn.coreDiameter, fuzzWidth: yarn.fuzzWidth, radialSegments, coreRatio: appearance.coreRatio });
+  return yarn.model === 'tube' ? section : mapCoreBandToCore(section, yarn.coreDiameter, yarn.fuzzWidth, appearance.coreRatio);
+}
+
+/**
+ * Plain weft knit (jersey), loop by loop: every course is a chain of 9-point NURBS loops,
+ * sampled, framed (rotation-minimizing for tubes, fabric-aligned for ribbons so they face the
+ * viewer as in Fig. 7) and swept. Courses take the spec's yarns in turn (course i uses
+ * yarns[i mod n]); all courses of one yarn are merged into one mesh.
+ */
+export function buildWeftKnit(spec: FabricSpec, appearanceOf: (yarn: YarnSpec) => AppearanceInfo): WeftKnitGeometry {
+  const { wales, courses, loop, mesh } = spec;
+  const lines = jerseyCenterlines(wales, courses, loop, mesh.samplesPerLoop);
+  const n = lines.samplesPerCourse;
+  const frames = new Float64Array(n * FRAME_STRIDE);
+  const yarns: BuiltYarn[] = [];
+
+  spec.yarns.forEach((yarn, yi) => {
+    const courseList: number[] = [];
+    for (let c = yi; c < courses; c += spec.yarns.length) courseList.push(c);
+    if (courseList.length === 0) return;
+    const appearance = appearanceOf(yarn);
+    const section = yarnSection(yarn, mesh.radialSegments, appearance);
+    // The texture's core band (share k of its width) is the yarn's core D, so the whole texture
+    // spans D/k mm across and the tile D/k·aspect mm along the yarn, whatever the model.
+    const repeatLength = repeatLengthMm(appearance, yarn.coreDiameter / Math.max(appearance.coreRatio, 1e-3));
+    const vPerCourse = sweepVertexCount(n, section);
+    const iPerCourse = sweepIndexCount(n, section);
+    const target: MeshData = {
+      positions: new Float32Array(vPerCourse * courseList.length * 3),
+      normals: new Float32Array(vPerCourse * courseList.length * 3),
+      uvs: new Float32Array(vPerCourse * courseList.length * 2),
+      indices: new Uint32Array(iPerCourse * courseList.length),
+    };
+    const centerlines: Float64Array[] = [];
+    courseList.forEach((c, k) => {
+      const positions = lines.positions.subarray(c * n * 3, (c + 1) * n * 3);
+      const tangents = lines.tangents.subarray(c * n * 3, (c + 1) * n * 3);
+      if (yarn.model === 'tube') rotationMinimizingFrames(positions, tangents, n, frames);
+      else fabricAlignedFrames(positions, tangents, n, frames);
+      sweepInto(target, k * vPerCourse, k * iPerCourse, positions, frames, n, section, { repeatLength });
+      centerlines.push(positions);
+    });
+    yarns.push({ yarn, role: 'course', mesh: target, centerlines, radius: yarn.coreDiameter / 2 });
+  });
+  return { yarns, controlPoints: lines.pointsPerCourse * courses };
+}

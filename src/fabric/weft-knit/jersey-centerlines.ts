@@ -1,0 +1,32 @@
+import { createUniformLoopSampler } from '../../loops/uniform-loop-sampler';
+import { courseControlPointCount, writeCourseControlPoints, type WeftLoopParams } from '../../loops/weft-loop';
+
+/**
+ * Centerlines of a plain weft-knitted (jersey) fabric: one course per row, each a chain of
+ * 9-point NURBS loops (§4.3 of the fuzzy-yarn paper). Course i sits at y = i·h; loop k of every
+ * course at x = k·w, so every loop's head lies behind the legs of the loop above it.
+ */
+export interface JerseyCenterlines {
+  /** control points of every course, xyz, course after course (8W+1 per course). */
+  controlPoints: Float64Array;
+  /** samples of every course, xyz, course after course (samplesPerLoop·W + 1 per course). */
+  positions: Float64Array;
+  /** unit tangents at the samples, same layout. */
+  tangents: Float64Array;
+  samplesPerCourse: number;
+  pointsPerCourse: number;
+}
+
+export function jerseyCenterlines(wales: number, courses: number, loop: WeftLoopParams, samplesPerLoop: number): JerseyCenterlines {
+  const sampler = createUniformLoopSampler({ samplesPerLoop });
+  const pointsPerCourse = courseControlPointCount(wales);
+  const samplesPerCourse = sampler.sampleCount(wales);
+  const controlPoints = new Float64Array(pointsPerCourse * courses * 3);
+  const positions = new Float64Array(samplesPerCourse * courses * 3);
+  const tangents = new Float64Array(samplesPerCourse * courses * 3);
+  for (let c = 0; c < courses; c++) {
+    writeCourseControlPoints(controlPoints, c * pointsPerCourse, wales, 0, c * loop.height, 0, loop);
+    sampler.sample(controlPoints, null, wales, positions, tangents, c * pointsPerCourse, c * samplesPerCourse);
+  }
+  return { controlPoints, positions, tangents, samplesPerCourse, pointsPerCourse };
+}

@@ -1,0 +1,127 @@
+/**
+ * One viewer = renderer + scene + camera + lights + the current fabric. It renders on demand
+ * (a change or a control move schedules one frame), never in a busy loop, so headless pages
+ * stay idle between screenshots.
+ */
+import { Color, PerspectiveCamera, Scene, Vector2 } from 'three';
+import type { WebGLRenderer } from 'three';
+import type { OrbitControls } from 'three/addons/controls/OrbitControls.js';
+import type { BuiltFabric } from '../fabric/built-fabric';
+import type { RenderSpec } from '../fabric/spec-types';
+import { Backdrop } from './backdrop';
+import { FabricScene } from './fabric-scene';
+import type { AppearanceResolver } from './fabric-scene';
+import { applyLighting, createLightRig, shadowMapTypeFor } from './lights';
+import type { LightRig } from './lights';
+import { createControls, createRenderer } from './renderer';
+import { applyView, fitView } from './views';
+
+export class FabricViewer {
+  readonly renderer: WebGLRenderer;
+  readonly scene = new Scene();
+  readonly camera = new PerspectiveCamera(24, 1, 0.1, 1000);
+  readonly controls: OrbitControls;
+  private readonly rig: LightRig;
+  private readonly fabricScene: FabricScene;
+  private readonly backdrop = new Backdrop();
+  private frameRequested = 0;
+  private renderSpec: RenderSpec | null = null;
+  private readonly resizeObserver: ResizeObserver | null = null;
+  /** frames drawn so far (tests and the page API can tell a new frame happened). */
+  frames = 0;
+
+  constructor(readonly canvas: HTMLCanvasElement, resolveAppearance: AppearanceResolver) {
+    this.renderer = createRenderer(canvas);
+    this.fabricScene = new FabricScene(resolveAppearance);
+    this.rig = createLightRig();
+    this.scene.add(this.fabricScene.group, this.rig.group, this.backdrop.mesh);
+    this.controls = createControls(this.camera, canvas, () => this.requestRender());
+    this.resize();
+    if (typeof ResizeObserver !== 'undefined') {
+      this.resizeObserver = new ResizeObserver(() => {
+        if (this.resize()) this.requestRender();
+      });
+      this.resizeObserver.observe(canvas);
+    }
+  }
+
+  get fabric(): BuiltFabric | null {
+    return this.fabricScene.current;
+  }
+
+  /** Matches the drawing buffer to the canvas's CSS size; true when it changed. */
+  resize(): boolean {
+    const w = Math.max(1, Math.round(this.canvas.clientWidth || this.canvas.width));
+    const h = Math.max(1, Math.round(this.canvas.clientHeight || this.canvas.height));
+    const size = this.renderer.getSize(new Vector2());
+    if (size.x === w && size.y === h) return false;
+    this.renderer.setSize(w, h, false);
+    this.camera.aspect = w / h;
+    this.camera.updateProjectionMatrix();
+    return true;
+  }
+
+  /** Shows `fabric` with `render` settings; refits the camera to the new bounds. */
+  show(fabric: BuiltFabric, render: RenderSpec = fabric.spec.render): void {
+    this.fabricScene.setFabric(fabric, render.lighting === 'none');
+    this.applyRenderSpec(render, fabric);
+  }
+
+  /** Changes view / lighting / background without rebuilding the geometry. */
+  setRenderSpec(render: RenderSpec): void {
+    const fabric = this.fabricScene.current;
+    if (!fabric) return;
+    this.fabricScene.setUnlit(render.lighting === 'none');
+    this.applyRenderSpec(render, fabric);
+  }
+
+  private applyRenderSpec(render: RenderSpec, fabric: BuiltFabric): void {
+    this.renderSpec = render;
+    this.resize();
+    this.scene.background = new Color(render.background);
+    const fitted = fitView(fabric.bounds, render.view, this.camera.aspect);
+    applyView(this.camera, fitted);
+    this.controls.target.copy(fitted.target);
+    this.controls.update();
+    const vsm = render.lighting === 'vsm';
+    const receiver = this.backdrop.place(fabric.bounds, render.view, vsm);
+    applyLighting(this.rig, render.lighting, fabric.bounds, fitted.frame, receiver);
+    const type = shadowMapTypeFor(render.lighting);
+    if (this.renderer.shadowMap.type !== type) {
+      this.renderer.shadowMap.type = type;
+      this.renderer.shadowMap.needsUpdate = true;
+    }
+    this.renderer.shadowMap.enabled = vsm;
+    this.requestRender();
+  }
+
+  /** Schedules one frame on the next animation frame (coalesces repeated requests). */
+  requestRender(): void {
+    if (this.frameRequested) return;
+    this.frameRequested = requestAnimationFrame(() => {
+      this.frameRequested = 0;
+      this.renderNow();
+    });
+  }
+
+  renderNow(): void {
+    if (this.frameRequested) {
+      cancelAnimationFrame(this.frameRequested);
+      this.frameRequested = 0;
+    }
+    this.renderer.render(this.scene, this.camera);
+    this.frames++;
+  }
+
+  get currentRenderSpec(): RenderSpec | null {
+    return this.renderSpec;
+  }
+
+  dispose(): void {
+    this.resizeObserver?.disconnect();
+    this.controls.dispose();
+    this.fabricScene.dispose();
+    this.backdrop.dispose();
+    this.renderer.dispose();
+  }
+}

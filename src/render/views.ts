@@ -1,0 +1,104 @@
+/**
+ * Camera views fitted to the fabric bounds. Model axes (DESIGN.md): +x along a course, +y along
+ * a wale, +z the fabric normal toward the viewer (technical face).
+ *   front — from +z;  back — from −z (technical back, mirrored in x);
+ *   side  — looking along −x at the fabric's edge, so the z-profile of the loops shows
+ *           (the "left views" of Fig. 7d–f and Fig. 8b/8d);
+ *   iso   — from front, right and above.
+ */
+import { PerspectiveCamera, Vector3 } from 'three';
+import type { ViewName } from '../fabric/spec-types';
+import type { Bounds } from '../fabric/built-fabric';
+
+/** Orthonormal camera frame: back points from the target toward the camera. */
+export interface ViewFrame {
+  right: Vector3;
+  up: Vector3;
+  back: Vector3;
+}
+
+export interface ViewOptions {
+  /** vertical field of view, degrees: narrow, like a macro lens, to keep the loops undistorted. */
+  fov: number;
+  /** share of the frame the fabric fills along its tighter axis. */
+  fill: number;
+}
+
+export const VIEW_DEFAULTS: ViewOptions = { fov: 24, fill: 0.9 };
+
+export function viewFrame(view: ViewName): ViewFrame {
+  let back: Vector3;
+  let up = new Vector3(0, 1, 0);
+  switch (view) {
+    case 'front': back = new Vector3(0, 0, 1); break;
+    case 'back': back = new Vector3(0, 0, -1); break;
+    case 'side': back = new Vector3(1, 0, 0); break;
+    case 'iso': back = new Vector3(0.75, 0.55, 1).normalize(); break;
+  }
+  const right = new Vector3().crossVectors(up, back).normalize();
+  up = new Vector3().crossVectors(back, right).normalize();
+  return { right, up, back };
+}
+
+export interface FittedView {
+  frame: ViewFrame;
+  position: Vector3;
+  target: Vector3;
+  near: number;
+  far: number;
+}
+
+/**
+ * The closest camera distance along `frame.back` at which all eight bound corners fit in the
+ * frustum (per corner: distance ≥ depth + lateral / tan(half-angle)).
+ */
+export function fitView(bounds: Bounds, view: ViewName, aspect: number, options: ViewOptions = VIEW_DEFAULTS): FittedView {
+  const frame = viewFrame(view);
+  const min = new Vector3(...bounds.min);
+  const max = new Vector3(...bounds.max);
+  const target = min.clone().add(max).multiplyScalar(0.5);
+  const tanV = Math.tan((options.fov * Math.PI) / 360) * options.fill;
+  const tanH = tanV * aspect;
+  let dist = 0;
+  let maxDepth = 0;
+  const c = new Vector3();
+  for (let i = 0; i < 8; i++) {
+    c.set(i & 1 ? max.x : min.x, i & 2 ? max.y : min.y, i & 4 ? max.z : min.z).sub(target);
+    const depth = c.dot(frame.back);
+    const x = Math.abs(c.dot(frame.right));
+    const y = Math.abs(c.dot(frame.up));
+    dist = Math.max(dist, depth + x / tanH, depth + y / tanV);
+    maxDepth = Math.max(maxDepth, Math.abs(depth));
+  }
+  dist = Math.max(dist, 1e-2);
+  const position = target.clone().addScaledVector(frame.back, dist);
+  const radius = max.distanceTo(min) / 2 + 1e-3;
+  return {
+    frame,
+    position,
+    target,
+    near: Math.max(dist - radius * 1.5, dist * 0.02),
+    far: dist + radius * 3 + maxDepth,
+  };
+}
+
+export function applyView(camera: PerspectiveCamera, fitted: FittedView, options: ViewOptions = VIEW_DEFAULTS): void {
+  camera.fov = options.fov;
+  camera.position.copy(fitted.position);
+  camera.up.copy(fitted.frame.up);
+  camera.near = fitted.near;
+  camera.far = fitted.far;
+  camera.lookAt(fitted.target);
+  camera.updateProjectionMatrix();
+  camera.updateMatrixWorld();
+}
+
+/** The frame of the camera as it is now (after the user orbited), for placing the key light. */
+export function frameOfCamera(camera: PerspectiveCamera): ViewFrame {
+  const e = camera.matrixWorld.elements;
+  return {
+    right: new Vector3(e[0], e[1], e[2]).normalize(),
+    up: new Vector3(e[4], e[5], e[6]).normalize(),
+    back: new Vector3(e[8], e[9], e[10]).normalize(),
+  };
+}
