@@ -12,9 +12,12 @@ const now = (): number => (typeof performance !== 'undefined' ? performance.now(
 
 /** Build the whole fabric of a (normalized) spec: the pure function between spec and render/. */
 export function buildFabric(spec: FabricSpec, options: BuildOptions = {}): BuiltFabric {
+  const resolve = options.appearanceOf ?? ((yarn: YarnSpec) => builtinAppearance(yarn.appearance));
+  // Appearances are resolved (and built-in maps generated, once) before the clock starts:
+  // buildMs is the geometry build.
+  const appearances = new Map(spec.yarns.map((y) => [y, resolve(y)]));
   const t0 = now();
-  const appearanceOf = options.appearanceOf ?? ((yarn: YarnSpec) => builtinAppearance(yarn.appearance));
-  const geometry = buildWeftKnit(spec, appearanceOf);
+  const geometry = buildWeftKnit(spec, (yarn) => appearances.get(yarn) ?? resolve(yarn));
   const buildMs = now() - t0;
   let vertices = 0;
   let triangles = 0;

@@ -166,27 +166,49 @@ export function heightToNormalMap(
   return img;
 }
 
-/** Box blur of radius r (window 2r+1), separable, running sums: O(w·h) whatever r. */
+/** For a running-sum blur of radius r over n samples: the index entering and leaving at step i. */
+function slideTables(n: number, r: number, wrap: boolean): { add: Int32Array; sub: Int32Array; init: Int32Array } {
+  const add = new Int32Array(n);
+  const sub = new Int32Array(n);
+  const init = new Int32Array(2 * r + 1);
+  for (let k = -r; k <= r; k++) init[k + r] = edge(k, n, wrap);
+  for (let i = 0; i < n; i++) {
+    add[i] = edge(i + r + 1, n, wrap);
+    sub[i] = edge(i - r, n, wrap);
+  }
+  return { add, sub, init };
+}
+
+/** Box blur of radius r (window 2r+1), separable running sums: O(w·h) whatever r. */
 export function boxBlur(src: Float32Array, width: number, height: number, r: number, wrapX: boolean, wrapY: boolean): Float32Array {
   checkSize(src, width, height, 'blur input');
   const tmp = new Float32Array(src.length);
   const out = new Float32Array(src.length);
   const norm = 1 / (2 * r + 1);
+  const hx = slideTables(width, r, wrapX);
   for (let y = 0; y < height; y++) {
     const row = y * width;
     let sum = 0;
-    for (let k = -r; k <= r; k++) sum += src[row + edge(k, width, wrapX)];
+    for (let k = 0; k < hx.init.length; k++) sum += src[row + hx.init[k]];
     for (let x = 0; x < width; x++) {
       tmp[row + x] = sum * norm;
-      sum += src[row + edge(x + r + 1, width, wrapX)] - src[row + edge(x - r, width, wrapX)];
+      sum += src[row + hx.add[x]] - src[row + hx.sub[x]];
     }
   }
-  for (let x = 0; x < width; x++) {
-    let sum = 0;
-    for (let k = -r; k <= r; k++) sum += tmp[edge(k, height, wrapY) * width + x];
-    for (let y = 0; y < height; y++) {
-      out[y * width + x] = sum * norm;
-      sum += tmp[edge(y + r + 1, height, wrapY) * width + x] - tmp[edge(y - r, height, wrapY) * width + x];
+  // vertical pass row by row (cache friendly), one running sum per column
+  const vy = slideTables(height, r, wrapY);
+  const sums = new Float64Array(width);
+  for (let k = 0; k < vy.init.length; k++) {
+    const row = vy.init[k] * width;
+    for (let x = 0; x < width; x++) sums[x] += tmp[row + x];
+  }
+  for (let y = 0; y < height; y++) {
+    const row = y * width;
+    const addRow = vy.add[y] * width;
+    const subRow = vy.sub[y] * width;
+    for (let x = 0; x < width; x++) {
+      out[row + x] = sums[x] * norm;
+      sums[x] += tmp[addRow + x] - tmp[subRow + x];
     }
   }
   return out;

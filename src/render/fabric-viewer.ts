@@ -14,7 +14,7 @@ import type { AppearanceResolver } from './fabric-scene';
 import { applyLighting, createLightRig, shadowMapTypeFor } from './lights';
 import type { LightRig } from './lights';
 import { createControls, createRenderer } from './renderer';
-import { applyView, fitView } from './views';
+import { applyView, fitView, framingBounds } from './views';
 
 export class FabricViewer {
   readonly renderer: WebGLRenderer;
@@ -79,7 +79,7 @@ export class FabricViewer {
     this.renderSpec = render;
     this.resize();
     this.scene.background = new Color(render.background);
-    const fitted = fitView(fabric.bounds, render.view, this.camera.aspect);
+    const fitted = fitView(framingBounds(fabric), render.view, this.camera.aspect);
     applyView(this.camera, fitted);
     this.controls.target.copy(fitted.target);
     this.controls.update();

@@ -8,7 +8,7 @@
  */
 import { PerspectiveCamera, Vector3 } from 'three';
 import type { ViewName } from '../fabric/spec-types';
-import type { Bounds } from '../fabric/built-fabric';
+import type { Bounds, BuiltFabric } from '../fabric/built-fabric';
 
 /** Orthonormal camera frame: back points from the target toward the camera. */
 export interface ViewFrame {
@@ -100,5 +100,34 @@ export function frameOfCamera(camera: PerspectiveCamera): ViewFrame {
     right: new Vector3(e[0], e[1], e[2]).normalize(),
     up: new Vector3(e[4], e[5], e[6]).normalize(),
     back: new Vector3(e[8], e[9], e[10]).normalize(),
+  };
+}
+
+/**
+ * The box a view is framed on: the yarn centerlines grown by half the texture width
+ * H/2 = r + fuzz width of the widest yarn. It depends on the path and the yarn's nominal width
+ * only, not on the section model, so tube, ribbon and grooved ribbon of one spec are framed
+ * identically and their widths compare directly (Fig. 7: fuzz "increases the loop width").
+ */
+export function framingBounds(fabric: BuiltFabric): Bounds {
+  const min: [number, number, number] = [Infinity, Infinity, Infinity];
+  const max: [number, number, number] = [-Infinity, -Infinity, -Infinity];
+  let grow = 0;
+  for (const y of fabric.yarns) {
+    grow = Math.max(grow, y.yarn.coreDiameter / 2 + y.yarn.fuzzWidth);
+    for (const line of y.centerlines) {
+      for (let i = 0; i < line.length; i += 3) {
+        for (let k = 0; k < 3; k++) {
+          const v = line[i + k];
+          if (v < min[k]) min[k] = v;
+          if (v > max[k]) max[k] = v;
+        }
+      }
+    }
+  }
+  if (min[0] === Infinity) return fabric.bounds;
+  return {
+    min: [min[0] - grow, min[1] - grow, min[2] - grow],
+    max: [max[0] + grow, max[1] + grow, max[2] + grow],
   };
 }

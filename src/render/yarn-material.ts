@@ -22,9 +22,24 @@ import type { Material, Side } from 'three';
 import type { YarnModel } from '../fabric/spec-types';
 import type { YarnTextures } from './textures';
 
+/**
+ * How the opacity map is applied. Both are order-independent (nothing is sorted):
+ * `cutout`   — alphaTest: a texel is yarn or background;
+ * `coverage` — alpha-to-coverage on the MSAA buffer: the fine, anti-aliased hairs of the map
+ *              (mostly 5–30 % opaque) become that share of each pixel's samples, so fuzz reads
+ *              as a soft halo instead of vanishing under a 50 % cut. Below `alphaTest` a texel
+ *              is still discarded.
+ */
+export type AlphaMode = 'cutout' | 'coverage';
+
 export interface YarnMaterialOptions {
+  alphaMode: AlphaMode;
   /** opacity below this is background: the fuzz edge is cut here. */
   alphaTest: number;
+  /** coverage mode: alpha is multiplied by this before it becomes coverage (thin hairs read denser). */
+  coverageGain: number;
+  /** opacity below this lets light through in the shadow map (shadows carry the fuzz holes). */
+  shadowAlphaTest: number;
   /** strength of the tangent-space normal map. */
   normalScale: number;
   /** cloth sheen: the soft rim highlight of fibres seen at grazing angles. */
@@ -37,7 +52,10 @@ export interface YarnMaterialOptions {
 }
 
 export const YARN_MATERIAL_DEFAULTS: YarnMaterialOptions = {
-  alphaTest: 0.5,
+  alphaMode: 'coverage',
+  alphaTest: 0.04,
+  coverageGain: 2.5,
+  shadowAlphaTest: 0.25,
   normalScale: 0.9,
   sheen: 0.6,
   sheenRoughness: 0.6,
@@ -69,12 +87,32 @@ export interface YarnMaterialInput {
   unlit: boolean;
 }
 
-function shadowMaterials(t: YarnTextures, side: Side, alphaTest: number): { depth: MeshDepthMaterial; distance: MeshDistanceMaterial } {
-  // The shadow pass copies alphaMap/alphaTest/side from the drawing material anyway; setting
-  // them here as well keeps the cut-out explicit and independent of that three.js detail.
-  const depth = new MeshDepthMaterial({ depthPacking: RGBADepthPacking, alphaMap: t.opacity, alphaTest, side });
-  const distance = new MeshDistanceMaterial({ alphaMap: t.opacity, alphaTest, side });
+/**
+ * Shadow-pass materials with the yarn's alpha cut-out. three.js copies alphaMap and alphaTest
+ * from the drawing material into these before each shadow draw (and forces 0.5 when that
+ * material uses alpha-to-coverage), so the cut is made against our own uniform instead.
+ */
+function shadowMaterials(t: YarnTextures, side: Side, cut: number): { depth: MeshDepthMaterial; distance: MeshDistanceMaterial } {
+  const depth = new MeshDepthMaterial({ depthPacking: RGBADepthPacking, alphaMap: t.opacity, alphaTest: cut, side });
+  const distance = new MeshDistanceMaterial({ alphaMap: t.opacity, alphaTest: cut, side });
+  for (const m of [depth, distance]) {
+    m.onBeforeCompile = (shader) => {
+      shader.uniforms.shadowAlphaCut = { value: cut };
+      shader.fragmentShader = shader.fragmentShader
+        .replace('#include <common>', '#include <common>\nuniform float shadowAlphaCut;')
+        .replace('#include <alphatest_fragment>', 'if ( diffuseColor.a < shadowAlphaCut ) discard;');
+    };
+    m.customProgramCacheKey = () => 'yarn-shadow-cut';
+  }
   return { depth, distance };
+}
+
+/** Coverage mode: keep alpha (scaled) as the fragment's coverage instead of cutting at alphaTest. */
+function coverageAlpha(gain: number): { chunk: string; uniforms: Record<string, { value: number }> } {
+  return {
+    uniforms: { coverageGain: { value: gain } },
+    chunk: 'if ( diffuseColor.a < alphaTest ) discard;\ndiffuseColor.a = clamp( diffuseColor.a * coverageGain, 0.0, 1.0 );',
+  };
 }
 
 export function createYarnMaterial(input: YarnMaterialInput, options: YarnMaterialOptions = YARN_MATERIAL_DEFAULTS): YarnMaterialSet {
@@ -120,8 +158,22 @@ export function createYarnMaterial(input: YarnMaterialInput, options: YarnMateri
     applyRoughnessFloor(m, options.minRoughness);
     material = m;
   }
+  if (options.alphaMode === 'coverage') {
+    material.alphaToCoverage = true;
+    const previous = material.onBeforeCompile.bind(material);
+    const { chunk, uniforms } = coverageAlpha(options.coverageGain);
+    material.onBeforeCompile = (shader, renderer) => {
+      previous(shader, renderer);
+      Object.assign(shader.uniforms, uniforms);
+      shader.fragmentShader = shader.fragmentShader
+        .replace('#include <common>', '#include <common>\nuniform float coverageGain;')
+        .replace('#include <alphatest_fragment>', chunk);
+    };
+    const key = material.customProgramCacheKey.bind(material);
+    material.customProgramCacheKey = () => `${key()}|yarn-coverage`;
+  }
   material.name = `yarn:${t.albedo.name.split(':albedo')[0]}:${model}${input.unlit ? ':unlit' : ''}`;
-  const { depth, distance } = shadowMaterials(t, side, options.alphaTest);
+  const { depth, distance } = shadowMaterials(t, side, options.shadowAlphaTest);
   return { material, depth, distance };
 }
 

@@ -1,0 +1,20 @@
+/**
+ * embed.html: the viewer without the panel (full-window canvas for iframes on shop pages).
+ * Besides `window.yarnlab` and `?spec=`, a parent page can post
+ * `{ type: 'yarnlab:load', spec }` and gets `{ type: 'yarnlab:loaded', stats }` or
+ * `{ type: 'yarnlab:error', message }` back.
+ */
+import { boot } from './boot';
+
+const canvas = document.getElementById('viewport') as HTMLCanvasElement;
+const { controller } = boot(canvas);
+
+window.addEventListener('message', (event: MessageEvent) => {
+  const data = event.data as { type?: unknown; spec?: unknown } | null;
+  if (!data || data.type !== 'yarnlab:load') return;
+  const reply = (msg: unknown) => (event.source as Window | null)?.postMessage(msg, { targetOrigin: event.origin || '*' });
+  controller.load(data.spec).then(
+    (stats) => reply({ type: 'yarnlab:loaded', stats }),
+    (error: unknown) => reply({ type: 'yarnlab:error', message: error instanceof Error ? error.message : String(error) }),
+  );
+});

@@ -1,0 +1,84 @@
+import { execFile } from 'node:child_process';
+import { mkdtempSync, readFileSync, writeFileSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import { join } from 'node:path';
+import { promisify } from 'node:util';
+import { describe, expect, it } from 'vitest';
+
+const run = promisify(execFile);
+const BIN = join(import.meta.dirname, '..', '..', '..', 'bin', 'yarnlab.mjs');
+const MINIMAL = '{"version":1,"kind":"weft-knit","wales":20,"courses":20,"yarns":[{"id":"a","model":"tube","coreDiameter":1.0}],"mesh":{"samplesPerLoop":24,"radialSegments":8},"replicate":"never","seed":1}';
+
+async function yarnlab(...args: string[]): Promise<{ code: number; stdout: string; stderr: string }> {
+  try {
+    const { stdout, stderr } = await run(process.execPath, [BIN, ...args], { maxBuffer: 256 * 1024 * 1024 });
+    return { code: 0, stdout, stderr };
+  } catch (e) {
+    const err = e as { code: number; stdout: string; stderr: string };
+    return { code: err.code, stdout: err.stdout, stderr: err.stderr };
+  }
+}
+
+const dir = mkdtempSync(join(tmpdir(), 'yarnlab-cli-'));
+const specPath = join(dir, 'minimal.json');
+writeFileSync(specPath, MINIMAL);
+
+describe('yarnlab build', () => {
+  it('prints the stats object of DESIGN.md for the minimal spec', async () => {
+    const { code, stdout } = await yarnlab('build', specPath, '--stats');
+    expect(code).toBe(0);
+    const stats = JSON.parse(stdout);
+    expect(Object.keys(stats).sort()).toEqual(['buildMs', 'controlPoints', 'kind', 'loops', 'replicated', 'tile', 'triangles', 'vertices', 'yarns'].sort());
+    expect(stats).toMatchObject({ kind: 'weft-knit', loops: 400, controlPoints: 3220, replicated: false, tile: null });
+  });
+
+  it('applies --set overrides', async () => {
+    const { stdout } = await yarnlab('build', specPath, '--stats', '--set', 'wales=50', '--set', 'courses=50');
+    expect(JSON.parse(stdout).controlPoints).toBe(20050);
+  });
+
+  it('dumps centerlines of every course, in mm', async () => {
+    const { code, stdout } = await yarnlab('build', specPath, '--dump', 'centerlines', '--set', 'wales=3', '--set', 'courses=2');
+    expect(code).toBe(0);
+    const dump = JSON.parse(stdout);
+    expect(dump.yarns).toHaveLength(2);
+    expect(dump.yarns[0]).toMatchObject({ id: 'a', role: 'course', radius: 0.5 });
+    expect(dump.yarns[0].color).toMatch(/^#[0-9a-f]{6}$/);
+    expect(dump.yarns[0].points).toHaveLength(3 * 24 + 1);
+    expect(dump.yarns[0].points[0]).toEqual([0, 0, -1]); // P1 of the first loop (clamped end)
+    expect(dump.yarns[1].points[0][1]).toBeCloseTo(3.3, 6); // the next course, one course height up
+  });
+
+  it('writes a Wavefront OBJ', async () => {
+    const out = join(dir, 'fabric.obj');
+    const { code } = await yarnlab('build', specPath, '--set', 'wales=2', '--set', 'courses=2', '--out', out);
+    expect(code).toBe(0);
+    const text = readFileSync(out, 'utf8');
+    const v = text.split('\n').filter((l) => l.startsWith('v ')).length;
+    const f = text.split('\n').filter((l) => l.startsWith('f ')).length;
+    expect(v).toBe(2 * (2 * 24 + 1) * 9);
+    expect(f).toBe(2 * 2 * 24 * 8 * 2);
+    expect(text).toContain('o a\n');
+  });
+
+  it.each([
+    [['build', specPath, '--set', 'wales=-3'], /^error: wales must be an integer 1–2000, got -3\.\n$/],
+    [['build', join(dir, 'missing.json')], /^error: .*missing\.json does not exist\.\n$/],
+    [['build', specPath, '--dump', 'laps'], /^error: --dump laps/],
+    [['build', specPath, '--bogus'], /^error: Unknown option '--bogus'/],
+    [['frobnicate'], /^error: unknown command "frobnicate"/],
+  ])('rejects bad input with one error line and exit code 2: %j', async (args, pattern) => {
+    const { code, stderr, stdout } = await yarnlab(...args);
+    expect(code).toBe(2);
+    expect(stderr).toMatch(pattern);
+    expect(stdout).toBe('');
+  });
+
+  it('names the line and column of broken JSON', async () => {
+    const bad = join(dir, 'bad.json');
+    writeFileSync(bad, '{\n  "version": 1,\n  "wales": 20,,\n}');
+    const { code, stderr } = await yarnlab('build', bad);
+    expect(code).toBe(2);
+    expect(stderr).toMatch(/^error: .*bad\.json is not valid JSON: line 3, column 15: Expected double-quoted property name/);
+  });
+});

@@ -1,0 +1,78 @@
+import { describe, expect, it } from 'vitest';
+import { DEFAULT_SPEC, SpecError, applyOverride, parseSpec } from '../../../src/fabric/spec';
+
+const MINIMAL = {
+  version: 1,
+  kind: 'weft-knit',
+  wales: 20,
+  courses: 20,
+  yarns: [{ id: 'a', model: 'tube', coreDiameter: 1.0 }],
+  mesh: { samplesPerLoop: 24, radialSegments: 8 },
+  replicate: 'never',
+  seed: 1,
+};
+
+function messageOf(input: unknown): string {
+  try {
+    parseSpec(input);
+  } catch (e) {
+    expect(e).toBeInstanceOf(SpecError);
+    return (e as Error).message;
+  }
+  throw new Error('expected the spec to be rejected');
+}
+
+describe('FabricSpec v1', () => {
+  it('accepts the minimal document of the foundation issue as a 20×20 jersey with defaults', () => {
+    const spec = parseSpec(MINIMAL);
+    expect(spec.wales).toBe(20);
+    expect(spec.courses).toBe(20);
+    expect(spec.yarns[0]).toMatchObject({ id: 'a', model: 'tube', coreDiameter: 1, appearance: 'builtin:fuzzy', color: '#ffffff' });
+    expect(spec.yarns[0].fuzzWidth).toBeCloseTo(0.6);
+    expect(spec.loop).toEqual({ width: 4, height: 3.3, depth: 1 });
+    expect(spec.render).toEqual({ view: 'front', lighting: 'vsm', background: '#1e2226' });
+  });
+
+  it('accepts ribbon and grooved-ribbon models', () => {
+    for (const model of ['ribbon', 'grooved-ribbon']) {
+      expect(parseSpec({ ...MINIMAL, yarns: [{ id: 'a', model, coreDiameter: 1 }] }).yarns[0].model).toBe(model);
+    }
+  });
+
+  it('is idempotent: a normalized spec parses to itself', () => {
+    expect(parseSpec(JSON.parse(JSON.stringify(DEFAULT_SPEC)))).toEqual(DEFAULT_SPEC);
+  });
+
+  it.each([
+    [{ ...MINIMAL, wales: -3 }, 'wales must be an integer 1–2000, got -3.'],
+    [{ ...MINIMAL, courses: 2.5 }, 'courses must be an integer 1–2000, got 2.5.'],
+    [{ ...MINIMAL, version: 2 }, 'version must be 1, got 2.'],
+    [{ ...MINIMAL, colour: 'red' }, 'colour is not a known key'],
+    [{ ...MINIMAL, yarns: [{ id: 'a', model: 'rope', coreDiameter: 1 }] }, 'yarns[0].model must be one of "tube", "ribbon", "grooved-ribbon", got "rope".'],
+    [{ ...MINIMAL, yarns: [{ id: 'a', coreDiameter: 0 }] }, 'yarns[0].coreDiameter must be a number 0.05–20, got 0.'],
+    [{ ...MINIMAL, yarns: [{ id: 'a' }, { id: 'a' }] }, 'yarns[1].id "a" is used by an earlier yarn'],
+    [{ ...MINIMAL, yarns: [{ id: 'a', colr: 1 }] }, 'yarns[0].colr is not a known key'],
+    [{ ...MINIMAL, yarns: [] }, 'yarns must be an array of 1–16 yarns'],
+    [{ ...MINIMAL, mesh: { samplesPerLoop: 2 } }, 'mesh.samplesPerLoop must be an integer 4–128, got 2.'],
+    [{ ...MINIMAL, render: { view: 'top' } }, 'render.view must be one of "front", "back", "side", "iso", got "top".'],
+    [{ ...MINIMAL, loop: { width: 'wide' } }, 'loop.width must be a number 0.05–200, got "wide".'],
+    [{ ...MINIMAL, kind: 'woven' }, 'kind "woven" is not built yet'],
+    [{ ...MINIMAL, wales: 2000, courses: 2000 }, 'over the limit of 20,000,000'],
+    [[1, 2], 'the spec must be a JSON object, got an array.'],
+  ])('rejects %j with one sentence naming the path', (input, expected) => {
+    const message = messageOf(input);
+    expect(message).toContain(expected);
+    expect(message.split(/\.\s/).length).toBe(1); // one sentence
+  });
+
+  it('applies --set overrides with dotted and indexed paths', () => {
+    const a = applyOverride(MINIMAL, 'wales=100');
+    expect(parseSpec(a).wales).toBe(100);
+    const b = applyOverride(MINIMAL, 'yarns[0].model=ribbon');
+    expect(parseSpec(b).yarns[0].model).toBe('ribbon');
+    const c = applyOverride(MINIMAL, 'render.view=side');
+    expect(parseSpec(c).render.view).toBe('side');
+    expect(MINIMAL.wales).toBe(20); // input not modified
+    expect(() => applyOverride(MINIMAL, 'wales')).toThrow(/key=value/);
+  });
+});
