@@ -1,4 +1,5 @@
-import { buildFabric } from '../src/fabric/build';
+import { buildFabric, releaseFabric } from '../src/fabric/build';
+import { clearPool, setPoolLimit } from '../src/yarn/typed-array-pool';
 import { parseSpec } from '../src/fabric/spec';
 import { catmullRomTubeBaseline, nurbsTubeBaseline } from './baselines';
 import { medianMs } from './stats';
@@ -17,11 +18,16 @@ export interface BenchRow {
   size: string;
   controlPoints: number;
   vertices: number;
+  /** rebuild with recycled storage (the previous fabric retired): the live-slider case. */
   yarnlabMs: number;
+  /** build into fresh memory (pool off): includes first-touch page faults of ~115 MB at 100×100. */
+  yarnlabColdMs: number;
   nurbsTubeMs: number;
   catmullRomTubeMs: number;
   speedupVsNurbsTube: number;
   speedupVsCatmullRomTube: number;
+  coldSpeedupVsNurbsTube: number;
+  coldSpeedupVsCatmullRomTube: number;
   paperLoopByLoopMs: number;
 }
 
@@ -41,8 +47,17 @@ export async function runBench(options: { json: boolean; runs?: number }): Promi
     });
     let built = buildFabric(spec);
     const yarnlabMs = medianMs(runs, () => {
+      releaseFabric(built);
       built = buildFabric(spec);
     });
+    releaseFabric(built);
+    clearPool();
+    setPoolLimit(0);
+    const yarnlabColdMs = medianMs(runs, () => {
+      releaseFabric(built);
+      built = buildFabric(spec);
+    });
+    setPoolLimit(768 * 1024 * 1024);
     const r = spec.yarns[0].coreDiameter / 2;
     const baselineRuns = n >= 100 ? Math.max(5, Math.min(runs, 5)) : runs;
     const nurbs = nurbsTubeBaseline(n, n, spec.loop, r, spec.mesh.samplesPerLoop, spec.mesh.radialSegments);
@@ -56,10 +71,13 @@ export async function runBench(options: { json: boolean; runs?: number }): Promi
       controlPoints: built.stats.controlPoints,
       vertices: built.stats.vertices,
       yarnlabMs: round(yarnlabMs),
+      yarnlabColdMs: round(yarnlabColdMs),
       nurbsTubeMs: round(nurbsTubeMs),
       catmullRomTubeMs: round(catmullRomTubeMs),
       speedupVsNurbsTube: round(nurbsTubeMs / yarnlabMs),
       speedupVsCatmullRomTube: round(catmullRomTubeMs / yarnlabMs),
+      coldSpeedupVsNurbsTube: round(nurbsTubeMs / yarnlabColdMs),
+      coldSpeedupVsCatmullRomTube: round(catmullRomTubeMs / yarnlabColdMs),
       paperLoopByLoopMs: PAPER_MS[n],
     });
     if (!options.json) process.stderr.write(`measured ${n}×${n}\n`);
@@ -77,10 +95,13 @@ function round(x: number): number {
 }
 
 function printTable(rows: BenchRow[], runs: number): void {
-  const header = ['size', 'control pts', 'vertices', 'yarnlab ms', 'NURBSCurve+Tube ms', 'CatmullRom+Tube ms', '× vs NURBS', '× vs CatmullRom', 'paper ms'];
-  const lines = rows.map((r) => [r.size, r.controlPoints, r.vertices, r.yarnlabMs, r.nurbsTubeMs, r.catmullRomTubeMs, r.speedupVsNurbsTube, r.speedupVsCatmullRomTube, r.paperLoopByLoopMs].map(String));
+  const header = ['size', 'control pts', 'vertices', 'yarnlab ms', 'cold ms', 'NURBSCurve+Tube ms', 'CatmullRom+Tube ms', '× NURBS', '× CatmullRom', '× NURBS cold', '× CR cold', 'paper ms'];
+  const lines = rows.map((r) =>
+    [r.size, r.controlPoints, r.vertices, r.yarnlabMs, r.yarnlabColdMs, r.nurbsTubeMs, r.catmullRomTubeMs, r.speedupVsNurbsTube, r.speedupVsCatmullRomTube, r.coldSpeedupVsNurbsTube, r.coldSpeedupVsCatmullRomTube, r.paperLoopByLoopMs].map(String),
+  );
   const widths = header.map((h, i) => Math.max(h.length, ...lines.map((l) => l[i].length)));
   const fmt = (cells: string[]): string => cells.map((c, i) => c.padStart(widths[i])).join('  ');
-  process.stdout.write(`Jersey, loop by loop (tube, 24 samples/loop, 8 radial segments), median of ${runs} runs after a warm-up:\n`);
+  process.stdout.write(`Jersey, loop by loop (tube, 24 samples/loop, 8 radial segments), median of ${runs} runs after a warm-up.\n`);
+  process.stdout.write('yarnlab ms: rebuild with recycled storage (the live-slider case); cold ms: into fresh memory (first-touch page faults included).\n');
   process.stdout.write(fmt(header) + '\n' + lines.map(fmt).join('\n') + '\n');
 }

@@ -1,4 +1,5 @@
 import { builtinAppearance } from '../image/procedural-yarn';
+import { giveBack } from '../yarn/typed-array-pool';
 import type { Bounds, BuiltFabric } from './built-fabric';
 import type { FabricSpec, YarnSpec } from './spec-types';
 import { buildWeftKnit, type AppearanceInfo } from './weft-knit/build-weft-knit';
@@ -43,6 +44,18 @@ export function buildFabric(spec: FabricSpec, options: BuildOptions = {}): Built
       buildMs: Math.round(buildMs * 100) / 100,
     },
   };
+}
+
+/**
+ * Retire a fabric: its typed arrays go back to the pool for the next build. Call it only when
+ * nothing reads the fabric any more (e.g. after its GPU buffers were replaced).
+ */
+export function releaseFabric(fabric: BuiltFabric): void {
+  for (const y of fabric.yarns) {
+    giveBack(y.mesh.positions, y.mesh.normals, y.mesh.uvs, y.mesh.indices);
+    // every course's centerline is a view of one shared samples buffer
+    if (y.centerlines.length > 0) giveBack(y.centerlines[0]);
+  }
 }
 
 export function meshBounds(positionArrays: Float32Array[]): Bounds {

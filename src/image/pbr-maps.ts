@@ -214,11 +214,9 @@ export function boxBlur(src: Float32Array, width: number, height: number, r: num
   return out;
 }
 
-/** Three box passes of radius r ≈ a Gaussian of σ = √(r(r+1)): close enough for AO and roughness detail. */
+/** Two box passes of radius r: a tent of σ = √(r(r+1)/1.5), smooth enough for AO and roughness detail. */
 export function smoothBlur(src: Float32Array, width: number, height: number, r: number, wrapX: boolean, wrapY: boolean): Float32Array {
-  let a = src;
-  for (let i = 0; i < 3; i++) a = boxBlur(a, width, height, r, wrapX, wrapY);
-  return a;
+  return boxBlur(boxBlur(src, width, height, r, wrapX, wrapY), width, height, r, wrapX, wrapY);
 }
 
 export interface AmbientOcclusionOptions {
@@ -247,7 +245,7 @@ export function ambientOcclusionFromHeight(
   checkSize(height, width, h, 'height field');
   const occ = new Float32Array(height.length);
   for (const r of o.radii) {
-    const b = smoothBlur(height, width, h, Math.max(1, Math.round(r / 1.7)), o.wrapX, o.wrapY);
+    const b = smoothBlur(height, width, h, Math.max(1, Math.round(r * 1.2)), o.wrapX, o.wrapY);
     for (let i = 0; i < occ.length; i++) {
       const c = b[i] - height[i];
       if (c > 0) occ[i] += c;

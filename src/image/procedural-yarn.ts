@@ -136,10 +136,11 @@ interface Canvas {
 function createCanvas(w: number, h: number): Canvas {
   const n = w * h;
   const rowFade = new Float32Array(h);
-  // hairs thin out toward the tile's long edges instead of being cut off there
+  // hairs thin out toward the tile's long edges instead of being cut off there (first and
+  // last rows stay empty, so the ribbon's edges never show a hard cut)
   const margin = Math.max(2, 0.07 * h);
   for (let y = 0; y < h; y++) {
-    const t = Math.min(1, Math.min(y + 0.5, h - y - 0.5) / margin);
+    const t = Math.min(1, Math.min(y, h - 1 - y) / margin);
     rowFade[y] = t * t * (3 - 2 * t);
   }
   return {
@@ -176,6 +177,7 @@ function drawStroke(
   cv.nTouched = 0;
   const core = Math.min(width, 1);
   const half = Math.max(width, 1) / 2 + 0.5; // coverage reaches 0 at this distance
+  const half2 = half * half;
   for (let k = 0; k + 1 < count; k++) {
     const ax = pts[2 * k];
     const ay = pts[2 * k + 1];
@@ -185,24 +187,29 @@ function drawStroke(
     const a = alpha * core * (1 - 0.85 * t * t * t); // hairs taper to fine tips
     const ex = bx - ax;
     const ey = by - ay;
-    const len2 = ex * ex + ey * ey || 1e-9;
+    const inv = 1 / (ex * ex + ey * ey || 1e-9);
     const x0 = Math.floor(Math.min(ax, bx) - half);
     const x1 = Math.ceil(Math.max(ax, bx) + half);
     const y0 = Math.max(0, Math.floor(Math.min(ay, by) - half));
     const y1 = Math.min(h - 1, Math.ceil(Math.max(ay, by) + half));
+    // pixels wrap along x: shift the run into [0, w) once, wrap again only if it straddles the edge
+    const shift = x0 >= 0 ? 0 : Math.ceil(-x0 / w) * w;
     for (let py = y0; py <= y1; py++) {
       const cy = py + 0.5;
       const row = py * w;
+      const qy = cy - ay;
       for (let px = x0; px <= x1; px++) {
-        const cx = px + 0.5;
-        let u = ((cx - ax) * ex + (cy - ay) * ey) / len2;
+        const qx = px + 0.5 - ax;
+        let u = (qx * ex + qy * ey) * inv;
         u = u < 0 ? 0 : u > 1 ? 1 : u;
-        const dx = ax + u * ex - cx;
-        const dy = ay + u * ey - cy;
-        const d = Math.sqrt(dx * dx + dy * dy);
-        if (d >= half) continue;
-        const c = a * Math.min(1, half - d);
-        const idx = row + (((px % w) + w) % w);
+        const dx = qx - u * ex;
+        const dy = qy - u * ey;
+        const d2 = dx * dx + dy * dy;
+        if (d2 >= half2) continue;
+        const c = a * Math.min(1, half - Math.sqrt(d2));
+        let xi = px + shift;
+        if (xi >= w) xi %= w;
+        const idx = row + xi;
         if (stamp[idx] !== id) {
           stamp[idx] = id;
           cov[idx] = c;
@@ -269,7 +276,7 @@ function clamp01(v: number): number {
   return v < 0 ? 0 : v > 1 ? 1 : v;
 }
 
-/** Renders the tile into premultiplied buffers. Exported for the tests' own inspection via createProceduralYarn only. */
+/** Renders the tile into premultiplied buffers. */
 function renderYarn(o: ProceduralYarnOptions): Canvas {
   const W = o.lengthPx;
   const H = o.widthPx;
@@ -319,33 +326,44 @@ function renderYarn(o: ProceduralYarnOptions): Canvas {
 
   // --- core ---
   const { col, alpha, hgt, coreW } = cv;
+  const warpX = new Float32Array(W);
+  const toneX: Float32Array[] = [];
+  for (let i = 0; i < p; i++) toneX.push(new Float32Array(W));
+  for (let x = 0; x < W; x++) {
+    const xn = (x + 0.5) / W;
+    warpX[x] = 2 * warp(xn * nWarpX, 0.5);
+    for (let i = 0; i < p; i++) toneX[i][x] = 1 + cv2 * (tone(xn * nToneX, i + 0.5) - 0.5);
+  }
   const reach = R * (1 + PLY_BULGE) + 1;
   for (let y = Math.max(0, Math.floor(yc - reach)); y < Math.min(H, Math.ceil(yc + reach)); y++) {
     const dy = y + 0.5 - yc;
     const ad = Math.abs(dy);
-    const v = Math.max(-1, Math.min(1, dy / R));
-    const theta = Math.asin(v);
-    const cosT = Math.sqrt(1 - v * v);
-    const facing = 0.45 + 0.55 * Math.sqrt(cosT);
     const edgeRow = dy < 0 ? edgeTop : edgeBot;
-    const arc = (theta + Math.PI / 2) * R; // px along the surface, across the yarn
     for (let x = 0; x < W; x++) {
-      const c = clamp01(edgeRow[x] - ad + 0.5); // area coverage of the pixel's rows
+      const e = edgeRow[x];
+      const c = clamp01(e - ad + 0.5); // area coverage of the pixel's rows
       if (c <= 0) continue;
+      // the cylinder's local radius is the silhouette here, so shading runs smoothly into the bumps
+      const v = Math.max(-1, Math.min(1, dy / e));
+      const theta = Math.asin(v);
+      const cosT = Math.sqrt(1 - v * v);
+      const sqrtCos = Math.sqrt(cosT);
+      const facing = 0.45 + 0.55 * sqrtCos;
+      const arc = (theta + Math.PI / 2) * R; // px along the surface, across the yarn
       const xc = x + 0.5;
       const s = plyCoord(theta, xc);
       const ply = plyOf(s);
       const u = s - Math.floor(s);
       const ridge = Math.sin(Math.PI * u);
       // fibres on the surface of a balanced plied yarn lie roughly along the yarn axis: streaks long in x
-      const across = arc / 1.8 + ply * 5.3 + 2 * warp((xc / W) * nWarpX, 0.5);
+      const across = arc / 1.8 + ply * 5.3 + warpX[x];
       const f1 = fine((xc / W) * nStreakX, across);
       const f2 = coarse((xc / W) * nCoarseX, arc / 6 + ply * 3.1);
-      const streak = 0.78 + 0.42 * f1 * (0.5 + f2);
-      const tv = 1 + cv2 * (tone((xc / W) * nToneX, ply + 0.5) - 0.5);
+      const streak = 0.85 + 0.3 * f1 * (0.5 + f2);
+      const tv = toneX[ply][x];
       // baked soft light as in a photo: each ply a lit tube (one flank a little brighter),
       // darker toward the silhouette, narrow dark grooves between plies
-      const tube = (0.3 + 0.7 * Math.pow(ridge, 0.6)) * (1 + 0.14 * (1 - 2 * u));
+      const tube = (0.3 + 0.7 * Math.sqrt(ridge)) * (1 + 0.14 * (1 - 2 * u));
       const shade = facing * tube * streak * tv;
       const tc = plyTone[ply];
       const i = y * W + x;
@@ -353,7 +371,7 @@ function renderYarn(o: ProceduralYarnOptions): Canvas {
       col[i * 3 + 1] = tc[1] * shade * c;
       col[i * 3 + 2] = tc[2] * shade * c;
       alpha[i] = c;
-      const hc = 0.1 + 0.66 * Math.pow(cosT, 0.8) + 0.2 * ridge * Math.sqrt(cosT) + 0.01 * (f1 - 0.5);
+      const hc = 0.1 + 0.66 * (0.6 * cosT + 0.4 * sqrtCos) + 0.2 * ridge * sqrtCos + 0.01 * (f1 - 0.5);
       hgt[i] = Math.min(1, hc) * c;
       coreW[i] = c;
     }
@@ -389,10 +407,10 @@ function renderYarn(o: ProceduralYarnOptions): Canvas {
     const v0 = rng.range(-0.95, 0.95);
     const ply = plyOf(plyCoord(Math.asin(v0), x0));
     const dir = rng.next() < 0.5 ? 0 : Math.PI;
-    const heading = dir + 0.3 * helixAngle * (dir === 0 ? -1 : 1) + 0.1 * rng.normal();
+    const heading = dir + 0.3 * helixAngle * (dir === 0 ? -1 : 1) + 0.22 * rng.normal();
     const L = D * rng.range(0.1, 0.5);
     const n = traceHair(rng, pts, x0, yc + v0 * R, heading, L, shapeFor(L, 0.3, 0.1, 0.015));
-    drawStroke(cv, pts, n, rng.range(0.35, 0.8), rng.range(0.15, 0.45), fibreColor(ply, rng.range(0.8, 1.35)), 0.2);
+    drawStroke(cv, pts, n, rng.range(0.35, 0.8), rng.range(0.15, 0.5), fibreColor(ply, rng.range(0.7, 1.4)), 0.2);
   }
 
   const Lmax = o.fuzzLength * D;
@@ -422,7 +440,7 @@ function renderYarn(o: ProceduralYarnOptions): Canvas {
         const L = Lmax * (0.08 + 0.92 * Math.pow(rng.next(), 1.4));
         const beta = rng.next() < 0.88 ? (3 + 14 * Math.abs(rng.normal())) * deg : rng.range(25, 75) * deg;
         const thin = rng.next();
-        edgeHair(side, L, beta, 0.3 + 0.5 * thin, rng.range(0.3, 0.8), rng.range(0.95, 1.45), shapeFor(L, 0.5, 0.2, 0.025));
+        edgeHair(side, L, beta, 0.3 + 0.5 * thin, rng.range(0.3, 0.8), rng.range(1.05, 1.6), shapeFor(L, 0.5, 0.2, 0.025));
       }
       // --- loose loops: a fibre that leaves the core and comes back in ---
       const edgeRow = side < 0 ? edgeTop : edgeBot;
@@ -537,8 +555,8 @@ export const BUILTIN_YARNS: Record<string, Partial<ProceduralYarnOptions> & { la
     coreRatio: 0.72,
     plies: 4,
     twistPerTile: 1,
-    fuzzDensity: 0.35,
-    fuzzLength: 0.1,
+    fuzzDensity: 0.6,
+    fuzzLength: 0.12,
     color: [0.5, 0.62, 0.78],
     colorVariation: 0.05,
   },
@@ -548,8 +566,8 @@ export const BUILTIN_YARNS: Record<string, Partial<ProceduralYarnOptions> & { la
     coreRatio: 0.5,
     plies: 3,
     twistPerTile: 1,
-    fuzzDensity: 0.9,
-    fuzzLength: 0.45,
+    fuzzDensity: 1.4,
+    fuzzLength: 0.55,
     color: [0.7, 0.09, 0.11],
     colorVariation: 0.12,
   },

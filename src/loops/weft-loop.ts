@@ -83,5 +83,5 @@ export function writeCourseControlPoints(
   const last = SHAPE[0];
   out[o++] = x0 + loops * w + last[0] * w;
   out[o++] = y0 + last[1] * h;
-  out[o++] = z0 + last[2] * d;
+  out[o] = z0 + last[2] * d;
 }

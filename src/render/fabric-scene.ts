@@ -96,6 +96,7 @@ export class FabricScene {
         model: y.yarn.model,
         color: y.yarn.color,
         meanColor: appearance.meanColor,
+        coreRatio: appearance.coreRatio,
         unlit,
       });
       this.materials.set(key, set);

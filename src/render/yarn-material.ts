@@ -1,32 +1,25 @@
 /**
- * Yarn materials driven by the PBR map set (§5.1 of the fuzzy-yarn paper). The fuzz is a
- * cut-out: the opacity map goes through alphaMap + alphaTest, so hairs are either drawn or
- * discarded and never need sorting, and the same cut-out is used when the yarn is drawn into
+ * Yarn materials driven by the PBR map set (§5.1 of the fuzzy-yarn paper): albedo (tinted by
+ * the yarn colour), roughness, metalness, normal and AO maps on a MeshPhysicalMaterial whose
+ * sheen gives the soft rim highlight of fibres. The fuzz is a cut-out: the opacity map goes
+ * through alphaMap, and nothing is sorted. The same cut-out is used when the yarn is drawn into
  * the shadow map, so shadows carry the fuzz holes (§5.2).
  *
  * Tubes are closed surfaces and render single-sided; ribbon and grooved-ribbon sections are
  * open surfaces (Fig. 6) and render double-sided.
  */
-import {
-  Color,
-  DoubleSide,
-  FrontSide,
-  MeshBasicMaterial,
-  MeshDepthMaterial,
-  MeshDistanceMaterial,
-  MeshPhysicalMaterial,
-  RGBADepthPacking,
-  Vector2,
-} from 'three';
+import { Color, DoubleSide, FrontSide, MeshBasicMaterial, MeshDepthMaterial, MeshDistanceMaterial, MeshPhysicalMaterial, RGBADepthPacking, Vector2 } from 'three';
 import type { Material, Side } from 'three';
 import type { YarnModel } from '../fabric/spec-types';
+import { applyFuzzShading } from './fuzz-shading';
+import { addShaderPatch, replaceInShader } from './shader-patch';
 import type { YarnTextures } from './textures';
 
 /**
- * How the opacity map is applied. Both are order-independent (nothing is sorted):
+ * How the opacity map is applied. Both are order-independent:
  * `cutout`   — alphaTest: a texel is yarn or background;
  * `coverage` — alpha-to-coverage on the MSAA buffer: the fine, anti-aliased hairs of the map
- *              (mostly 5–30 % opaque) become that share of each pixel's samples, so fuzz reads
+ *              (mostly 5–30 % opaque) cover that share of each pixel's samples, so fuzz reads
  *              as a soft halo instead of vanishing under a 50 % cut. Below `alphaTest` a texel
  *              is still discarded.
  */
@@ -34,7 +27,7 @@ export type AlphaMode = 'cutout' | 'coverage';
 
 export interface YarnMaterialOptions {
   alphaMode: AlphaMode;
-  /** opacity below this is background: the fuzz edge is cut here. */
+  /** opacity below this is background: discarded. */
   alphaTest: number;
   /** coverage mode: alpha is multiplied by this before it becomes coverage (thin hairs read denser). */
   coverageGain: number;
@@ -47,20 +40,22 @@ export interface YarnMaterialOptions {
   sheenRoughness: number;
   /** how strongly the baked AO map darkens indirect (ambient) light. */
   aoIntensity: number;
-  /** environment-free PBR needs a floor on roughness; fibres are never mirror-like. */
+  /** no environment map lights the specular lobe, so fibres are kept from looking like plastic. */
   minRoughness: number;
+  specularIntensity: number;
 }
 
 export const YARN_MATERIAL_DEFAULTS: YarnMaterialOptions = {
   alphaMode: 'coverage',
-  alphaTest: 0.04,
+  alphaTest: 0.02,
   coverageGain: 2.5,
   shadowAlphaTest: 0.25,
   normalScale: 0.9,
   sheen: 0.6,
   sheenRoughness: 0.6,
   aoIntensity: 1,
-  minRoughness: 0.55,
+  minRoughness: 0.6,
+  specularIntensity: 0.5,
 };
 
 export interface YarnMaterialSet {
@@ -83,36 +78,10 @@ export interface YarnMaterialInput {
   color: string;
   /** mean linear colour of the yarn (appearance.meanColor), used for the sheen tint. */
   meanColor: [number, number, number];
+  /** the texture's core share k (appearance.coreRatio): outside it lies fuzz. */
+  coreRatio: number;
   /** true for lighting "none": show the albedo unshaded. */
   unlit: boolean;
-}
-
-/**
- * Shadow-pass materials with the yarn's alpha cut-out. three.js copies alphaMap and alphaTest
- * from the drawing material into these before each shadow draw (and forces 0.5 when that
- * material uses alpha-to-coverage), so the cut is made against our own uniform instead.
- */
-function shadowMaterials(t: YarnTextures, side: Side, cut: number): { depth: MeshDepthMaterial; distance: MeshDistanceMaterial } {
-  const depth = new MeshDepthMaterial({ depthPacking: RGBADepthPacking, alphaMap: t.opacity, alphaTest: cut, side });
-  const distance = new MeshDistanceMaterial({ alphaMap: t.opacity, alphaTest: cut, side });
-  for (const m of [depth, distance]) {
-    m.onBeforeCompile = (shader) => {
-      shader.uniforms.shadowAlphaCut = { value: cut };
-      shader.fragmentShader = shader.fragmentShader
-        .replace('#include <common>', '#include <common>\nuniform float shadowAlphaCut;')
-        .replace('#include <alphatest_fragment>', 'if ( diffuseColor.a < shadowAlphaCut ) discard;');
-    };
-    m.customProgramCacheKey = () => 'yarn-shadow-cut';
-  }
-  return { depth, distance };
-}
-
-/** Coverage mode: keep alpha (scaled) as the fragment's coverage instead of cutting at alphaTest. */
-function coverageAlpha(gain: number): { chunk: string; uniforms: Record<string, { value: number }> } {
-  return {
-    uniforms: { coverageGain: { value: gain } },
-    chunk: 'if ( diffuseColor.a < alphaTest ) discard;\ndiffuseColor.a = clamp( diffuseColor.a * coverageGain, 0.0, 1.0 );',
-  };
 }
 
 export function createYarnMaterial(input: YarnMaterialInput, options: YarnMaterialOptions = YARN_MATERIAL_DEFAULTS): YarnMaterialSet {
@@ -122,20 +91,8 @@ export function createYarnMaterial(input: YarnMaterialInput, options: YarnMateri
   let material: Material;
   if (input.unlit) {
     // Fig. 9a "no lighting": the albedo as it is, no shading, no tone mapping.
-    material = new MeshBasicMaterial({
-      map: t.albedo,
-      color: tint,
-      alphaMap: t.opacity,
-      alphaTest: options.alphaTest,
-      side,
-      toneMapped: false,
-    });
+    material = new MeshBasicMaterial({ map: t.albedo, color: tint, alphaMap: t.opacity, alphaTest: options.alphaTest, side, toneMapped: false });
   } else {
-    const [r, g, b] = input.meanColor;
-    // sheen takes the yarn's own hue, brightened: dyed fibres scatter their colour at the rim.
-    const sheenColor = new Color(r, g, b).multiply(tint);
-    const max = Math.max(sheenColor.r, sheenColor.g, sheenColor.b, 1e-3);
-    sheenColor.multiplyScalar(Math.min(1 / max, 3)).lerp(new Color(1, 1, 1), 0.25);
     const m = new MeshPhysicalMaterial({
       map: t.albedo,
       color: tint,
@@ -151,44 +108,69 @@ export function createYarnMaterial(input: YarnMaterialInput, options: YarnMateri
       aoMapIntensity: options.aoIntensity,
       sheen: options.sheen,
       sheenRoughness: options.sheenRoughness,
-      sheenColor,
-      specularIntensity: 0.5,
+      sheenColor: sheenColorFor(input.meanColor, tint),
+      specularIntensity: options.specularIntensity,
       side,
     });
-    applyRoughnessFloor(m, options.minRoughness);
+    addRoughnessFloor(m, options.minRoughness);
+    // the tube shows only the core (Fig. 7a/d): no fuzz band to light differently.
+    if (model !== 'tube') applyFuzzShading(m, input.coreRatio);
     material = m;
   }
-  if (options.alphaMode === 'coverage') {
-    material.alphaToCoverage = true;
-    const previous = material.onBeforeCompile.bind(material);
-    const { chunk, uniforms } = coverageAlpha(options.coverageGain);
-    material.onBeforeCompile = (shader, renderer) => {
-      previous(shader, renderer);
-      Object.assign(shader.uniforms, uniforms);
-      shader.fragmentShader = shader.fragmentShader
-        .replace('#include <common>', '#include <common>\nuniform float coverageGain;')
-        .replace('#include <alphatest_fragment>', chunk);
-    };
-    const key = material.customProgramCacheKey.bind(material);
-    material.customProgramCacheKey = () => `${key()}|yarn-coverage`;
-  }
-  material.name = `yarn:${t.albedo.name.split(':albedo')[0]}:${model}${input.unlit ? ':unlit' : ''}`;
+  if (options.alphaMode === 'coverage') addCoverageAlpha(material, options.coverageGain);
+  material.name = `yarn:${t.albedo.name.replace(/:albedo$/, '')}:${model}${input.unlit ? ':unlit' : ''}`;
   const { depth, distance } = shadowMaterials(t, side, options.shadowAlphaTest);
   return { material, depth, distance };
 }
 
-/**
- * roughness = max(map, floor): keeps the specular lobe broad even where a map says "smooth",
- * since there is no environment map to make a glossy fibre read as anything but a hot spot.
- */
-function applyRoughnessFloor(m: MeshPhysicalMaterial, floor: number): void {
-  m.onBeforeCompile = (shader) => {
+/** Sheen takes the yarn's own hue, brightened: dyed fibres scatter their colour at the rim. */
+function sheenColorFor(meanColor: [number, number, number], tint: Color): Color {
+  const c = new Color(meanColor[0], meanColor[1], meanColor[2]).multiply(tint);
+  const max = Math.max(c.r, c.g, c.b, 1e-3);
+  return c.multiplyScalar(Math.min(1 / max, 3)).lerp(new Color(1, 1, 1), 0.25);
+}
+
+function addRoughnessFloor(m: MeshPhysicalMaterial, floor: number): void {
+  addShaderPatch(m, 'yarn-roughness-floor', (shader) => {
     shader.uniforms.roughnessFloor = { value: floor };
-    shader.fragmentShader = shader.fragmentShader
-      .replace('#include <common>', '#include <common>\nuniform float roughnessFloor;')
-      .replace('#include <roughnessmap_fragment>', '#include <roughnessmap_fragment>\nroughnessFactor = max(roughnessFactor, roughnessFloor);');
-  };
-  m.customProgramCacheKey = () => `yarn-roughness-floor`;
+    let fs = replaceInShader(shader.fragmentShader, '#include <common>', '#include <common>\nuniform float roughnessFloor;');
+    fs = replaceInShader(fs, '#include <roughnessmap_fragment>', '#include <roughnessmap_fragment>\nroughnessFactor = max( roughnessFactor, roughnessFloor );');
+    shader.fragmentShader = fs;
+  });
+}
+
+/** Coverage mode: alpha (scaled) becomes the fragment's MSAA coverage instead of a hard cut. */
+function addCoverageAlpha(material: Material, gain: number): void {
+  material.alphaToCoverage = true;
+  addShaderPatch(material, 'yarn-coverage', (shader) => {
+    shader.uniforms.coverageGain = { value: gain };
+    let fs = replaceInShader(shader.fragmentShader, '#include <common>', '#include <common>\nuniform float coverageGain;');
+    fs = replaceInShader(
+      fs,
+      '#include <alphatest_fragment>',
+      'if ( diffuseColor.a < alphaTest ) discard;\ndiffuseColor.a = clamp( diffuseColor.a * coverageGain, 0.0, 1.0 );',
+    );
+    shader.fragmentShader = fs;
+  });
+}
+
+/**
+ * Shadow-pass materials with the yarn's alpha cut-out. three.js copies alphaMap and alphaTest
+ * from the drawing material into these before each shadow draw (and forces 0.5 when that
+ * material uses alpha-to-coverage), so the cut is made against our own uniform instead.
+ */
+function shadowMaterials(t: YarnTextures, side: Side, cut: number): { depth: MeshDepthMaterial; distance: MeshDistanceMaterial } {
+  const depth = new MeshDepthMaterial({ depthPacking: RGBADepthPacking, alphaMap: t.opacity, alphaTest: cut, side });
+  const distance = new MeshDistanceMaterial({ alphaMap: t.opacity, alphaTest: cut, side });
+  for (const m of [depth, distance]) {
+    addShaderPatch(m, 'yarn-shadow-cut', (shader) => {
+      shader.uniforms.shadowAlphaCut = { value: cut };
+      let fs = replaceInShader(shader.fragmentShader, '#include <common>', '#include <common>\nuniform float shadowAlphaCut;');
+      fs = replaceInShader(fs, '#include <alphatest_fragment>', 'if ( diffuseColor.a < shadowAlphaCut ) discard;');
+      shader.fragmentShader = fs;
+    });
+  }
+  return { depth, distance };
 }
 
 export function disposeYarnMaterial(set: YarnMaterialSet): void {

@@ -6,6 +6,7 @@ import type { CrossSection } from '../../yarn/cross-section';
 import type { MeshData } from '../../yarn/mesh-data';
 import { sectionForModel } from '../../yarn/section-for-model';
 import { sweepIndexCount, sweepInto, sweepVertexCount } from '../../yarn/sweep';
+import { giveBack, takeFloat32, takeUint32 } from '../../yarn/typed-array-pool';
 import type { BuiltYarn } from '../built-fabric';
 import type { FabricSpec, YarnSpec } from '../spec-types';
 import { jerseyCenterlines } from './jersey-centerlines';
@@ -48,11 +49,12 @@ export function buildWeftKnit(spec: FabricSpec, appearanceOf: (yarn: YarnSpec) =
     const repeatLength = repeatLengthMm(appearance, yarn.coreDiameter / Math.max(appearance.coreRatio, 1e-3));
     const vPerCourse = sweepVertexCount(n, section);
     const iPerCourse = sweepIndexCount(n, section);
+    // Pooled storage (see typed-array-pool.ts): the sweep writes every element.
     const target: MeshData = {
-      positions: new Float32Array(vPerCourse * courseList.length * 3),
-      normals: new Float32Array(vPerCourse * courseList.length * 3),
-      uvs: new Float32Array(vPerCourse * courseList.length * 2),
-      indices: new Uint32Array(iPerCourse * courseList.length),
+      positions: takeFloat32(vPerCourse * courseList.length * 3),
+      normals: takeFloat32(vPerCourse * courseList.length * 3),
+      uvs: takeFloat32(vPerCourse * courseList.length * 2),
+      indices: takeUint32(iPerCourse * courseList.length),
     };
     const centerlines: Float64Array[] = [];
     courseList.forEach((c, k) => {
@@ -65,5 +67,7 @@ export function buildWeftKnit(spec: FabricSpec, appearanceOf: (yarn: YarnSpec) =
     });
     yarns.push({ yarn, role: 'course', mesh: target, centerlines, radius: yarn.coreDiameter / 2 });
   });
+  // Centerline samples stay alive in the yarns' `centerlines`; the rest is scratch.
+  giveBack(lines.controlPoints, lines.tangents);
   return { yarns, controlPoints: lines.pointsPerCourse * courses };
 }

@@ -1,5 +1,6 @@
 import { createUniformLoopSampler } from '../../loops/uniform-loop-sampler';
 import { courseControlPointCount, writeCourseControlPoints, type WeftLoopParams } from '../../loops/weft-loop';
+import { takeFloat64 } from '../../yarn/typed-array-pool';
 
 /**
  * Centerlines of a plain weft-knitted (jersey) fabric: one course per row, each a chain of
@@ -21,9 +22,10 @@ export function jerseyCenterlines(wales: number, courses: number, loop: WeftLoop
   const sampler = createUniformLoopSampler({ samplesPerLoop });
   const pointsPerCourse = courseControlPointCount(wales);
   const samplesPerCourse = sampler.sampleCount(wales);
-  const controlPoints = new Float64Array(pointsPerCourse * courses * 3);
-  const positions = new Float64Array(samplesPerCourse * courses * 3);
-  const tangents = new Float64Array(samplesPerCourse * courses * 3);
+  // Pooled storage (see typed-array-pool.ts): every element is written below.
+  const controlPoints = takeFloat64(pointsPerCourse * courses * 3);
+  const positions = takeFloat64(samplesPerCourse * courses * 3);
+  const tangents = takeFloat64(samplesPerCourse * courses * 3);
   for (let c = 0; c < courses; c++) {
     writeCourseControlPoints(controlPoints, c * pointsPerCourse, wales, 0, c * loop.height, 0, loop);
     sampler.sample(controlPoints, null, wales, positions, tangents, c * pointsPerCourse, c * samplesPerCourse);

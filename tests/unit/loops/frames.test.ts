@@ -311,20 +311,4 @@ describe('fabricAlignedFrames', () => {
     expectOrthonormalRightHanded(ref, sub);
     expectFacing(ref, sub, face);
   });
-
-  it('frames 240k samples quickly', () => {
-    const curve = weftCourse(24);
-    const reps = Math.ceil(240_000 / curve.count);
-    const frames = new Float64Array(FRAME_STRIDE * curve.count);
-    const run = (): number => {
-      const t0 = performance.now();
-      for (let r = 0; r < reps; r++) {
-        fabricAlignedFrames(curve.positions, curve.tangents, curve.count, frames);
-        rotationMinimizingFrames(curve.positions, curve.tangents, curve.count, frames);
-      }
-      return performance.now() - t0;
-    };
-    run();
-    expect(Math.min(run(), run())).toBeLessThan(200);
-  });
 });

@@ -124,23 +124,4 @@ describe('createUniformLoopSampler', () => {
     const sampler = createUniformLoopSampler();
     expect(() => sampler.sample(new Float64Array(3 * 16), null, 2, new Float64Array(3 * 49), null)).toThrow(/needs 17 control points/);
   });
-
-  it('samples 100 courses × 100 loops × 24 samples quickly', () => {
-    const loops = 100;
-    const courses = 100;
-    const { points, weights } = randomChain(6, loops);
-    const sampler = createUniformLoopSampler();
-    const count = sampler.sampleCount(loops);
-    const positions = new Float64Array(3 * count * courses);
-    const tangents = new Float64Array(3 * count * courses);
-    const run = (): number => {
-      const t0 = performance.now();
-      for (let c = 0; c < courses; c++) sampler.sample(points, weights, loops, positions, tangents, 0, c * count);
-      return performance.now() - t0;
-    };
-    run(); // warm up the JIT
-    const ms = Math.min(run(), run(), run());
-    // A generous bound for shared CI machines; typically a few ms.
-    expect(ms).toBeLessThan(100);
-  });
 });

@@ -1,0 +1,86 @@
+/**
+ * Recycled typed-array storage for fabric geometry.
+ *
+ * A 100×100 jersey is ~115 MB of vertex and index data. Fresh memory is expensive the first time
+ * it is written (page faults and zeroing: ~300 ms for 115 MB on our 2-core VMs, against ~30 ms
+ * to write the same data into memory already touched), and a live slider rebuilds the fabric every
+ * frame. So builders take their big arrays from this pool, and whoever retires a fabric (the
+ * viewer when it replaces one, the benchmark between runs) gives them back.
+ *
+ * Arrays handed out are NOT zeroed: callers must write every element. Buffers are kept in
+ * power-of-two size classes; small arrays bypass the pool.
+ */
+
+const MIN_POOLED_BYTES = 1 << 16;
+let limitBytes = 768 * 1024 * 1024;
+let pooledBytes = 0;
+const free = new Map<number, ArrayBuffer[]>();
+const inPool = new WeakSet<ArrayBuffer>();
+/** buffers this pool handed out, so foreign arrays are never adopted. */
+const ours = new WeakSet<ArrayBuffer>();
+
+function sizeClass(bytes: number): number {
+  return 2 ** Math.ceil(Math.log2(Math.max(bytes, MIN_POOLED_BYTES)));
+}
+
+function takeBuffer(bytes: number): ArrayBuffer {
+  const cls = sizeClass(bytes);
+  const list = free.get(cls);
+  const reused = list?.pop();
+  if (reused) {
+    inPool.delete(reused);
+    pooledBytes -= cls;
+    return reused;
+  }
+  const fresh = new ArrayBuffer(cls);
+  ours.add(fresh);
+  return fresh;
+}
+
+export function takeFloat32(length: number): Float32Array {
+  if (length * 4 < MIN_POOLED_BYTES) return new Float32Array(length);
+  return new Float32Array(takeBuffer(length * 4), 0, length);
+}
+
+export function takeFloat64(length: number): Float64Array {
+  if (length * 8 < MIN_POOLED_BYTES) return new Float64Array(length);
+  return new Float64Array(takeBuffer(length * 8), 0, length);
+}
+
+export function takeUint32(length: number): Uint32Array {
+  if (length * 4 < MIN_POOLED_BYTES) return new Uint32Array(length);
+  return new Uint32Array(takeBuffer(length * 4), 0, length);
+}
+
+/**
+ * Return arrays' storage to the pool. The arrays (and every view of their buffers) must not be
+ * used afterwards. Arrays not from this pool, and buffers already returned, are ignored.
+ */
+export function giveBack(...arrays: ArrayBufferView[]): void {
+  for (const a of arrays) {
+    const buffer = a.buffer;
+    if (!(buffer instanceof ArrayBuffer) || !ours.has(buffer) || inPool.has(buffer)) continue;
+    const cls = buffer.byteLength;
+    if (pooledBytes + cls > limitBytes) continue; // let the GC have it
+    let list = free.get(cls);
+    if (!list) free.set(cls, (list = []));
+    list.push(buffer);
+    inPool.add(buffer);
+    pooledBytes += cls;
+  }
+}
+
+/** Cap the bytes kept for reuse (0 disables pooling of returned buffers). */
+export function setPoolLimit(bytes: number): void {
+  limitBytes = Math.max(0, bytes);
+  if (pooledBytes > limitBytes) clearPool();
+}
+
+export function clearPool(): void {
+  free.clear();
+  pooledBytes = 0;
+}
+
+export function pooledByteCount(): number {
+  return pooledBytes;
+}
