@@ -40,13 +40,13 @@ export function defaultWeftLoop(coreDiameter: number): WeftLoopParams {
  */
 const SHAPE: ReadonlyArray<readonly [number, number, number]> = [
   [0.0, 0.0, -1.0], // P1 bottom key point: sinker, behind
-  [0.395, 0.0, -0.934], // P2 sinker runs toward the neck
+  [0.395, 0.0, -1.0], // P2 sinker runs toward the neck (same z as P1: C¹ join)
   [0.431, 0.262, 1.343], // P3 left leg, in front
   [-0.044, 1.324, -0.002], // P4 left shoulder, crossing to the back
   [0.5, 1.837, -1.0], // P5 top key point: the head, behind
   [1.044, 1.324, -0.002], // P6 right shoulder
   [0.569, 0.262, 1.343], // P7 right leg
-  [0.605, 0.0, -0.934], // P8
+  [0.605, 0.0, -1.0], // P8
 ];
 
 export const WEFT_LOOP_CONTROL_POINTS = 9;

@@ -1,0 +1,40 @@
+import { execFile } from 'node:child_process';
+import { mkdtempSync, readFileSync, writeFileSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import { join } from 'node:path';
+import { promisify } from 'node:util';
+import { expect, test } from '@playwright/test';
+import { PNG } from 'pngjs';
+
+const run = promisify(execFile);
+const BIN = join(import.meta.dirname, '..', '..', 'bin', 'yarnlab.mjs');
+
+test.describe('yarnlab render (puppeteer-core + the built embed page)', () => {
+  test('renders a spec to a PNG of the requested size, side view with VSM shadows', async () => {
+    test.setTimeout(180_000);
+    const dir = mkdtempSync(join(tmpdir(), 'yarnlab-render-'));
+    const spec = join(dir, 'spec.json');
+    writeFileSync(spec, JSON.stringify({ version: 1, kind: 'weft-knit', wales: 6, courses: 5, yarns: [{ id: 'a', model: 'grooved-ribbon', coreDiameter: 1 }] }));
+    const out = join(dir, 'shot.png');
+    const { stdout } = await run(process.execPath, [BIN, 'render', spec, '--out', out, '--width', '320', '--height', '240', '--view', 'side', '--lighting', 'vsm'], { timeout: 170_000 });
+    const stats = JSON.parse(stdout);
+    expect(stats.loops).toBe(30);
+    const png = PNG.sync.read(readFileSync(out));
+    expect([png.width, png.height]).toEqual([320, 240]);
+    // Not blank: the fabric covers a visible share of the frame with varied shading.
+    const lum = new Set<number>();
+    for (let i = 0; i < png.data.length; i += 4) lum.add((png.data[i] + png.data[i + 1] + png.data[i + 2]) >> 3);
+    expect(lum.size).toBeGreaterThan(20);
+  });
+
+  test('bad input exits 2 with one error line', async () => {
+    const dir = mkdtempSync(join(tmpdir(), 'yarnlab-render-'));
+    const spec = join(dir, 'spec.json');
+    writeFileSync(spec, JSON.stringify({ version: 1, wales: 0 }));
+    const err = await run(process.execPath, [BIN, 'render', spec, '--out', join(dir, 'x.png')]).catch((e) => e);
+    expect(err.code).toBe(2);
+    expect(err.stderr).toBe('error: wales must be an integer 1–2000, got 0.\n');
+    const err2 = await run(process.execPath, [BIN, 'render', spec, '--out', join(dir, 'x.png'), '--view', 'top']).catch((e) => e);
+    expect(err2.code).toBe(2);
+  });
+});
