@@ -48,11 +48,20 @@ export interface RenderSpec {
   background: string;
 }
 
+export interface ChartSpecValue {
+  /** the preset the rows came from, or null for a user chart. */
+  preset: string | null;
+  /** chart rows as drawn (top row first, spaces removed). */
+  rows: string[];
+}
+
 export interface FabricSpec {
   version: 1;
   kind: 'weft-knit';
   wales: number;
   courses: number;
+  /** stitch chart, repeated over the fabric (default: jersey). */
+  chart: ChartSpecValue;
   loop: LoopSpec;
   yarns: YarnSpec[];
   mesh: MeshSpec;

@@ -1,4 +1,6 @@
 import { defaultWeftLoop } from '../loops/weft-loop';
+import { chartOf, readChartSpec } from './chart/chart-spec';
+import { tiledChart } from './chart/tiled-chart';
 import { SpecError, describeValue } from './spec-error';
 import { isObject, join, readEnum, readInteger, readNumber, readObject, readString, type JsonObject } from './spec-reader';
 import type { FabricSpec, LightingPreset, LoopSpec, ReplicateMode, ViewName, YarnModel, YarnSpec } from './spec-types';
@@ -18,7 +20,7 @@ export const SPEC_LIMITS = {
   maxVertices: 20_000_000,
 } as const;
 
-const TOP_KEYS = ['version', 'kind', 'wales', 'courses', 'loop', 'yarns', 'mesh', 'replicate', 'seed', 'render'] as const;
+const TOP_KEYS = ['version', 'kind', 'wales', 'courses', 'chart', 'loop', 'yarns', 'mesh', 'replicate', 'seed', 'render'] as const;
 const YARN_KEYS = ['id', 'model', 'coreDiameter', 'fuzzWidth', 'appearance', 'color'] as const;
 const LOOP_KEYS = ['width', 'height', 'depth'] as const;
 const MESH_KEYS = ['samplesPerLoop', 'radialSegments'] as const;
@@ -56,6 +58,7 @@ export function parseSpec(input: unknown): FabricSpec {
   }
   const wales = readInteger(top, 'wales', '', SPEC_LIMITS.size.min, SPEC_LIMITS.size.max, 20);
   const courses = readInteger(top, 'courses', '', SPEC_LIMITS.size.min, SPEC_LIMITS.size.max, 20);
+  const chart = readChartSpec(top.chart);
   const yarns = readYarns(top);
   const mesh = readMesh(top);
   const replicate = readEnum(top, 'replicate', '', REPLICATE, 'never');
@@ -66,8 +69,9 @@ export function parseSpec(input: unknown): FabricSpec {
   const maxCore = Math.max(...yarns.map((y) => y.coreDiameter));
   const loop = readLoop(top, maxCore);
   const render = readRender(top);
-  const spec: FabricSpec = { version: 1, kind, wales, courses, loop, yarns, mesh, replicate, seed, render };
+  const spec: FabricSpec = { version: 1, kind, wales, courses, chart, loop, yarns, mesh, replicate, seed, render };
   checkSize(spec);
+  tiledChart(chartOf(chart), wales, courses); // a cable cut by the fabric's edge is an error
   return spec;
 }
 

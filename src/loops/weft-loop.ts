@@ -49,6 +49,9 @@ const SHAPE: ReadonlyArray<readonly [number, number, number]> = [
   [0.605, 0.0, -1.0], // P8
 ];
 
+/** The jersey shape, P1..P8 as (x/w, y/h, z/d) for a knit loop, for stitch builders. */
+export const SHAPE_P = SHAPE;
+
 export const WEFT_LOOP_CONTROL_POINTS = 9;
 
 /** Number of control points of a course of `loops` loops (Table 1: 8W + 1). */

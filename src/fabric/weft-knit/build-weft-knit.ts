@@ -9,7 +9,7 @@ import { sweepIndexCount, sweepInto, sweepVertexCount } from '../../yarn/sweep';
 import { giveBack, takeFloat32, takeUint32 } from '../../yarn/typed-array-pool';
 import type { BuiltYarn } from '../built-fabric';
 import type { FabricSpec, YarnSpec } from '../spec-types';
-import { jerseyCenterlines } from './jersey-centerlines';
+import { knitCenterlines } from './knit-centerlines';
 
 /** What the builder needs to know of a yarn's appearance (the rest is for render/). */
 export type AppearanceInfo = Pick<YarnAppearance, 'aspect' | 'coreRatio'>;
@@ -33,7 +33,7 @@ export function yarnSection(yarn: YarnSpec, radialSegments: number, appearance: 
  */
 export function buildWeftKnit(spec: FabricSpec, appearanceOf: (yarn: YarnSpec) => AppearanceInfo): WeftKnitGeometry {
   const { wales, courses, loop, mesh } = spec;
-  const lines = jerseyCenterlines(wales, courses, loop, mesh.samplesPerLoop);
+  const lines = knitCenterlines(spec.chart, wales, courses, loop, mesh.samplesPerLoop);
   const n = lines.samplesPerCourse;
   const frames = new Float64Array(n * FRAME_STRIDE);
   const yarns: BuiltYarn[] = [];

@@ -1,5 +1,6 @@
 import { describe, expect, it } from 'vitest';
-import { jerseyCenterlines } from '../../../src/fabric/weft-knit/jersey-centerlines';
+import { knitCenterlines } from '../../../src/fabric/weft-knit/knit-centerlines';
+import { DEFAULT_CHART } from '../../../src/fabric/chart/chart-spec';
 import { defaultWeftLoop, type WeftLoopParams } from '../../../src/loops/weft-loop';
 
 /** Minimum distance between two polylines' samples, via a uniform grid hash. */
@@ -45,7 +46,7 @@ function selfClearance(p: Float64Array, gap: number): number {
 }
 
 function courses(wales: number, count: number, loop: WeftLoopParams, samplesPerLoop: number): Float64Array[] {
-  const lines = jerseyCenterlines(wales, count, loop, samplesPerLoop);
+  const lines = knitCenterlines(DEFAULT_CHART, wales, count, loop, samplesPerLoop);
   const n = lines.samplesPerCourse * 3;
   return Array.from({ length: count }, (_, c) => lines.positions.slice(c * n, (c + 1) * n));
 }

@@ -1,13 +1,19 @@
 import { createUniformLoopSampler } from '../../loops/uniform-loop-sampler';
-import { courseControlPointCount, writeCourseControlPoints, type WeftLoopParams } from '../../loops/weft-loop';
+import { courseControlPointCount, type WeftLoopParams } from '../../loops/weft-loop';
 import { takeFloat64 } from '../../yarn/typed-array-pool';
+import { chartOf } from '../chart/chart-spec';
+import { tiledChart } from '../chart/tiled-chart';
+import type { ChartSpecValue } from '../spec-types';
+import { knitTopology, type KnitTopology } from './knit-topology';
+import { writeStitchCourse } from './stitch-loops';
 
 /**
- * Centerlines of a plain weft-knitted (jersey) fabric: one course per row, each a chain of
+ * Centerlines of a weft-knitted fabric from its stitch chart: one course per row, each a chain of
  * 9-point NURBS loops (§4.3 of the fuzzy-yarn paper). Course i sits at y = i·h; loop k of every
- * course at x = k·w, so every loop's head lies behind the legs of the loop above it.
+ * course at x = k·w.
  */
-export interface JerseyCenterlines {
+export interface KnitCenterlines {
+  topology: KnitTopology;
   /** control points of every course, xyz, course after course (8W+1 per course). */
   controlPoints: Float64Array;
   /** samples of every course, xyz, course after course (samplesPerLoop·W + 1 per course). */
@@ -18,7 +24,8 @@ export interface JerseyCenterlines {
   pointsPerCourse: number;
 }
 
-export function jerseyCenterlines(wales: number, courses: number, loop: WeftLoopParams, samplesPerLoop: number): JerseyCenterlines {
+export function knitCenterlines(chart: ChartSpecValue, wales: number, courses: number, loop: WeftLoopParams, samplesPerLoop: number): KnitCenterlines {
+  const topology = knitTopology(tiledChart(chartOf(chart), wales, courses));
   const sampler = createUniformLoopSampler({ samplesPerLoop });
   const pointsPerCourse = courseControlPointCount(wales);
   const samplesPerCourse = sampler.sampleCount(wales);
@@ -27,8 +34,8 @@ export function jerseyCenterlines(wales: number, courses: number, loop: WeftLoop
   const positions = takeFloat64(samplesPerCourse * courses * 3);
   const tangents = takeFloat64(samplesPerCourse * courses * 3);
   for (let c = 0; c < courses; c++) {
-    writeCourseControlPoints(controlPoints, c * pointsPerCourse, wales, 0, c * loop.height, 0, loop);
+    writeStitchCourse(controlPoints, c * pointsPerCourse, topology, c, loop);
     sampler.sample(controlPoints, null, wales, positions, tangents, c * pointsPerCourse, c * samplesPerCourse);
   }
-  return { controlPoints, positions, tangents, samplesPerCourse, pointsPerCourse };
+  return { topology, controlPoints, positions, tangents, samplesPerCourse, pointsPerCourse };
 }

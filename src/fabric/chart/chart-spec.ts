@@ -1,0 +1,36 @@
+import { SpecError } from '../spec-error';
+import { readObject } from '../spec-reader';
+import { CHART_PRESETS, CHART_PRESET_NAMES, type ChartPreset } from './chart-presets';
+import { parseChartRows, type StitchChart } from './stitch-chart';
+
+/** The spec's `chart` key: `{ "preset": "rib-2x2" }` or `{ "rows": ["kkpp", …] }`. */
+export interface ChartSpec {
+  preset: ChartPreset | null;
+  rows: string[];
+}
+
+export const DEFAULT_CHART: ChartSpec = { preset: 'jersey', rows: [...CHART_PRESETS.jersey] };
+
+export function readChartSpec(value: unknown): ChartSpec {
+  if (value === undefined) return DEFAULT_CHART;
+  const o = readObject(value, 'chart', ['preset', 'rows']);
+  let preset: ChartPreset | null = null;
+  if (o.preset !== undefined) {
+    if (typeof o.preset !== 'string' || !(CHART_PRESET_NAMES as string[]).includes(o.preset)) {
+      throw new SpecError('chart.preset', `chart.preset must be one of ${CHART_PRESET_NAMES.map((n) => `"${n}"`).join(', ')}, got ${JSON.stringify(o.preset)}.`);
+    }
+    preset = o.preset as ChartPreset;
+    if (o.rows === undefined) return { preset, rows: [...CHART_PRESETS[preset]] };
+  }
+  if (o.rows === undefined) throw new SpecError('chart', 'chart needs "preset" or "rows".');
+  // Rows may be one text block (a pasted chart) or an array of strings.
+  const rows = typeof o.rows === 'string' ? o.rows.split(/\r?\n/).filter((r) => r.trim().length > 0) : o.rows;
+  const chart = parseChartRows(rows, 'chart.rows');
+  // With both keys (a normalized spec), the rows rule; the preset name stays only if they match it.
+  const same = preset !== null && CHART_PRESETS[preset].join('\n') === chart.rows.join('\n');
+  return { preset: same ? preset : null, rows: chart.rows };
+}
+
+export function chartOf(spec: { rows: readonly string[] }): StitchChart {
+  return parseChartRows(spec.rows, 'chart.rows');
+}
