@@ -16,18 +16,30 @@ function checkSize(values: ArrayLike<number>, width: number, height: number, wha
   }
 }
 
+const LITTLE_ENDIAN = new Uint8Array(new Uint32Array([1]).buffer)[0] === 1;
+
+/** One RGBA pixel as the 32-bit word that stores it (one write per pixel instead of four clamped bytes). */
+function word(r: number, g: number, b: number, a: number): number {
+  return LITTLE_ENDIAN ? (r | (g << 8) | (b << 16) | (a << 24)) >>> 0 : ((r << 24) | (g << 16) | (b << 8) | a) >>> 0;
+}
+
+function toByte(v: number): number {
+  const b = (v * 255 + 0.5) | 0;
+  return b < 0 ? 0 : b > 255 ? 255 : b;
+}
+
+function pixels(img: RgbaImage): Uint32Array {
+  return new Uint32Array(img.data.buffer, img.data.byteOffset, img.width * img.height);
+}
+
 /** Packs a 0..1 field into a gray image: R = G = B = round(255·v), A = 255. */
 export function grayImage(values: Float32Array, width: number, height: number): RgbaImage {
   checkSize(values, width, height, 'gray field');
   const img = createImage(width, height);
-  const d = img.data;
-  for (let i = 0, j = 0; i < values.length; i++, j += 4) {
-    const g = Math.round(values[i] * 255); // Uint8ClampedArray clamps to 0..255
-    d[j] = g;
-    d[j + 1] = g;
-    d[j + 2] = g;
-    d[j + 3] = 255;
-  }
+  const px = pixels(img);
+  const table = new Uint32Array(256);
+  for (let g = 0; g < 256; g++) table[g] = word(g, g, g, 255);
+  for (let i = 0; i < values.length; i++) px[i] = table[toByte(values[i])];
   return img;
 }
 
@@ -35,14 +47,10 @@ export function grayImage(values: Float32Array, width: number, height: number): 
 export function opacityImage(alpha: Float32Array, width: number, height: number): RgbaImage {
   checkSize(alpha, width, height, 'opacity field');
   const img = createImage(width, height);
-  const d = img.data;
-  for (let i = 0, j = 0; i < alpha.length; i++, j += 4) {
-    const a = Math.round(alpha[i] * 255);
-    d[j] = a;
-    d[j + 1] = a;
-    d[j + 2] = a;
-    d[j + 3] = a;
-  }
+  const px = pixels(img);
+  const table = new Uint32Array(256);
+  for (let a = 0; a < 256; a++) table[a] = word(a, a, a, a);
+  for (let i = 0; i < alpha.length; i++) px[i] = table[toByte(alpha[i])];
   return img;
 }
 
@@ -80,27 +88,19 @@ export function albedoImage(
 ): RgbaImage {
   checkSize({ length: linearRgb.length / 3 }, width, height, 'colour field');
   const img = createImage(width, height);
-  const d = img.data;
+  const px = pixels(img);
   // a 4096-entry table makes the sRGB encode cheap (well below one 8-bit step of error)
   const lut = new Uint8Array(4097);
   for (let i = 0; i <= 4096; i++) lut[i] = Math.round(linearToSrgb(i / 4096) * 255);
-  const enc = (c: number): number => lut[Math.max(0, Math.min(4096, Math.round(c * 4096)))];
-  const fr = fill ? enc(fill[0]) : 0;
-  const fg = fill ? enc(fill[1]) : 0;
-  const fb = fill ? enc(fill[2]) : 0;
+  const enc = (c: number): number => {
+    const k = (c * 4096 + 0.5) | 0;
+    return lut[k < 0 ? 0 : k > 4096 ? 4096 : k];
+  };
+  const fillWord = fill ? word(enc(fill[0]), enc(fill[1]), enc(fill[2]), 255) : 0;
   const n = width * height;
   for (let i = 0; i < n; i++) {
-    const j = i * 4;
-    if (fill && opacity && opacity[i] <= 0) {
-      d[j] = fr;
-      d[j + 1] = fg;
-      d[j + 2] = fb;
-    } else {
-      d[j] = enc(linearRgb[i * 3]);
-      d[j + 1] = enc(linearRgb[i * 3 + 1]);
-      d[j + 2] = enc(linearRgb[i * 3 + 2]);
-    }
-    d[j + 3] = 255;
+    if (fill && opacity && opacity[i] <= 0) px[i] = fillWord;
+    else px[i] = word(enc(linearRgb[i * 3]), enc(linearRgb[i * 3 + 1]), enc(linearRgb[i * 3 + 2]), 255);
   }
   return img;
 }
@@ -116,7 +116,9 @@ function edge(i: number, n: number, wrap: boolean): number {
  * Tangent-space normal map from a height field by the Sobel operator (OpenGL convention: +x
  * right, +y up the image, +z out of the surface). `strength` scales height units (0..1) to
  * pixel units: a slope of 1/strength per pixel tilts the normal by 45°. Borders wrap where the
- * tile repeats (along the yarn) and replicate otherwise.
+ * tile repeats (along the yarn) and replicate otherwise. `strengthScale` (optional, per pixel)
+ * tempers the relief locally, e.g. to keep one-pixel hairs from getting steep flanks that would
+ * render them dark.
  */
 export function heightToNormalMap(
   height: Float32Array,
@@ -125,10 +127,12 @@ export function heightToNormalMap(
   strength: number,
   wrapX: boolean,
   wrapY: boolean,
+  strengthScale?: Float32Array,
 ): RgbaImage {
   checkSize(height, width, h, 'height field');
+  if (strengthScale) checkSize(strengthScale, width, h, 'normal strength field');
   const img = createImage(width, h);
-  const d = img.data;
+  const px = pixels(img);
   const xl = new Int32Array(width);
   const xr = new Int32Array(width);
   for (let x = 0; x < width; x++) {
@@ -149,18 +153,15 @@ export function heightToNormalMap(
       const gRow =
         (height[dn + l] + 2 * height[dn + x] + height[dn + r] - height[up + l] - 2 * height[up + x] - height[up + r]) / 8;
       // surface z = s·h(x, yUp), with dh/dyUp = −dh/dRow: n ∝ (−s·∂h/∂x, −s·∂h/∂yUp, 1)
-      let nx = -strength * gx;
-      let ny = strength * gRow;
+      const k = strengthScale ? strength * strengthScale[mid + x] : strength;
+      let nx = -k * gx;
+      let ny = k * gRow;
       let nz = 1;
       const inv = 1 / Math.sqrt(nx * nx + ny * ny + nz * nz);
       nx *= inv;
       ny *= inv;
       nz *= inv;
-      const j = (mid + x) * 4;
-      d[j] = Math.round((nx * 0.5 + 0.5) * 255);
-      d[j + 1] = Math.round((ny * 0.5 + 0.5) * 255);
-      d[j + 2] = Math.round((nz * 0.5 + 0.5) * 255);
-      d[j + 3] = 255;
+      px[mid + x] = word(toByte(nx * 0.5 + 0.5), toByte(ny * 0.5 + 0.5), toByte(nz * 0.5 + 0.5), 255);
     }
   }
   return img;
@@ -179,11 +180,21 @@ function slideTables(n: number, r: number, wrap: boolean): { add: Int32Array; su
   return { add, sub, init };
 }
 
-/** Box blur of radius r (window 2r+1), separable running sums: O(w·h) whatever r. */
-export function boxBlur(src: Float32Array, width: number, height: number, r: number, wrapX: boolean, wrapY: boolean): Float32Array {
+/**
+ * Box blur of radius r (window 2r+1), separable running sums: O(w·h) whatever r. `out` and
+ * `tmp` (same size as src, distinct from it) may be passed in to avoid allocating.
+ */
+export function boxBlur(
+  src: Float32Array,
+  width: number,
+  height: number,
+  r: number,
+  wrapX: boolean,
+  wrapY: boolean,
+  out: Float32Array = new Float32Array(src.length),
+  tmp: Float32Array = new Float32Array(src.length),
+): Float32Array {
   checkSize(src, width, height, 'blur input');
-  const tmp = new Float32Array(src.length);
-  const out = new Float32Array(src.length);
   const norm = 1 / (2 * r + 1);
   const hx = slideTables(width, r, wrapX);
   for (let y = 0; y < height; y++) {
@@ -215,8 +226,19 @@ export function boxBlur(src: Float32Array, width: number, height: number, r: num
 }
 
 /** Two box passes of radius r: a tent of σ = √(r(r+1)/1.5), smooth enough for AO and roughness detail. */
-export function smoothBlur(src: Float32Array, width: number, height: number, r: number, wrapX: boolean, wrapY: boolean): Float32Array {
-  return boxBlur(boxBlur(src, width, height, r, wrapX, wrapY), width, height, r, wrapX, wrapY);
+export function smoothBlur(
+  src: Float32Array,
+  width: number,
+  height: number,
+  r: number,
+  wrapX: boolean,
+  wrapY: boolean,
+  out: Float32Array = new Float32Array(src.length),
+  scratch: [Float32Array, Float32Array] = [new Float32Array(src.length), new Float32Array(src.length)],
+): Float32Array {
+  const [a, tmp] = scratch;
+  boxBlur(src, width, height, r, wrapX, wrapY, a, tmp);
+  return boxBlur(a, width, height, r, wrapX, wrapY, out, tmp);
 }
 
 export interface AmbientOcclusionOptions {
@@ -228,7 +250,7 @@ export interface AmbientOcclusionOptions {
   wrapY: boolean;
 }
 
-export const AMBIENT_OCCLUSION_DEFAULTS: AmbientOcclusionOptions = { radii: [2, 6, 14], strength: 2.5, wrapX: true, wrapY: false };
+export const AMBIENT_OCCLUSION_DEFAULTS: AmbientOcclusionOptions = { radii: [3, 10], strength: 3.5, wrapX: true, wrapY: false };
 
 /**
  * Cheap cavity AO: a pixel lying below the blurred height of its neighbourhood sees less of
@@ -244,8 +266,10 @@ export function ambientOcclusionFromHeight(
   const o = { ...AMBIENT_OCCLUSION_DEFAULTS, ...options };
   checkSize(height, width, h, 'height field');
   const occ = new Float32Array(height.length);
+  const b = new Float32Array(height.length);
+  const scratch: [Float32Array, Float32Array] = [new Float32Array(height.length), new Float32Array(height.length)];
   for (const r of o.radii) {
-    const b = smoothBlur(height, width, h, Math.max(1, Math.round(r * 1.2)), o.wrapX, o.wrapY);
+    smoothBlur(height, width, h, Math.max(1, Math.round(r * 1.2)), o.wrapX, o.wrapY, b, scratch);
     for (let i = 0; i < occ.length; i++) {
       const c = b[i] - height[i];
       if (c > 0) occ[i] += c;

@@ -7,10 +7,10 @@
  * stroke that crosses the x edge wraps round; y runs across, with the core centred in a band of
  * coreRatio·widthPx rows (Eq. 3–4: the opaque core share X/N) and the fuzz in the margins.
  *
- * The core is a cylinder of twisted plies seen from the side: for a pixel at height v = y/R
- * on the cylinder the surface angle is θ = asin v, and the helical ply coordinate
- * s = plies·(θ/2π − twist·x/L) picks the ply and the place across it, which gives the helical
- * ridges and grooves in albedo and height. Fibres on the core surface, stray hairs and loose
+ * The core is a cylinder of twisted plies seen from the side: for a pixel at height v = y/r
+ * (r the local silhouette radius, R plus a small ply bulge) the surface angle is θ = asin v,
+ * and the helical ply coordinate s = plies·(θ/2π − twist·x/L) picks the ply and the place
+ * across it, which gives the helical ridges and grooves in albedo and height. Fibres on the core surface, stray hairs and loose
  * loops are anti-aliased polyline strokes composited "over" in premultiplied linear colour.
  */
 import type { RgbaImage, YarnAppearance } from '../yarn/appearance';
@@ -37,7 +37,7 @@ export interface ProceduralYarnOptions {
   plies: number;
   /** whole turns of the ply helix per tile length (an integer, so the tile repeats). */
   twistPerTile: number;
-  /** hair count multiplier; 1 ≈ 36 hairs per side per core diameter of yarn length. */
+  /** hair count multiplier; 1 ≈ 64 stray hairs and 45 short halo fibres per side per core diameter of yarn length. */
   fuzzDensity: number;
   /** longest hair, as a multiple of the core diameter. */
   fuzzLength: number;
@@ -94,10 +94,19 @@ function validate(o: ProceduralYarnOptions): void {
 }
 
 /** Smooth value noise on a lattice that repeats every px × py cells (used with px = cells per tile). */
-function periodicNoise(rng: Rng, px: number, py: number): (u: number, v: number) => number {
-  const lat = new Float32Array(px * py);
-  for (let i = 0; i < lat.length; i++) lat[i] = rng.next();
-  return (u, v) => {
+class PeriodicNoise {
+  private readonly lat: Float32Array;
+  constructor(
+    rng: Rng,
+    private readonly px: number,
+    private readonly py: number,
+  ) {
+    this.lat = new Float32Array(px * py);
+    for (let i = 0; i < this.lat.length; i++) this.lat[i] = rng.next();
+  }
+
+  at(u: number, v: number): number {
+    const { px, py, lat } = this;
     const fu = Math.floor(u);
     const fv = Math.floor(v);
     let tu = u - fu;
@@ -111,138 +120,12 @@ function periodicNoise(rng: Rng, px: number, py: number): (u: number, v: number)
     const a = lat[y0 + x0] + (lat[y0 + x1] - lat[y0 + x0]) * tu;
     const b = lat[y1 + x0] + (lat[y1 + x1] - lat[y1 + x0]) * tu;
     return a + (b - a) * tv;
-  };
-}
-
-/** Premultiplied accumulation buffers plus a per-stroke coverage stamp (so joints are not counted twice). */
-interface Canvas {
-  w: number;
-  h: number;
-  /** premultiplied linear RGB. */
-  col: Float32Array;
-  alpha: Float32Array;
-  /** premultiplied height. */
-  hgt: Float32Array;
-  /** how much of the pixel is core rather than fuzz (for roughness). */
-  coreW: Float32Array;
-  rowFade: Float32Array;
-  stamp: Int32Array;
-  cov: Float32Array;
-  touched: Int32Array;
-  nTouched: number;
-  strokeId: number;
-}
-
-function createCanvas(w: number, h: number): Canvas {
-  const n = w * h;
-  const rowFade = new Float32Array(h);
-  // hairs thin out toward the tile's long edges instead of being cut off there (first and
-  // last rows stay empty, so the ribbon's edges never show a hard cut)
-  const margin = Math.max(2, 0.07 * h);
-  for (let y = 0; y < h; y++) {
-    const t = Math.min(1, Math.min(y, h - 1 - y) / margin);
-    rowFade[y] = t * t * (3 - 2 * t);
-  }
-  return {
-    w,
-    h,
-    col: new Float32Array(n * 3),
-    alpha: new Float32Array(n),
-    hgt: new Float32Array(n),
-    coreW: new Float32Array(n),
-    rowFade,
-    stamp: new Int32Array(n).fill(-1),
-    cov: new Float32Array(n),
-    touched: new Int32Array(4096),
-    nTouched: 0,
-    strokeId: 0,
-  };
-}
-
-/**
- * Draws one fibre: an anti-aliased polyline (x,y pairs, x unwrapped — pixels wrap along x)
- * of the given width, opacity tapering toward the tip, composited over what is there.
- */
-function drawStroke(
-  cv: Canvas,
-  pts: Float64Array,
-  count: number,
-  width: number,
-  alpha: number,
-  rgb: [number, number, number],
-  hairHeight: number,
-): void {
-  const { w, h, stamp, cov } = cv;
-  const id = cv.strokeId++;
-  cv.nTouched = 0;
-  const core = Math.min(width, 1);
-  const half = Math.max(width, 1) / 2 + 0.5; // coverage reaches 0 at this distance
-  const half2 = half * half;
-  for (let k = 0; k + 1 < count; k++) {
-    const ax = pts[2 * k];
-    const ay = pts[2 * k + 1];
-    const bx = pts[2 * k + 2];
-    const by = pts[2 * k + 3];
-    const t = (k + 0.5) / (count - 1);
-    const a = alpha * core * (1 - 0.85 * t * t * t); // hairs taper to fine tips
-    const ex = bx - ax;
-    const ey = by - ay;
-    const inv = 1 / (ex * ex + ey * ey || 1e-9);
-    const x0 = Math.floor(Math.min(ax, bx) - half);
-    const x1 = Math.ceil(Math.max(ax, bx) + half);
-    const y0 = Math.max(0, Math.floor(Math.min(ay, by) - half));
-    const y1 = Math.min(h - 1, Math.ceil(Math.max(ay, by) + half));
-    // pixels wrap along x: shift the run into [0, w) once, wrap again only if it straddles the edge
-    const shift = x0 >= 0 ? 0 : Math.ceil(-x0 / w) * w;
-    for (let py = y0; py <= y1; py++) {
-      const cy = py + 0.5;
-      const row = py * w;
-      const qy = cy - ay;
-      for (let px = x0; px <= x1; px++) {
-        const qx = px + 0.5 - ax;
-        let u = (qx * ex + qy * ey) * inv;
-        u = u < 0 ? 0 : u > 1 ? 1 : u;
-        const dx = qx - u * ex;
-        const dy = qy - u * ey;
-        const d2 = dx * dx + dy * dy;
-        if (d2 >= half2) continue;
-        const c = a * Math.min(1, half - Math.sqrt(d2));
-        let xi = px + shift;
-        if (xi >= w) xi %= w;
-        const idx = row + xi;
-        if (stamp[idx] !== id) {
-          stamp[idx] = id;
-          cov[idx] = c;
-          if (cv.nTouched === cv.touched.length) {
-            const grown = new Int32Array(cv.touched.length * 2);
-            grown.set(cv.touched);
-            cv.touched = grown;
-          }
-          cv.touched[cv.nTouched++] = idx;
-        } else if (c > cov[idx]) {
-          cov[idx] = c;
-        }
-      }
-    }
-  }
-  const { col, alpha: A, hgt, coreW, rowFade, touched } = cv;
-  for (let i = 0; i < cv.nTouched; i++) {
-    const idx = touched[i];
-    const c = cov[idx] * rowFade[(idx / w) | 0];
-    if (c <= 0) continue;
-    const k = 1 - c;
-    col[idx * 3] = col[idx * 3] * k + rgb[0] * c;
-    col[idx * 3 + 1] = col[idx * 3 + 1] * k + rgb[1] * c;
-    col[idx * 3 + 2] = col[idx * 3 + 2] * k + rgb[2] * c;
-    A[idx] = A[idx] * k + c;
-    // a fibre lying on the core sits just above it; a free hair floats at hairHeight
-    const top = Math.max(hairHeight, hgt[idx] + 0.012);
-    hgt[idx] = hgt[idx] * k + Math.min(1, top) * c;
-    coreW[idx] *= k;
   }
 }
 
-/** How a hair curves: constant bend (rad/px), a gentle wave (mohair crimp) and random wiggle. */
+type Rgb = [number, number, number];
+
+/** How a hair curves: constant bend (rad/px), a gentle wave (crimp) and random wiggle. */
 interface HairShape {
   bend: number;
   waveAmp: number;
@@ -251,145 +134,120 @@ interface HairShape {
   wiggle: number;
 }
 
-/** Traces a hair as a curved random walk from (x0, y0) along `heading`; returns the point count. */
-function traceHair(rng: Rng, out: Float64Array, x0: number, y0: number, heading: number, length: number, shape: HairShape): number {
-  const step = 1.5;
-  const n = Math.min(out.length / 2 - 1, Math.max(2, Math.ceil(length / step)));
-  const ds = length / n;
-  const k = (2 * Math.PI) / shape.waveLen;
-  let x = x0;
-  let y = y0;
-  let a = heading;
-  out[0] = x;
-  out[1] = y;
-  for (let i = 1; i <= n; i++) {
-    a += (shape.bend + shape.waveAmp * Math.sin(k * i * ds + shape.wavePhase)) * ds + shape.wiggle * Math.sqrt(ds) * rng.normal();
-    x += Math.cos(a) * ds;
-    y += Math.sin(a) * ds;
-    out[2 * i] = x;
-    out[2 * i + 1] = y;
-  }
-  return n + 1;
-}
-
 function clamp01(v: number): number {
   return v < 0 ? 0 : v > 1 ? 1 : v;
 }
 
-/** Renders the tile into premultiplied buffers. */
-function renderYarn(o: ProceduralYarnOptions): Canvas {
-  const W = o.lengthPx;
-  const H = o.widthPx;
-  const rng = createRng(o.seed);
-  const cv = createCanvas(W, H);
-  const R = (o.coreRatio * H) / 2;
-  const D = 2 * R;
-  const yc = H / 2;
-  const p = o.plies;
-  const T = o.twistPerTile;
-  const cv2 = o.colorVariation;
-  const base = o.color.map(srgbToLinear) as [number, number, number];
+/** Rounded ply profile at helical coordinate s: 1 on the crown, 0 in the groove. */
+function ridgeOf(s: number): number {
+  return Math.sin(Math.PI * (s - Math.floor(s)));
+}
 
-  // heather: every ply a slightly different tone (and a touch of hue)
-  const plyTone: [number, number, number][] = [];
-  for (let i = 0; i < p; i++) {
-    const t = 1 + cv2 * rng.range(-0.7, 0.7);
-    plyTone.push([0, 1, 2].map((c) => base[c] * t * (1 + cv2 * 0.25 * rng.normal())) as [number, number, number]);
-  }
-  const phase = rng.next();
-  const nStreakX = Math.max(1, Math.round(W / 30));
-  const fine = periodicNoise(rng, nStreakX, Math.ceil((Math.PI * R) / 1.8) + 8);
-  const nCoarseX = Math.max(1, Math.round(W / 80));
-  const coarse = periodicNoise(rng, nCoarseX, Math.ceil((Math.PI * R) / 6) + 8);
-  const nToneX = Math.max(1, Math.round(W / 128));
-  const tone = periodicNoise(rng, nToneX, p + 1);
-  const nWarpX = Math.max(1, Math.round(W / 48));
-  const warp = periodicNoise(rng, nWarpX, 2);
-  const nEdgeX = Math.max(1, Math.round(W / 10));
-  const edgeNoise = periodicNoise(rng, nEdgeX, 2);
+/**
+ * One tile being drawn: premultiplied accumulation buffers (linear colour, opacity, height,
+ * core share) and the yarn's geometry. Strokes are anti-aliased polylines composited "over";
+ * a per-stroke coverage stamp keeps a stroke's own joints from being counted twice.
+ */
+class YarnTile {
+  readonly W: number;
+  readonly H: number;
+  readonly R: number;
+  readonly yc: number;
+  readonly col: Float32Array;
+  readonly alpha: Float32Array;
+  readonly hgt: Float32Array;
+  readonly coreW: Float32Array;
+  /** silhouette half-height above / below the centre line per column, ≥ R */
+  readonly edgeTop: Float32Array;
+  readonly edgeBot: Float32Array;
+  private readonly rowFade: Float32Array;
+  private readonly stamp: Int32Array;
+  private readonly cov: Float32Array;
+  private touched = new Int32Array(4096);
+  private nTouched = 0;
+  private strokeId = 0;
+  readonly pts = new Float64Array(2 * 1024);
+  readonly plyTone: Rgb[] = [];
+  readonly phase: number;
 
-  /** helical ply coordinate at surface angle θ and column centre x: integer part = ply, fraction = place across it */
-  const plyCoord = (theta: number, x: number): number => p * (theta / (2 * Math.PI) - (T * x) / W) + phase * p;
-  /** rounded ply profile, 1 on the crown, 0 in the groove */
-  const ridgeOf = (s: number): number => Math.sin(Math.PI * (s - Math.floor(s)));
-  const plyOf = (s: number): number => ((Math.floor(s) % p) + p) % p;
-
-  // silhouette: a ply crown at the edge bulges a little past the core band, a groove does not;
-  // the core band itself (|y − yc| ≤ R) is always fully opaque (Eq. 3's X)
-  const edgeTop = new Float32Array(W);
-  const edgeBot = new Float32Array(W);
-  for (let x = 0; x < W; x++) {
-    const u = ((x + 0.5) / W) * nEdgeX;
-    edgeTop[x] = R * (1 + PLY_BULGE * (0.75 * ridgeOf(plyCoord(-Math.PI / 2, x + 0.5)) + 0.25 * edgeNoise(u, 0)));
-    edgeBot[x] = R * (1 + PLY_BULGE * (0.75 * ridgeOf(plyCoord(Math.PI / 2, x + 0.5)) + 0.25 * edgeNoise(u, 1)));
-  }
-
-  // --- core ---
-  const { col, alpha, hgt, coreW } = cv;
-  const warpX = new Float32Array(W);
-  const toneX: Float32Array[] = [];
-  for (let i = 0; i < p; i++) toneX.push(new Float32Array(W));
-  for (let x = 0; x < W; x++) {
-    const xn = (x + 0.5) / W;
-    warpX[x] = 2 * warp(xn * nWarpX, 0.5);
-    for (let i = 0; i < p; i++) toneX[i][x] = 1 + cv2 * (tone(xn * nToneX, i + 0.5) - 0.5);
-  }
-  const reach = R * (1 + PLY_BULGE) + 1;
-  for (let y = Math.max(0, Math.floor(yc - reach)); y < Math.min(H, Math.ceil(yc + reach)); y++) {
-    const dy = y + 0.5 - yc;
-    const ad = Math.abs(dy);
-    const edgeRow = dy < 0 ? edgeTop : edgeBot;
+  constructor(
+    readonly o: ProceduralYarnOptions,
+    readonly rng: Rng,
+  ) {
+    const W = (this.W = o.lengthPx);
+    const H = (this.H = o.widthPx);
+    this.R = (o.coreRatio * H) / 2;
+    this.yc = H / 2;
+    const n = W * H;
+    this.col = new Float32Array(n * 3);
+    this.alpha = new Float32Array(n);
+    this.hgt = new Float32Array(n);
+    this.coreW = new Float32Array(n);
+    this.stamp = new Int32Array(n).fill(-1);
+    this.cov = new Float32Array(n);
+    // hairs thin out toward the tile's long edges instead of being cut off there (first and
+    // last rows stay empty, so the ribbon's edges never show a hard cut)
+    this.rowFade = new Float32Array(H);
+    const margin = Math.max(2, 0.07 * H);
+    for (let y = 0; y < H; y++) {
+      const t = Math.min(1, Math.min(y, H - 1 - y) / margin);
+      this.rowFade[y] = t * t * (3 - 2 * t);
+    }
+    // heather: every ply a slightly different tone (and a touch of hue)
+    const base = o.color.map(srgbToLinear);
+    const cv = o.colorVariation;
+    for (let i = 0; i < o.plies; i++) {
+      const t = 1 + cv * rng.range(-0.7, 0.7);
+      this.plyTone.push([0, 1, 2].map((c) => base[c] * t * (1 + cv * 0.12 * rng.normal())) as Rgb);
+    }
+    this.phase = rng.next();
+    // silhouette: a ply crown at the edge bulges a little past the core band, a groove does
+    // not; the core band itself (|y − yc| ≤ R) is always fully opaque (Eq. 3's X)
+    const nEdgeX = Math.max(1, Math.round(W / 10));
+    const edgeNoise = new PeriodicNoise(rng, nEdgeX, 2);
+    this.edgeTop = new Float32Array(W);
+    this.edgeBot = new Float32Array(W);
     for (let x = 0; x < W; x++) {
-      const e = edgeRow[x];
-      const c = clamp01(e - ad + 0.5); // area coverage of the pixel's rows
-      if (c <= 0) continue;
-      // the cylinder's local radius is the silhouette here, so shading runs smoothly into the bumps
-      const v = Math.max(-1, Math.min(1, dy / e));
-      const theta = Math.asin(v);
-      const cosT = Math.sqrt(1 - v * v);
-      const sqrtCos = Math.sqrt(cosT);
-      const facing = 0.45 + 0.55 * sqrtCos;
-      const arc = (theta + Math.PI / 2) * R; // px along the surface, across the yarn
-      const xc = x + 0.5;
-      const s = plyCoord(theta, xc);
-      const ply = plyOf(s);
-      const u = s - Math.floor(s);
-      const ridge = Math.sin(Math.PI * u);
-      // fibres on the surface of a balanced plied yarn lie roughly along the yarn axis: streaks long in x
-      const across = arc / 1.8 + ply * 5.3 + warpX[x];
-      const f1 = fine((xc / W) * nStreakX, across);
-      const f2 = coarse((xc / W) * nCoarseX, arc / 6 + ply * 3.1);
-      const streak = 0.85 + 0.3 * f1 * (0.5 + f2);
-      const tv = toneX[ply][x];
-      // baked soft light as in a photo: each ply a lit tube (one flank a little brighter),
-      // darker toward the silhouette, narrow dark grooves between plies
-      const tube = (0.3 + 0.7 * Math.sqrt(ridge)) * (1 + 0.14 * (1 - 2 * u));
-      const shade = facing * tube * streak * tv;
-      const tc = plyTone[ply];
-      const i = y * W + x;
-      col[i * 3] = tc[0] * shade * c;
-      col[i * 3 + 1] = tc[1] * shade * c;
-      col[i * 3 + 2] = tc[2] * shade * c;
-      alpha[i] = c;
-      const hc = 0.1 + 0.66 * (0.6 * cosT + 0.4 * sqrtCos) + 0.2 * ridge * sqrtCos + 0.01 * (f1 - 0.5);
-      hgt[i] = Math.min(1, hc) * c;
-      coreW[i] = c;
+      const u = ((x + 0.5) / W) * nEdgeX;
+      this.edgeTop[x] = this.R * (1 + PLY_BULGE * (0.75 * ridgeOf(this.plyCoord(-Math.PI / 2, x + 0.5)) + 0.25 * edgeNoise.at(u, 0)));
+      this.edgeBot[x] = this.R * (1 + PLY_BULGE * (0.75 * ridgeOf(this.plyCoord(Math.PI / 2, x + 0.5)) + 0.25 * edgeNoise.at(u, 1)));
     }
   }
 
-  const pts = new Float64Array(2 * 1024);
-  const deg = Math.PI / 180;
-  const helixAngle = Math.atan((2 * Math.PI * R * T) / W); // ply slope at the yarn's centre line
-  const fibreColor = (ply: number, f: number): [number, number, number] => {
-    const t = plyTone[ply];
-    const j = cv2 * 0.3;
+  /** helical ply coordinate at surface angle θ and column x: integer part = ply, fraction = place across it */
+  plyCoord(theta: number, x: number): number {
+    const p = this.o.plies;
+    return p * (theta / (2 * Math.PI) - (this.o.twistPerTile * x) / this.W) + this.phase * p;
+  }
+
+  plyOf(s: number): number {
+    const p = this.o.plies;
+    return ((Math.floor(s) % p) + p) % p;
+  }
+
+  /** The plied core: a cylinder whose local radius is the silhouette, plies as helical tubes. */
+  drawCore(): void {
+    const shader = new CoreShader(this);
+    const reach = this.R * (1 + PLY_BULGE) + 1;
+    const y1 = Math.min(this.H, Math.ceil(this.yc + reach));
+    // one call per row keeps the hot loop small, so it is optimised early
+    for (let y = Math.max(0, Math.floor(this.yc - reach)); y < y1; y++) shader.row(y);
+  }
+
+  /** A fibre colour near ply `ply`'s tone, brightness factor f (loose fibres catch more light). */
+  fibreColor(ply: number, f: number): Rgb {
+    const t = this.plyTone[ply];
+    const j = this.o.colorVariation * 0.3;
+    const rng = this.rng;
     return [
       Math.min(1, t[0] * f * (1 + j * rng.normal())),
       Math.min(1, t[1] * f * (1 + j * rng.normal())),
       Math.min(1, t[2] * f * (1 + j * rng.normal())),
     ];
-  };
-  const shapeFor = (L: number, bendRad: number, waveRad: number, wiggle: number): HairShape => {
+  }
+
+  shape(L: number, bendRad: number, waveRad: number, wiggle: number): HairShape {
+    const rng = this.rng;
     const waveLen = L * rng.range(0.35, 0.9) + 4;
     return {
       bend: (bendRad * rng.normal()) / L,
@@ -398,52 +256,192 @@ function renderYarn(o: ProceduralYarnOptions): Canvas {
       wavePhase: rng.range(0, 2 * Math.PI),
       wiggle,
     };
-  };
-
-  // --- fibres lying on the core surface (break up the smooth ply shading) ---
-  const nSurface = Math.round(((W * D) / 60) * (0.7 + 0.3 * Math.min(2, o.fuzzDensity)));
-  for (let k = 0; k < nSurface; k++) {
-    const x0 = rng.range(0, W);
-    const v0 = rng.range(-0.95, 0.95);
-    const ply = plyOf(plyCoord(Math.asin(v0), x0));
-    const dir = rng.next() < 0.5 ? 0 : Math.PI;
-    const heading = dir + 0.3 * helixAngle * (dir === 0 ? -1 : 1) + 0.22 * rng.normal();
-    const L = D * rng.range(0.1, 0.5);
-    const n = traceHair(rng, pts, x0, yc + v0 * R, heading, L, shapeFor(L, 0.3, 0.1, 0.015));
-    drawStroke(cv, pts, n, rng.range(0.35, 0.8), rng.range(0.15, 0.5), fibreColor(ply, rng.range(0.7, 1.4)), 0.2);
   }
 
-  const Lmax = o.fuzzLength * D;
-  if (Lmax >= 1) {
-    /** a hair rooted just inside the silhouette on one side, heading out at `beta` to the axis */
-    const edgeHair = (side: number, L: number, beta: number, width: number, a: number, bright: number, shape: HairShape): void => {
-      const edgeRow = side < 0 ? edgeTop : edgeBot;
+  /** Traces a hair into `pts` as a curved random walk from (x0, y0) along `heading`; returns the point count. */
+  trace(x0: number, y0: number, heading: number, length: number, shape: HairShape): number {
+    const out = this.pts;
+    const rng = this.rng;
+    const n = Math.min(out.length / 2 - 1, Math.max(2, Math.ceil(length / 1.5)));
+    const ds = length / n;
+    const sq = Math.sqrt(ds);
+    const k = (2 * Math.PI) / shape.waveLen;
+    let x = x0;
+    let y = y0;
+    let a = heading;
+    out[0] = x;
+    out[1] = y;
+    for (let i = 1; i <= n; i++) {
+      a += (shape.bend + shape.waveAmp * Math.sin(k * i * ds + shape.wavePhase)) * ds + shape.wiggle * sq * rng.normal();
+      x += Math.cos(a) * ds;
+      y += Math.sin(a) * ds;
+      out[2 * i] = x;
+      out[2 * i + 1] = y;
+    }
+    return n + 1;
+  }
+
+  /**
+   * Draws the first `count` points of `pts` as one fibre (x unwrapped — pixels wrap along x):
+   * width in px, opacity tapering toward the tip, composited over what is there.
+   */
+  stroke(count: number, width: number, alpha: number, rgb: Rgb, hairHeight: number): void {
+    const pts = this.pts;
+    const id = this.strokeId++;
+    this.nTouched = 0;
+    const core = Math.min(width, 1);
+    const half = Math.max(width, 1) / 2 + 0.5; // coverage reaches 0 at this distance
+    for (let k = 0; k + 1 < count; k++) {
+      const t = (k + 0.5) / (count - 1);
+      const a = alpha * core * (1 - 0.85 * t * t * t); // hairs taper to fine tips
+      const ax = pts[2 * k];
+      const ay = pts[2 * k + 1];
+      this.segment(ax, ay, pts[2 * k + 2] - ax, pts[2 * k + 3] - ay, a, half, id);
+    }
+    this.composite(rgb, hairHeight);
+  }
+
+  /**
+   * Records the coverage a·(anti-aliased capsule of radius half) of one segment, max per pixel
+   * within a stroke. Walks the segment's major axis and visits only the pixels of the band
+   * around it along the minor axis (hairs are thin, a bounding box would be mostly empty).
+   */
+  private segment(ax: number, ay: number, ex: number, ey: number, a: number, half: number, id: number): void {
+    const shallow = Math.abs(ex) >= Math.abs(ey);
+    const inv = 1 / (ex * ex + ey * ey || 1e-9);
+    if (shallow) {
+      const slope = ex !== 0 ? ey / ex : 0;
+      const band = half * Math.sqrt(1 + slope * slope); // vertical half-thickness
+      const x0 = Math.floor(Math.min(ax, ax + ex) - half);
+      const x1 = Math.ceil(Math.max(ax, ax + ex) + half);
+      for (let px = x0; px <= x1; px++) {
+        const t = ex !== 0 ? clamp01((px + 0.5 - ax) / ex) : 0;
+        const yl = ay + t * ey;
+        const y0 = Math.max(0, Math.ceil(yl - band - 0.5));
+        const y1 = Math.min(this.H - 1, Math.floor(yl + band - 0.5));
+        for (let py = y0; py <= y1; py++) this.cover(px, py, ax, ay, ex, ey, inv, a, half, id);
+      }
+    } else {
+      const slope = ex / ey;
+      const band = half * Math.sqrt(1 + slope * slope); // horizontal half-thickness
+      const y0 = Math.max(0, Math.floor(Math.min(ay, ay + ey) - half));
+      const y1 = Math.min(this.H - 1, Math.ceil(Math.max(ay, ay + ey) + half));
+      for (let py = y0; py <= y1; py++) {
+        const xl = ax + clamp01((py + 0.5 - ay) / ey) * ex;
+        const x0 = Math.ceil(xl - band - 0.5);
+        const x1 = Math.floor(xl + band - 0.5);
+        for (let px = x0; px <= x1; px++) this.cover(px, py, ax, ay, ex, ey, inv, a, half, id);
+      }
+    }
+  }
+
+  /** Coverage of pixel (px, py) — px unwrapped — by the capsule; keeps the stroke's maximum. */
+  private cover(px: number, py: number, ax: number, ay: number, ex: number, ey: number, inv: number, a: number, half: number, id: number): void {
+    const qx = px + 0.5 - ax;
+    const qy = py + 0.5 - ay;
+    let u = (qx * ex + qy * ey) * inv;
+    u = u < 0 ? 0 : u > 1 ? 1 : u;
+    const dx = qx - u * ex;
+    const dy = qy - u * ey;
+    const d2 = dx * dx + dy * dy;
+    if (d2 >= half * half) return;
+    const c = a * Math.min(1, half - Math.sqrt(d2));
+    const w = this.W;
+    let xi = px % w;
+    if (xi < 0) xi += w;
+    const idx = py * w + xi;
+    const cov = this.cov;
+    if (this.stamp[idx] !== id) {
+      this.stamp[idx] = id;
+      cov[idx] = c;
+      if (this.nTouched === this.touched.length) {
+        const grown = new Int32Array(this.touched.length * 2);
+        grown.set(this.touched);
+        this.touched = grown;
+      }
+      this.touched[this.nTouched++] = idx;
+    } else if (c > cov[idx]) {
+      cov[idx] = c;
+    }
+  }
+
+  /** Composites the recorded stroke coverage "over" the buffers. */
+  private composite(rgb: Rgb, hairHeight: number): void {
+    const { W: w, cov, col, alpha: A, hgt, coreW, rowFade, touched } = this;
+    const r = rgb[0];
+    const g = rgb[1];
+    const b = rgb[2];
+    for (let i = 0; i < this.nTouched; i++) {
+      const idx = touched[i];
+      const c = cov[idx] * rowFade[(idx / w) | 0];
+      if (c <= 0) continue;
+      const k = 1 - c;
+      col[idx * 3] = col[idx * 3] * k + r * c;
+      col[idx * 3 + 1] = col[idx * 3 + 1] * k + g * c;
+      col[idx * 3 + 2] = col[idx * 3 + 2] * k + b * c;
+      A[idx] = A[idx] * k + c;
+      // a fibre lying on the core sits just above it; a free hair floats at hairHeight
+      const top = Math.max(hairHeight, hgt[idx] + 0.012);
+      hgt[idx] = hgt[idx] * k + Math.min(1, top) * c;
+      coreW[idx] *= k;
+    }
+  }
+
+  /** Fibres lying on the core surface: they break up the smooth ply shading. */
+  drawSurfaceFibres(): void {
+    const { W, R, yc, rng, o } = this;
+    const D = 2 * R;
+    const helixAngle = Math.atan((2 * Math.PI * R * o.twistPerTile) / W); // ply slope at the centre line
+    const n = Math.round(((W * D) / 100) * (0.7 + 0.3 * Math.min(2, o.fuzzDensity)));
+    for (let k = 0; k < n; k++) {
       const x0 = rng.range(0, W);
-      const root = edgeRow[Math.min(W - 1, Math.floor(x0))] - rng.range(0, 0.18) * R; // root hidden in the core
-      const ply = plyOf(plyCoord((side * Math.PI) / 2, x0));
-      // the twist drags hairs one way along the yarn more often than the other
-      const heading = rng.next() < 0.62 ? side * beta : Math.PI - side * beta;
-      const n = traceHair(rng, pts, x0, yc + side * root, heading, L, shape);
-      drawStroke(cv, pts, n, width, a, fibreColor(ply, bright), rng.range(0.14, 0.32));
-    };
+      const v0 = rng.range(-0.95, 0.95);
+      const ply = this.plyOf(this.plyCoord(Math.asin(v0), x0));
+      const dir = rng.next() < 0.5 ? 0 : Math.PI;
+      const heading = dir + 0.3 * helixAngle * (dir === 0 ? -1 : 1) + 0.22 * rng.normal();
+      const L = D * rng.range(0.1, 0.5);
+      const count = this.trace(x0, yc + v0 * R, heading, L, this.shape(L, 0.3, 0.1, 0.015));
+      this.stroke(count, rng.range(0.4, 0.85), rng.range(0.2, 0.55), this.fibreColor(ply, rng.range(0.7, 1.4)), 0.2);
+    }
+  }
+
+  /** A hair rooted just inside the silhouette on one side (−1 top, +1 bottom), leaving at `beta` to the axis. */
+  edgeHair(side: number, L: number, beta: number, width: number, a: number, bright: number, shape: HairShape): void {
+    const { W, R, yc, rng } = this;
+    const edgeRow = side < 0 ? this.edgeTop : this.edgeBot;
+    const x0 = rng.range(0, W);
+    const root = edgeRow[Math.min(W - 1, Math.floor(x0))] - rng.range(0, 0.18) * R; // root hidden in the core
+    const ply = this.plyOf(this.plyCoord((side * Math.PI) / 2, x0));
+    // the twist drags hairs one way along the yarn more often than the other
+    const heading = rng.next() < 0.62 ? side * beta : Math.PI - side * beta;
+    const count = this.trace(x0, yc + side * root, heading, L, shape);
+    this.stroke(count, width, a, this.fibreColor(ply, bright), rng.range(0.14, 0.32));
+  }
+
+  /** Halo, stray hairs (random length up to fuzzLength·D, mostly shallow) and loose loops. */
+  drawFuzz(): void {
+    const { W, R, yc, rng, o, pts } = this;
+    const D = 2 * R;
+    const Lmax = o.fuzzLength * D;
+    if (Lmax < 1) return;
+    const deg = Math.PI / 180;
     for (let side = -1; side <= 1; side += 2) {
-      // --- halo: many short fine fibre ends that soften the silhouette ---
-      const nHalo = Math.round(o.fuzzDensity * 60 * (W / D));
+      // halo: many short fine fibre ends that soften the silhouette
+      const nHalo = Math.round(o.fuzzDensity * 45 * (W / D));
       for (let k = 0; k < nHalo; k++) {
         const L = Math.min(Lmax, 0.22 * D) * rng.range(0.15, 1);
         const beta = (2 + 12 * Math.abs(rng.normal())) * deg;
-        edgeHair(side, L, beta, rng.range(0.3, 0.6), rng.range(0.25, 0.6), rng.range(0.9, 1.3), shapeFor(L, 0.3, 0.08, 0.03));
+        this.edgeHair(side, L, beta, rng.range(0.3, 0.6), rng.range(0.25, 0.6), rng.range(0.9, 1.3), this.shape(L, 0.3, 0.08, 0.03));
       }
-      // --- stray hairs: random length up to fuzzLength·D, mostly at shallow angles ---
       const nHairs = Math.round(o.fuzzDensity * 64 * (W / D));
       for (let k = 0; k < nHairs; k++) {
         const L = Lmax * (0.08 + 0.92 * Math.pow(rng.next(), 1.4));
         const beta = rng.next() < 0.88 ? (3 + 14 * Math.abs(rng.normal())) * deg : rng.range(25, 75) * deg;
-        const thin = rng.next();
-        edgeHair(side, L, beta, 0.3 + 0.5 * thin, rng.range(0.3, 0.8), rng.range(1.05, 1.6), shapeFor(L, 0.5, 0.2, 0.025));
+        const width = 0.35 + 0.5 * rng.next();
+        this.edgeHair(side, L, beta, width, rng.range(0.4, 0.9), rng.range(1.05, 1.6), this.shape(L, 0.5, 0.2, 0.025));
       }
-      // --- loose loops: a fibre that leaves the core and comes back in ---
-      const edgeRow = side < 0 ? edgeTop : edgeBot;
+      // loose loops: a fibre that leaves the core and comes back in
+      const edgeRow = side < 0 ? this.edgeTop : this.edgeBot;
       const nLoops = Math.round(nHairs * 0.05);
       for (let k = 0; k < nLoops; k++) {
         const x0 = rng.range(0, W);
@@ -459,23 +457,136 @@ function renderYarn(o: ProceduralYarnOptions): Canvas {
           pts[2 * j] = x0 + dir * span * t + skew * lift * (1 - t) + 0.4 * rng.normal();
           pts[2 * j + 1] = yc + side * (root + hL * lift);
         }
-        const ply = plyOf(plyCoord((side * Math.PI) / 2, x0));
-        drawStroke(cv, pts, n, rng.range(0.4, 0.8), rng.range(0.45, 0.8), fibreColor(ply, rng.range(0.95, 1.3)), 0.25);
+        const ply = this.plyOf(this.plyCoord((side * Math.PI) / 2, x0));
+        this.stroke(n, rng.range(0.4, 0.8), rng.range(0.45, 0.8), this.fibreColor(ply, rng.range(0.95, 1.3)), 0.25);
       }
     }
-    // --- veil: long hairs rooted on the core's face, lying across it (mohair hides its core) ---
+    // veil: long hairs rooted on the core's face, lying across it (mohair half hides its core)
     const nVeil = Math.round(o.fuzzDensity * Math.min(1, o.fuzzLength) * 48 * (W / D));
     for (let k = 0; k < nVeil; k++) {
       const x0 = rng.range(0, W);
       const v0 = rng.range(-0.9, 0.9);
-      const ply = plyOf(plyCoord(Math.asin(v0), x0));
+      const ply = this.plyOf(this.plyCoord(Math.asin(v0), x0));
       const heading = (rng.next() < 0.5 ? 0 : Math.PI) + 22 * deg * rng.normal();
       const L = Lmax * rng.range(0.25, 1);
-      const n = traceHair(rng, pts, x0, yc + v0 * R, heading, L, shapeFor(L, 0.8, 0.35, 0.035));
-      drawStroke(cv, pts, n, rng.range(0.3, 0.65), rng.range(0.2, 0.55), fibreColor(ply, rng.range(1, 1.45)), 0.25);
+      const count = this.trace(x0, yc + v0 * R, heading, L, this.shape(L, 0.8, 0.35, 0.035));
+      this.stroke(count, rng.range(0.3, 0.65), rng.range(0.2, 0.55), this.fibreColor(ply, rng.range(1, 1.45)), 0.25);
     }
   }
-  return cv;
+}
+
+/** Shades the core rows of a tile: albedo, opacity, height and core share. */
+class CoreShader {
+  private readonly fine: PeriodicNoise;
+  private readonly coarse: PeriodicNoise;
+  private readonly nFineX: number;
+  private readonly nCoarseX: number;
+  /** per column: sideways wander of the fibre streaks */
+  private readonly warpX: Float32Array;
+  /** per ply and column: slow tone drift along the yarn */
+  private readonly toneX: Float32Array;
+
+  constructor(private readonly t: YarnTile) {
+    const { W, R, rng } = t;
+    const p = t.o.plies;
+    const cv = t.o.colorVariation;
+    this.nFineX = Math.max(1, Math.round(W / 30));
+    this.fine = new PeriodicNoise(rng, this.nFineX, Math.ceil((Math.PI * R) / 1.8) + 8);
+    this.nCoarseX = Math.max(1, Math.round(W / 80));
+    this.coarse = new PeriodicNoise(rng, this.nCoarseX, Math.ceil((Math.PI * R) / 6) + 8);
+    const nToneX = Math.max(1, Math.round(W / 128));
+    const tone = new PeriodicNoise(rng, nToneX, p + 1);
+    const nWarpX = Math.max(1, Math.round(W / 48));
+    const warp = new PeriodicNoise(rng, nWarpX, 2);
+    this.warpX = new Float32Array(W);
+    this.toneX = new Float32Array(W * p);
+    for (let x = 0; x < W; x++) {
+      const xn = (x + 0.5) / W;
+      this.warpX[x] = 2 * warp.at(xn * nWarpX, 0.5);
+      for (let i = 0; i < p; i++) this.toneX[i * W + x] = 1 + cv * (tone.at(xn * nToneX, i + 0.5) - 0.5);
+    }
+  }
+
+  row(y: number): void {
+    const t = this.t;
+    const { W, R, col, alpha, hgt, coreW } = t;
+    const { fine, coarse, warpX, toneX } = this;
+    const fineX = this.nFineX / W;
+    const coarseX = this.nCoarseX / W;
+    const p = t.o.plies;
+    const twist = (p * t.o.twistPerTile) / W;
+    const phase = t.phase * p;
+    const dy = y + 0.5 - t.yc;
+    const ad = Math.abs(dy);
+    const edgeRow = dy < 0 ? t.edgeTop : t.edgeBot;
+    for (let x = 0; x < W; x++) {
+      const e = edgeRow[x];
+      const c = clamp01(e - ad + 0.5); // area coverage of the pixel's rows
+      if (c <= 0) continue;
+      // the cylinder's local radius is the silhouette here, so shading runs smoothly into the bumps
+      const v = Math.max(-1, Math.min(1, dy / e));
+      const theta = Math.asin(v);
+      const cosT = Math.sqrt(1 - v * v);
+      const sqrtCos = Math.sqrt(cosT);
+      const facing = 0.45 + 0.55 * sqrtCos;
+      const arc = (theta + Math.PI / 2) * R; // px along the surface, across the yarn
+      const xc = x + 0.5;
+      const s = (p * theta) / (2 * Math.PI) - twist * xc + phase; // = t.plyCoord(theta, xc)
+      const fl = Math.floor(s);
+      const ply = ((fl % p) + p) % p;
+      const u = s - fl;
+      const ridge = Math.sin(Math.PI * u);
+      // fibres on the surface of a balanced plied yarn lie roughly along the yarn axis: streaks long in x
+      const f1 = fine.at(xc * fineX, arc / 1.8 + ply * 5.3 + warpX[x]);
+      const f2 = coarse.at(xc * coarseX, arc / 6 + ply * 3.1);
+      const streak = 0.85 + 0.3 * f1 * (0.5 + f2);
+      // baked soft light as in a photo: each ply a lit tube (one flank a little brighter),
+      // darker toward the silhouette, narrow dark grooves between plies
+      const tube = (0.3 + 0.7 * Math.sqrt(ridge)) * (1 + 0.14 * (1 - 2 * u));
+      const shade = facing * tube * streak * toneX[ply * W + x] * c;
+      const tc = t.plyTone[ply];
+      const i = y * W + x;
+      col[i * 3] = tc[0] * shade;
+      col[i * 3 + 1] = tc[1] * shade;
+      col[i * 3 + 2] = tc[2] * shade;
+      alpha[i] = c;
+      const hc = 0.1 + 0.66 * (0.6 * cosT + 0.4 * sqrtCos) + 0.2 * ridge * sqrtCos + 0.01 * (f1 - 0.5);
+      hgt[i] = Math.min(1, hc) * c;
+      coreW[i] = c;
+    }
+  }
+}
+
+/**
+ * Turns the premultiplied buffers into straight colour and opacity, in place, fills the
+ * normal-map relief scale, and returns the opacity-weighted mean linear colour. Pixels that would round to opacity 0 become exactly
+ * transparent (their albedo takes the mean colour later).
+ */
+function unpremultiply(tile: YarnTile, relief: Float32Array): Rgb {
+  const { col, alpha, coreW } = tile;
+  const n = alpha.length;
+  let sr = 0;
+  let sg = 0;
+  let sb = 0;
+  let sa = 0;
+  for (let i = 0; i < n; i++) {
+    const a = alpha[i];
+    sr += col[i * 3];
+    sg += col[i * 3 + 1];
+    sb += col[i * 3 + 2];
+    sa += a;
+    // full normal-map relief on the core, a faint one on the hairs (see createProceduralYarn)
+    relief[i] = 0.05 + 0.95 * coreW[i];
+    if (a * 255 < 0.5) {
+      alpha[i] = 0;
+      continue;
+    }
+    const inv = 1 / a;
+    col[i * 3] *= inv;
+    col[i * 3 + 1] *= inv;
+    col[i * 3 + 2] *= inv;
+  }
+  return sa > 0 ? [sr / sa, sg / sa, sb / sa] : [0, 0, 0];
 }
 
 function hashOptions(o: ProceduralYarnOptions): string {
@@ -489,38 +600,15 @@ function hashOptions(o: ProceduralYarnOptions): string {
 export function createProceduralYarn(options: Partial<ProceduralYarnOptions> = {}, id?: string, label?: string): YarnAppearance {
   const o: ProceduralYarnOptions = { ...PROCEDURAL_YARN_DEFAULTS, ...options };
   validate(o);
-  const cv = renderYarn(o);
-  const W = o.lengthPx;
-  const H = o.widthPx;
-  const n = W * H;
-  const { col, alpha, hgt, coreW } = cv;
-  // mean linear colour of the yarn, opacity-weighted
-  let sr = 0;
-  let sg = 0;
-  let sb = 0;
-  let sa = 0;
-  for (let i = 0; i < n; i++) {
-    sr += col[i * 3];
-    sg += col[i * 3 + 1];
-    sb += col[i * 3 + 2];
-    sa += alpha[i];
-  }
-  const meanColor: [number, number, number] = sa > 0 ? [sr / sa, sg / sa, sb / sa] : [0, 0, 0];
-  // un-premultiply; pixels that will read as transparent take the mean colour
-  const rgb = new Float32Array(n * 3);
-  const opacity = new Float32Array(n);
-  for (let i = 0; i < n; i++) {
-    const a = alpha[i];
-    opacity[i] = a;
-    if (a * 255 < 0.5) {
-      opacity[i] = 0;
-      continue;
-    }
-    rgb[i * 3] = col[i * 3] / a;
-    rgb[i * 3 + 1] = col[i * 3 + 1] / a;
-    rgb[i * 3 + 2] = col[i * 3 + 2] / a;
-  }
-  const R = (o.coreRatio * H) / 2;
+  const tile = new YarnTile(o, createRng(o.seed));
+  tile.drawCore();
+  tile.drawSurfaceFibres();
+  tile.drawFuzz();
+  // full relief on the core, a faint one on the hairs: a one-pixel hair standing 0.2 above an
+  // empty background would otherwise get two near-horizontal flanks and render dark
+  const relief = new Float32Array(o.lengthPx * o.widthPx);
+  const meanColor = unpremultiply(tile, relief);
+  const { W, H, R, hgt, coreW, col: rgb, alpha: opacity } = tile;
   const maps = {
     albedo: albedoImage(rgb, W, H, opacity, meanColor),
     opacity: opacityImage(opacity, W, H),
@@ -528,7 +616,7 @@ export function createProceduralYarn(options: Partial<ProceduralYarnOptions> = {
     metalness: metalnessMap(W, H, 0),
     height: grayImage(hgt, W, H),
     // strength ∝ core radius: the cylinder's relief (≈0.5 of the height range over R px) tilts ~45° near the edge
-    normal: heightToNormalMap(hgt, W, H, Math.max(2, 0.9 * R), true, false),
+    normal: heightToNormalMap(hgt, W, H, Math.max(2, 0.9 * R), true, false, relief),
     ao: ambientOcclusionFromHeight(hgt, W, H, { wrapX: true, wrapY: false }),
   } satisfies Record<string, RgbaImage>;
   return {
@@ -545,7 +633,7 @@ export function createProceduralYarn(options: Partial<ProceduralYarnOptions> = {
 export const BUILTIN_YARNS: Record<string, Partial<ProceduralYarnOptions> & { label: string }> = {
   'builtin:fuzzy': {
     label: 'Fuzzy mohair, off-white',
-    seed: 11,
+    seed: 3,
   },
   'builtin:smooth': {
     label: 'Smooth cotton, light blue',
@@ -566,8 +654,8 @@ export const BUILTIN_YARNS: Record<string, Partial<ProceduralYarnOptions> & { la
     coreRatio: 0.5,
     plies: 3,
     twistPerTile: 1,
-    fuzzDensity: 1.4,
-    fuzzLength: 0.55,
+    fuzzDensity: 1.6,
+    fuzzLength: 0.6,
     color: [0.7, 0.09, 0.11],
     colorVariation: 0.12,
   },
