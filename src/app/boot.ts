@@ -20,7 +20,7 @@ export function boot(canvas: HTMLCanvasElement, hooks: ControllerHooks = {}): Bo
   setPageState('loading');
   const viewer = new FabricViewer(canvas, resolveAppearance);
   const controller = new FabricController(viewer, hooks);
-  installPageApi(controller);
+  installPageApi(controller, viewer);
   const fromUrl = specFromUrl();
   const first = fromUrl ?? DEFAULT_SPEC;
   controller.load(first).catch(async (error: unknown) => {

@@ -3,6 +3,7 @@
  * first frame of that spec is rendered; stats() returns the stats of the fabric on screen.
  */
 import type { FabricSpec, FabricStats } from '../fabric/spec-types';
+import type { FabricViewer } from '../render/fabric-viewer';
 import type { FabricController } from './fabric-controller';
 
 export interface YarnlabPageApi {
@@ -10,6 +11,15 @@ export interface YarnlabPageApi {
   stats(): FabricStats | null;
   /** the normalized spec on screen. */
   spec(): FabricSpec | null;
+  /** GPU resources held by the renderer (tests check that rebuilds dispose what they replace). */
+  renderInfo(): RenderInfo;
+}
+
+export interface RenderInfo {
+  geometries: number;
+  textures: number;
+  programs: number;
+  frames: number;
 }
 
 declare global {
@@ -18,11 +28,15 @@ declare global {
   }
 }
 
-export function installPageApi(controller: FabricController): YarnlabPageApi {
+export function installPageApi(controller: FabricController, viewer: FabricViewer): YarnlabPageApi {
   const api: YarnlabPageApi = {
     load: (spec) => controller.load(spec),
     stats: () => controller.stats(),
     spec: () => (controller.current ? structuredClone(controller.current) : null),
+    renderInfo: () => {
+      const info = viewer.renderer.info;
+      return { geometries: info.memory.geometries, textures: info.memory.textures, programs: info.programs?.length ?? 0, frames: viewer.frames };
+    },
   };
   window.yarnlab = api;
   return api;

@@ -4,7 +4,12 @@
  * one rebuild per animation frame. `reflect(spec)` writes a spec (e.g. from `?spec=`) back into
  * the controls.
  */
+import { CHART_PRESETS, CHART_PRESET_NAMES } from '../fabric/chart/chart-presets';
+import type { ChartPreset } from '../fabric/chart/chart-presets';
 import type { FabricSpec, LightingPreset, ViewName, YarnModel } from '../fabric/spec-types';
+
+/** the stitch select's value for a chart that is not one of the presets (left as it is). */
+const CUSTOM_CHART = 'custom';
 
 interface RangeDef {
   id: string;
@@ -43,25 +48,34 @@ const RANGES: RangeDef[] = [
 ];
 
 const MODEL_OPTIONS: { value: YarnModel; label: string }[] = [
-  { value: 'grooved-ribbon', label: 'Grooved ribbon (hexagonal fuzz)' },
+  { value: 'grooved-ribbon', label: 'Grooved ribbon' },
   { value: 'ribbon', label: 'Smooth ribbon' },
   { value: 'tube', label: 'Tube (core only)' },
 ];
 const LIGHTING_OPTIONS: { value: LightingPreset; label: string }[] = [
-  { value: 'vsm', label: 'Ambient + directional + VSM shadows' },
+  { value: 'vsm', label: 'Soft shadows (VSM)' },
   { value: 'directional', label: 'Ambient + directional' },
   { value: 'ambient', label: 'Ambient only' },
-  { value: 'none', label: 'No lighting (albedo)' },
+  { value: 'none', label: 'None (albedo)' },
 ];
 const VIEW_OPTIONS: { value: ViewName; label: string }[] = [
   { value: 'front', label: 'Front' },
   { value: 'back', label: 'Back' },
-  { value: 'side', label: 'Side (left edge)' },
+  { value: 'side', label: 'Side' },
   { value: 'iso', label: 'Isometric' },
 ];
 
 function choices(appearances: readonly { id: string; label: string }[]): ChoiceDef[] {
   return [
+    {
+      id: 'stitch',
+      label: 'Stitch',
+      options: [...CHART_PRESET_NAMES.map((n) => ({ value: n as string, label: n })), { value: CUSTOM_CHART, label: 'custom chart' }],
+      get: (s) => s.chart?.preset ?? CUSTOM_CHART,
+      set: (s, v) => {
+        if (v !== CUSTOM_CHART) s.chart = { preset: v, rows: [...CHART_PRESETS[v as ChartPreset]] };
+      },
+    },
     { id: 'yarn-model', label: 'Yarn model', options: MODEL_OPTIONS, get: (s) => s.yarns[0].model, set: (s, v) => { s.yarns[0].model = v as YarnModel; } },
     { id: 'appearance', label: 'Yarn', options: appearances.map((a) => ({ value: a.id, label: a.label })), get: (s) => s.yarns[0].appearance, set: (s, v) => { s.yarns[0].appearance = v; } },
     { id: 'lighting', label: 'Lighting', options: LIGHTING_OPTIONS, get: (s) => s.render.lighting, set: (s, v) => { s.render.lighting = v as LightingPreset; } },
@@ -122,7 +136,7 @@ export class Panel {
       parent.append(row);
     }
     for (const d of this.choiceDefs) {
-      const parent = d.id === 'yarn-model' || d.id === 'appearance' ? yarn : look;
+      const parent = d.id === 'stitch' ? fabric : d.id === 'yarn-model' || d.id === 'appearance' ? yarn : look;
       const row = document.createElement('div');
       row.className = 'row';
       row.innerHTML = `<label for="${d.id}">${d.label}</label>`;

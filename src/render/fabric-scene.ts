@@ -5,6 +5,7 @@
  * (appearance, model, tint, lit/unlit), so dragging a slider only re-uploads vertex data.
  */
 import { Box3, BufferAttribute, BufferGeometry, Group, Mesh, Sphere, Vector3 } from 'three';
+import { releaseFabric } from '../fabric/build';
 import type { BuiltFabric, BuiltYarn } from '../fabric/built-fabric';
 import type { YarnAppearance } from '../yarn/appearance';
 import { TextureCache } from './textures';
@@ -51,7 +52,11 @@ export class FabricScene {
 
   /** Replaces the meshes with those of `fabric`; `unlit` selects the Fig. 9a material. */
   setFabric(fabric: BuiltFabric, unlit: boolean): void {
+    const previous = this.fabric;
     this.clearMeshes();
+    // The old geometry is disposed: its typed arrays go back to the pool for the next rebuild
+    // (fresh memory is what makes a live slider rebuild slow, see typed-array-pool.ts).
+    if (previous && previous !== fabric) releaseFabric(previous);
     this.fabric = fabric;
     this.unlit = unlit;
     const box = new Box3(new Vector3(...fabric.bounds.min), new Vector3(...fabric.bounds.max));
@@ -127,6 +132,7 @@ export class FabricScene {
 
   dispose(): void {
     this.clearMeshes();
+    if (this.fabric) releaseFabric(this.fabric);
     for (const set of this.materials.values()) disposeYarnMaterial(set);
     this.materials.clear();
     this.textures.dispose();

@@ -39,6 +39,13 @@ export function applyFuzzShading(
       '#include <alphamap_fragment>',
       '#include <alphamap_fragment>\n#ifdef USE_ALPHAMAP\n\tyarnFuzz = smoothstep( fuzzCoreHalf - 0.01, fuzzCoreHalf + 0.04, abs( vAlphaMapUv.y - 0.5 ) );\n#endif',
     );
+    // a hair cloud has no mirror-like sheet surface: no specular lobe (and no white Fresnel
+    // rim where the inclined fuzz wings are seen edge-on).
+    fs = replaceInShader(
+      fs,
+      '#include <lights_physical_fragment>',
+      '#include <lights_physical_fragment>\n\tmaterial.specularColor *= 1.0 - yarnFuzz;\n\tmaterial.specularColorBlended *= 1.0 - yarnFuzz;\n\tmaterial.specularF90 *= 1.0 - yarnFuzz;',
+    );
     shader.fragmentShader = fs;
   });
 }

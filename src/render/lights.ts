@@ -21,9 +21,13 @@ export interface LightingOptions {
   keyIntensity: number;
   /** key light direction in the camera frame: x right, y up, z toward the camera. */
   keyDirection: [number, number, number];
-  shadowMapSize: number;
-  /** VSM blur radius in shadow-map texels. */
-  shadowRadius: number;
+  /** shadow-map resolution is chosen for this many texels per mm of fabric… */
+  shadowTexelsPerMm: number;
+  /** …within these bounds (a single loop needs few texels; software GL pays for every one). */
+  shadowMapMin: number;
+  shadowMapMax: number;
+  /** width of the soft VSM penumbra in mm (converted to a blur radius in texels). */
+  shadowPenumbraMm: number;
   shadowBlurSamples: number;
   /** depth bias in units of the shadow camera's [0, 1] depth range (negative: toward the light). */
   shadowBias: number;
@@ -36,8 +40,10 @@ export const LIGHTING_DEFAULTS: LightingOptions = {
   ambientWithKey: 0.7,
   keyIntensity: 2.6,
   keyDirection: [-0.55, 0.75, 1],
-  shadowMapSize: 2048,
-  shadowRadius: 5,
+  shadowTexelsPerMm: 32,
+  shadowMapMin: 512,
+  shadowMapMax: 2048,
+  shadowPenumbraMm: 0.12,
   shadowBlurSamples: 12,
   shadowBias: -0.0015,
   shadowNormalBias: 0.02,
@@ -53,7 +59,7 @@ export function createLightRig(): LightRig {
   const group = new Group();
   group.name = 'lights';
   const ambient = new AmbientLight(0xffffff, 1);
-  const key = new DirectionalLight(0xfff6ec, 1);
+  const key = new DirectionalLight(0xffffff, 1);
   key.name = 'key';
   group.add(ambient, key, key.target);
   return { group, ambient, key };
@@ -112,9 +118,11 @@ function fitShadowCamera(key: DirectionalLight, min: Vector3, max: Vector3, rece
     y0 = Math.min(y0, p.y); y1 = Math.max(y1, p.y);
     z0 = Math.min(z0, p.z); z1 = Math.max(z1, p.z);
   }
-  // a margin of a few blur radii so the softened edge of the map never reaches the fabric.
   const extent = Math.max(x1 - x0, y1 - y0);
-  const margin = extent * (2 * o.shadowRadius / o.shadowMapSize) + 0.02 * extent + 0.05;
+  const size = shadowMapSizeFor(extent, o);
+  const radius = Math.min(Math.max(o.shadowPenumbraMm * (size / extent), 1.5), o.shadowBlurSamples * 0.75);
+  // a margin of a few blur radii so the softened edge of the map never reaches the fabric.
+  const margin = extent * ((2 * radius) / size) + 0.02 * extent + 0.05;
   cam.left = x0 - margin; cam.right = x1 + margin;
   cam.bottom = y0 - margin; cam.top = y1 + margin;
   if (receiver) {
@@ -134,10 +142,17 @@ function fitShadowCamera(key: DirectionalLight, min: Vector3, max: Vector3, rece
   cam.near = Math.max(-z1 - depthMargin, 1e-3);
   cam.far = -z0 + depthMargin;
   cam.updateProjectionMatrix();
-  shadow.mapSize.set(o.shadowMapSize, o.shadowMapSize);
-  shadow.radius = o.shadowRadius;
+  shadow.mapSize.set(size, size);
+  shadow.radius = radius;
   shadow.blurSamples = o.shadowBlurSamples;
   shadow.bias = o.shadowBias;
   shadow.normalBias = o.shadowNormalBias;
   shadow.needsUpdate = true;
+}
+
+/** Power-of-two map size giving about `shadowTexelsPerMm` over `extentMm`, clamped. */
+export function shadowMapSizeFor(extentMm: number, o: LightingOptions = LIGHTING_DEFAULTS): number {
+  const want = Math.max(extentMm, 1e-3) * o.shadowTexelsPerMm;
+  const pow2 = 2 ** Math.ceil(Math.log2(want));
+  return Math.min(Math.max(pow2, o.shadowMapMin), o.shadowMapMax);
 }

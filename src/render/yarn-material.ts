@@ -55,7 +55,7 @@ export const YARN_MATERIAL_DEFAULTS: YarnMaterialOptions = {
   sheenRoughness: 0.6,
   aoIntensity: 1,
   minRoughness: 0.6,
-  specularIntensity: 0.5,
+  specularIntensity: 0.35,
 };
 
 export interface YarnMaterialSet {
@@ -127,7 +127,7 @@ export function createYarnMaterial(input: YarnMaterialInput, options: YarnMateri
 function sheenColorFor(meanColor: [number, number, number], tint: Color): Color {
   const c = new Color(meanColor[0], meanColor[1], meanColor[2]).multiply(tint);
   const max = Math.max(c.r, c.g, c.b, 1e-3);
-  return c.multiplyScalar(Math.min(1 / max, 3)).lerp(new Color(1, 1, 1), 0.25);
+  return c.multiplyScalar(Math.min(1 / max, 3)).lerp(new Color(1, 1, 1), 0.4);
 }
 
 function addRoughnessFloor(m: MeshPhysicalMaterial, floor: number): void {

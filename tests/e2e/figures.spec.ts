@@ -1,0 +1,122 @@
+/**
+ * Golden screenshots of the fuzzy-yarn paper's figures, each family with a negative check:
+ * the same scene with the loop 10 % taller must be REPORTED as a mismatch by the same
+ * comparator, so the tolerance provably passes on a re-run and fails when the geometry changes.
+ *
+ *   Fig. 7 — one loop (wales 1, courses 1) in the tube, smooth-ribbon and grooved-ribbon
+ *            models, front (a–c) and left/side (d–f) views;
+ *   Fig. 8 — grooved ribbon: loop front/side (a, b) and a small fabric front/side (c, d);
+ *   Fig. 9 — one fabric under the four lighting presets: none, ambient, + directional, + VSM.
+ */
+import { expect, test } from '@playwright/test';
+import type { Page, TestInfo } from '@playwright/test';
+import { COMPARE_DEFAULTS, compareWithExistingGolden, compareWithGolden, describeDiff, diffImages } from './golden';
+import { canvasShot, currentSpec, loadSpec, openPage, pixelStats } from './page-helpers';
+
+type Spec = Record<string, unknown> & { loop?: { width: number; height: number; depth: number } };
+
+const loopSpec = (model: string, view: string, extra: Partial<Spec> = {}): Spec => ({
+  version: 1,
+  wales: 1,
+  courses: 1,
+  yarns: [{ id: 'a', model, coreDiameter: 1, fuzzWidth: 0.7, appearance: 'builtin:fuzzy' }],
+  mesh: { samplesPerLoop: 64, radialSegments: 12 },
+  seed: 1,
+  render: { view, lighting: 'vsm' },
+  ...extra,
+});
+
+const fig8Yarn = [{ id: 'a', model: 'grooved-ribbon', coreDiameter: 1, fuzzWidth: 0.9, appearance: 'builtin:red' }];
+const fig8Loop = (view: string): Spec => ({ ...loopSpec('grooved-ribbon', view), yarns: fig8Yarn });
+const fig8Fabric = (view: string): Spec => ({
+  version: 1,
+  wales: 6,
+  courses: 5,
+  yarns: fig8Yarn,
+  mesh: { samplesPerLoop: 32, radialSegments: 8 },
+  render: { view, lighting: 'vsm' },
+});
+const fig9Fabric = (lighting: string): Spec => ({
+  version: 1,
+  wales: 6,
+  courses: 5,
+  yarns: [{ id: 'a', model: 'grooved-ribbon', coreDiameter: 1, fuzzWidth: 0.7, appearance: 'builtin:fuzzy' }],
+  mesh: { samplesPerLoop: 32, radialSegments: 8 },
+  render: { view: 'front', lighting },
+});
+
+async function render(page: Page, spec: Spec): Promise<Buffer> {
+  const { error } = await loadSpec(page, spec);
+  expect(error, 'the figure spec is valid').toBeNull();
+  return canvasShot(page);
+}
+
+async function checkGolden(page: Page, info: TestInfo, name: string, spec: Spec): Promise<void> {
+  const shot = await render(page, spec);
+  // a golden of an empty frame would prove nothing.
+  expect(pixelStats(shot).foreground, `${name} shows yarn`).toBeGreaterThan(0.01);
+  const r = compareWithGolden(name, shot);
+  info.annotations.push({ type: 'golden', description: r.status === 'created' ? `${name}: golden written` : describeDiff(name, r) });
+  if (!r.match) {
+    await info.attach(`${name}-actual.png`, { body: shot, contentType: 'image/png' });
+    if (r.diffPng) await info.attach(`${name}-diff.png`, { body: r.diffPng, contentType: 'image/png' });
+  }
+  expect(r.match, describeDiff(name, r)).toBe(true);
+}
+
+/** Same scene, loop height +10 %: the comparator must call it a mismatch. */
+async function checkNegative(page: Page, info: TestInfo, name: string, spec: Spec): Promise<void> {
+  await loadSpec(page, spec);
+  const normalized = (await currentSpec(page)) as Spec;
+  const taller: Spec = { ...spec, loop: { ...normalized.loop!, height: normalized.loop!.height * 1.1 } };
+  const shot = await render(page, taller);
+  const r = compareWithExistingGolden(name, shot);
+  info.annotations.push({ type: 'negative', description: `loop height +10 % vs ${describeDiff(name, r)}` });
+  expect(r.match, `loop height +10 % must not pass as ${describeDiff(name, r)}`).toBe(false);
+  expect(r.fraction).toBeGreaterThan(COMPARE_DEFAULTS.maxDiffFraction * 2);
+}
+
+test.describe.configure({ mode: 'serial' });
+
+test.beforeEach(async ({ page }) => {
+  await openPage(page, 'embed.html');
+});
+
+test('Fig. 7 — one loop in the three yarn models, front and left views', async ({ page }, info) => {
+  const panels: [string, string, string][] = [
+    ['fig7a-tube-front', 'tube', 'front'],
+    ['fig7b-ribbon-front', 'ribbon', 'front'],
+    ['fig7c-grooved-front', 'grooved-ribbon', 'front'],
+    ['fig7d-tube-side', 'tube', 'side'],
+    ['fig7e-ribbon-side', 'ribbon', 'side'],
+    ['fig7f-grooved-side', 'grooved-ribbon', 'side'],
+  ];
+  for (const [name, model, view] of panels) await checkGolden(page, info, name, loopSpec(model, view));
+  await checkNegative(page, info, 'fig7b-ribbon-front', loopSpec('ribbon', 'front'));
+  await checkNegative(page, info, 'fig7f-grooved-side', loopSpec('grooved-ribbon', 'side'));
+});
+
+test('Fig. 8 — grooved-ribbon loop and fabric, front and side views', async ({ page }, info) => {
+  await checkGolden(page, info, 'fig8a-loop-front', fig8Loop('front'));
+  await checkGolden(page, info, 'fig8b-loop-side', fig8Loop('side'));
+  await checkGolden(page, info, 'fig8c-fabric-front', fig8Fabric('front'));
+  await checkGolden(page, info, 'fig8d-fabric-side', fig8Fabric('side'));
+  await checkNegative(page, info, 'fig8c-fabric-front', fig8Fabric('front'));
+});
+
+test('Fig. 9 — one fabric under the four lighting presets', async ({ page }, info) => {
+  const presets: [string, string][] = [
+    ['fig9a-none', 'none'],
+    ['fig9b-ambient', 'ambient'],
+    ['fig9c-directional', 'directional'],
+    ['fig9d-vsm', 'vsm'],
+  ];
+  const shots: Buffer[] = [];
+  for (const [name, lighting] of presets) {
+    await checkGolden(page, info, name, fig9Fabric(lighting));
+    shots.push(await canvasShot(page));
+  }
+  // each preset changes the picture: the presets really differ.
+  for (let i = 1; i < shots.length; i++) expect(diffImages(shots[i], shots[i - 1]).fraction).toBeGreaterThan(0.02);
+  await checkNegative(page, info, 'fig9d-vsm', fig9Fabric('vsm'));
+});
