@@ -1,7 +1,7 @@
 /** Yarn appearances known to the page: the built-in procedural yarns (generated once, cached there). */
-import { builtinAppearance } from '../image/procedural-yarn';
+import { appearanceById } from '../image/appearance-registry';
 import type { YarnAppearance } from '../yarn/appearance';
 
 export function resolveAppearance(id: string): YarnAppearance {
-  return builtinAppearance(id);
+  return appearanceById(id);
 }

@@ -4,7 +4,7 @@ import { buildFabric } from '../fabric/build';
 import { dumpCenterlines } from '../fabric/centerline-dump';
 import { objChunks } from '../fabric/obj-export';
 import { SpecError, parseSpec } from '../fabric/spec';
-import { builtinAppearance } from '../image/procedural-yarn';
+import { appearanceById } from '../image/appearance-registry';
 import { UsageError } from './cli-error';
 import { loadSpecFile } from './load-spec';
 
@@ -85,7 +85,7 @@ async function buildCommand(args: string[]): Promise<number> {
     }
   }
   if (dump === 'centerlines') {
-    process.stdout.write(JSON.stringify(dumpCenterlines(fabric, (id) => builtinAppearance(id).meanColor)) + '\n');
+    process.stdout.write(JSON.stringify(dumpCenterlines(fabric, (id) => appearanceById(id).meanColor)) + '\n');
   }
   if (values.stats || (dump === undefined && out === undefined)) {
     process.stdout.write(JSON.stringify(fabric.stats) + '\n');

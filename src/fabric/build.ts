@@ -1,4 +1,4 @@
-import { builtinAppearance } from '../image/procedural-yarn';
+import { appearanceById } from '../image/appearance-registry';
 import { giveBack } from '../yarn/typed-array-pool';
 import type { Bounds, BuiltFabric } from './built-fabric';
 import type { FabricSpec, YarnSpec } from './spec-types';
@@ -13,7 +13,7 @@ const now = (): number => (typeof performance !== 'undefined' ? performance.now(
 
 /** Build the whole fabric of a (normalized) spec: the pure function between spec and render/. */
 export function buildFabric(spec: FabricSpec, options: BuildOptions = {}): BuiltFabric {
-  const resolve = options.appearanceOf ?? ((yarn: YarnSpec) => builtinAppearance(yarn.appearance));
+  const resolve = options.appearanceOf ?? ((yarn: YarnSpec) => appearanceById(yarn.appearance));
   // Appearances are resolved (and built-in maps generated, once) before the clock starts:
   // buildMs is the geometry build.
   const appearances = new Map(spec.yarns.map((y) => [y, resolve(y)]));

@@ -17,9 +17,12 @@ export interface YarnSpec {
   model: YarnModel;
   /** core diameter 2r in mm. */
   coreDiameter: number;
-  /** fuzz width on each side of the core in mm: texture width H = coreDiameter + 2·fuzzWidth. */
+  /**
+   * fuzz width on each side of the core in mm: texture width H = coreDiameter + 2·fuzzWidth.
+   * Input may say "auto" (the default): taken from the appearance's core ratio.
+   */
   fuzzWidth: number;
-  /** which appearance (map set) the yarn uses: "builtin:fuzzy", "builtin:smooth", … */
+  /** which appearance (map set) the yarn uses: "builtin:fuzzy", "sample:mohair", "photo:<id>" */
   appearance: string;
   /** sRGB hex tint multiplied into the albedo ("#ffffff" keeps the photo's colour). */
   color: string;

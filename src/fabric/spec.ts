@@ -1,3 +1,4 @@
+import { APPEARANCE_ID, coreRatioOf } from '../image/appearance-registry';
 import { defaultWeftLoop } from '../loops/weft-loop';
 import { chartOf, readChartSpec } from './chart/chart-spec';
 import { tiledChart } from './chart/tiled-chart';
@@ -30,9 +31,8 @@ const VIEWS: readonly ViewName[] = ['front', 'back', 'side', 'iso'];
 const LIGHTINGS: readonly LightingPreset[] = ['none', 'ambient', 'directional', 'vsm'];
 const REPLICATE: readonly ReplicateMode[] = ['auto', 'never', 'always'];
 const HEX_COLOR = /^#[0-9a-fA-F]{6}$/;
-const APPEARANCE_ID = /^builtin:[a-z0-9-]+$/;
 
-/** Default fuzz width relative to the core diameter. */
+/** Fuzz width relative to the core diameter when the appearance does not say (it always does). */
 export const DEFAULT_FUZZ_RATIO = 0.6;
 
 /** The built-in sample: a jersey of the fuzzy built-in yarn in the grooved-ribbon model. */
@@ -90,15 +90,35 @@ function readYarns(top: JsonObject): YarnSpec[] {
     seen.add(id);
     const model = readEnum(o, 'model', path, MODELS, 'grooved-ribbon');
     const coreDiameter = readNumber(o, 'coreDiameter', path, SPEC_LIMITS.coreDiameter.min, SPEC_LIMITS.coreDiameter.max, 1.0);
-    const fuzzWidth = readNumber(o, 'fuzzWidth', path, SPEC_LIMITS.fuzzWidth.min, SPEC_LIMITS.fuzzWidth.max, DEFAULT_FUZZ_RATIO * coreDiameter);
-    const appearance = readString(o, 'appearance', path, APPEARANCE_ID, 'a built-in appearance such as "builtin:fuzzy"', 'builtin:fuzzy');
+    const appearance = readString(o, 'appearance', path, APPEARANCE_ID, 'an appearance id such as "builtin:fuzzy", "sample:mohair" or "photo:…"', 'builtin:fuzzy');
+    const ratio = coreRatioOf(appearance);
+    if (ratio === undefined) {
+      throw new SpecError(join(path, 'appearance'), `${join(path, 'appearance')} "${appearance}" is not loaded; use a built-in yarn (builtin:fuzzy, builtin:smooth, builtin:red), a sample or a photo added in this session.`);
+    }
+    const fuzzWidth =
+      o.fuzzWidth === undefined || o.fuzzWidth === 'auto'
+        ? autoFuzzWidth(coreDiameter, ratio)
+        : readNumber(o, 'fuzzWidth', path, SPEC_LIMITS.fuzzWidth.min, SPEC_LIMITS.fuzzWidth.max);
     const color = readString(o, 'color', path, HEX_COLOR, 'a hex colour like "#ffffff"', '#ffffff');
     return { id, model, coreDiameter, fuzzWidth, appearance, color };
   });
 }
 
 function defaultYarn(): YarnSpec {
-  return { id: 'a', model: 'grooved-ribbon', coreDiameter: 1.0, fuzzWidth: DEFAULT_FUZZ_RATIO, appearance: 'builtin:fuzzy', color: '#ffffff' };
+  const fuzzWidth = autoFuzzWidth(1.0, coreRatioOf('builtin:fuzzy') ?? 1 / (1 + 2 * DEFAULT_FUZZ_RATIO));
+  return { id: 'a', model: 'grooved-ribbon', coreDiameter: 1.0, fuzzWidth, appearance: 'builtin:fuzzy', color: '#ffffff' };
+}
+
+/**
+ * `fuzzWidth: "auto"` (the default): the fuzz the yarn image shows. The image's core band is the
+ * share k = X/N of its width H (Eq. 3–4), so for a core of D mm, H = D/k and each fuzz band is
+ * (H − D)/2 — two yarns with the same core but longer fuzz get wider sections but the same core
+ * spacing (Fig. 3, Fig. 6d–f). Rounded to 0.01 mm, capped at the spec's limit.
+ */
+export function autoFuzzWidth(coreDiameter: number, coreRatio: number): number {
+  const k = Math.min(1, Math.max(0.02, coreRatio));
+  const f = (coreDiameter * (1 / k - 1)) / 2;
+  return Math.min(SPEC_LIMITS.fuzzWidth.max, Math.round(f * 100) / 100);
 }
 
 function readLoop(top: JsonObject, coreDiameter: number): LoopSpec {

@@ -28,9 +28,19 @@ describe('FabricSpec v1', () => {
     expect(spec.wales).toBe(20);
     expect(spec.courses).toBe(20);
     expect(spec.yarns[0]).toMatchObject({ id: 'a', model: 'tube', coreDiameter: 1, appearance: 'builtin:fuzzy', color: '#ffffff' });
-    expect(spec.yarns[0].fuzzWidth).toBeCloseTo(0.6);
+    // fuzzWidth "auto": from the appearance's core ratio k (builtin:fuzzy, k = 0.34): D·(1/k − 1)/2
+    expect(spec.yarns[0].fuzzWidth).toBeCloseTo((1 / 0.34 - 1) / 2, 2);
     expect(spec.loop).toEqual({ width: 4, height: 3.3, depth: 1 });
     expect(spec.render).toEqual({ view: 'front', lighting: 'vsm', background: '#1e2226' });
+  });
+
+  it('takes the fuzz width from the appearance unless given: same core, longer fuzz, wider yarn', () => {
+    const smooth = parseSpec({ ...MINIMAL, yarns: [{ id: 'a', coreDiameter: 2, appearance: 'builtin:smooth' }] }).yarns[0];
+    const fuzzy = parseSpec({ ...MINIMAL, yarns: [{ id: 'a', coreDiameter: 2, appearance: 'builtin:fuzzy', fuzzWidth: 'auto' }] }).yarns[0];
+    expect(smooth.coreDiameter).toBe(fuzzy.coreDiameter);
+    expect(fuzzy.fuzzWidth).toBeGreaterThan(smooth.fuzzWidth);
+    expect(parseSpec({ ...MINIMAL, yarns: [{ id: 'a', fuzzWidth: 0.25 }] }).yarns[0].fuzzWidth).toBe(0.25);
+    expect(messageOf({ ...MINIMAL, yarns: [{ id: 'a', appearance: 'photo:nope' }] })).toContain('yarns[0].appearance "photo:nope" is not loaded');
   });
 
   it('accepts ribbon and grooved-ribbon models', () => {
