@@ -3,6 +3,7 @@ import { extname } from 'node:path';
 import { applyOverride, parseSpec } from '../fabric/spec';
 import type { FabricSpec } from '../fabric/spec-types';
 import { UsageError } from './cli-error';
+import { registerSampleAppearances } from './sample-appearances';
 
 /** Read a spec document from a file, apply `--set` overrides in order, validate. */
 export async function loadSpecFile(path: string, overrides: readonly string[]): Promise<{ spec: FabricSpec; document: unknown }> {
@@ -25,6 +26,7 @@ export async function loadSpecFile(path: string, overrides: readonly string[]): 
     throw new UsageError(`${path} is not valid JSON: ${jsonErrorWhere(text, err)}.`);
   }
   for (const o of overrides) document = applyOverride(document, o);
+  await registerSampleAppearances(document);
   return { spec: parseSpec(document), document };
 }
 
