@@ -3,6 +3,7 @@ import { clearPool, setPoolLimit } from '../src/yarn/typed-array-pool';
 import { parseSpec } from '../src/fabric/spec';
 import { catmullRomTubeBaseline, nurbsTubeBaseline } from './baselines';
 import { medianMs } from './stats';
+import { printPhotoBench, runPhotoBench } from './photo-bench';
 
 /**
  * `npm run bench`: Table 1 of the fuzzy-yarn paper (plain stitch, loop by loop) on this machine:
@@ -82,10 +83,12 @@ export async function runBench(options: { json: boolean; runs?: number }): Promi
     });
     if (!options.json) process.stderr.write(`measured ${n}×${n}\n`);
   }
+  const photo = runPhotoBench({ runs });
   if (options.json) {
-    process.stdout.write(JSON.stringify({ runs, machine: `${process.platform} ${process.arch}, node ${process.version}`, jersey: rows }, null, 2) + '\n');
+    process.stdout.write(JSON.stringify({ runs, machine: `${process.platform} ${process.arch}, node ${process.version}`, jersey: rows, photo }, null, 2) + '\n');
   } else {
     printTable(rows, runs);
+    printPhotoBench(photo);
   }
   return rows;
 }

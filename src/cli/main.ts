@@ -10,6 +10,7 @@ import { loadSpecFile } from './load-spec';
 
 const USAGE = `usage:
   yarnlab build  <spec.json> [--set key=value]… [--stats] [--dump centerlines] [--out fabric.obj]
+  yarnlab maps   <photo.png|jpg> --out <dir> [--threshold 0-255] [--px-per-mm N | --tex N] [--angle DEG] [--crop x,y,w,h]
   yarnlab render <spec.json> --out shot.png [--set key=value]… [--width W --height H --view front|back|side|iso --lighting none|ambient|directional|vsm]
   yarnlab bench  [--json]`;
 
@@ -20,6 +21,10 @@ export async function main(argv: string[]): Promise<number> {
     switch (command) {
       case 'build':
         return await buildCommand(rest);
+      case 'maps': {
+        const { mapsCommand } = await import('./maps-command');
+        return await mapsCommand(rest);
+      }
       case 'render':
         return await renderCommand(rest);
       case 'bench':
@@ -31,7 +36,7 @@ export async function main(argv: string[]): Promise<number> {
         process.stdout.write(USAGE + '\n');
         return command === undefined ? 2 : 0;
       default:
-        throw new UsageError(`unknown command "${command}"; the commands are build, render and bench.`);
+        throw new UsageError(`unknown command "${command}"; the commands are build, maps, render and bench.`);
     }
   } catch (err) {
     if (err instanceof UsageError || err instanceof SpecError) {

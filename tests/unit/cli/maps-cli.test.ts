@@ -1,0 +1,80 @@
+/**
+ * `yarnlab maps` (DESIGN.md "CLI"): the seven maps and yarn.json for a photo, and bad input as
+ * one `error:` line with exit code 2.
+ */
+import { execFile } from 'node:child_process';
+import { mkdtempSync, readFileSync, writeFileSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import { join } from 'node:path';
+import { promisify } from 'node:util';
+import { PNG } from 'pngjs';
+import { describe, expect, it } from 'vitest';
+
+const run = promisify(execFile);
+const ROOT = join(import.meta.dirname, '..', '..', '..');
+const BIN = join(ROOT, 'bin', 'yarnlab.mjs');
+const PHOTO = join(ROOT, 'tests', 'fixtures', 'photos', 'imagemagick-yarn.jpg');
+
+async function yarnlab(...args: string[]): Promise<{ code: number; stdout: string; stderr: string }> {
+  try {
+    const { stdout, stderr } = await run(process.execPath, [BIN, ...args], { maxBuffer: 64 * 1024 * 1024 });
+    return { code: 0, stdout, stderr };
+  } catch (e) {
+    const err = e as { code: number; stdout: string; stderr: string };
+    return { code: err.code, stdout: err.stdout, stderr: err.stderr };
+  }
+}
+
+const dir = mkdtempSync(join(tmpdir(), 'yarnlab-maps-'));
+
+describe('yarnlab maps', () => {
+  it('writes the seven maps and yarn.json', async () => {
+    const out = join(dir, 'maps');
+    const { code, stdout, stderr } = await yarnlab('maps', PHOTO, '--out', out, '--px-per-mm', '40');
+    expect(stderr).toBe('');
+    expect(code).toBe(0);
+    const yarn = JSON.parse(readFileSync(join(out, 'yarn.json'), 'utf8'));
+    expect(JSON.parse(stdout)).toEqual(yarn);
+    for (const key of ['width', 'height', 'threshold', 'periodPx', 'opacityRatioA', 'fuzzRatioC', 'coreRatio', 'coreDiameterPx', 'angleDeg', 'crop', 'autoThreshold']) {
+      expect(yarn, key).toHaveProperty(key);
+    }
+    expect(yarn.coreDiameterMm).toBeCloseTo(yarn.coreDiameterPx / 40, 3);
+    expect(yarn.threshold).toBe(yarn.autoThreshold);
+    for (const name of ['albedo', 'opacity', 'roughness', 'metalness', 'height', 'normal', 'ao']) {
+      const png = PNG.sync.read(readFileSync(join(out, `${name}.png`)));
+      expect([png.width, png.height], name).toEqual([yarn.width, yarn.height]);
+    }
+  });
+
+  it('takes a manual threshold', async () => {
+    const { code, stdout } = await yarnlab('maps', PHOTO, '--out', join(dir, 't'), '--threshold', '50');
+    expect(code).toBe(0);
+    expect(JSON.parse(stdout).threshold).toBe(50);
+  });
+
+  it('refuses bad input with one error line and exit code 2', async () => {
+    const text = join(dir, 'notes.png');
+    writeFileSync(text, 'these are not pixels');
+    const cases: [string[], RegExp][] = [
+      [['maps', text, '--out', join(dir, 'x')], /notes\.png is not a PNG, JPEG or WebP image/],
+      [['maps', join(dir, 'missing.jpg'), '--out', join(dir, 'x')], /cannot read .*missing\.jpg: no such file/],
+      [['maps', PHOTO], /maps needs --out <dir>/],
+      [['maps', PHOTO, '--out', join(dir, 'x'), '--threshold', '300'], /--threshold must be a number from 0 to 255/],
+      [['maps', PHOTO, '--out', join(dir, 'x'), '--px-per-mm', '0'], /--px-per-mm must be a positive number/],
+    ];
+    for (const [args, pattern] of cases) {
+      const { code, stderr } = await yarnlab(...args);
+      expect(code, args.join(' ')).toBe(2);
+      expect(stderr).toMatch(/^error: /);
+      expect(stderr.split('\n')[0]).toMatch(pattern);
+    }
+    // a photo with no yarn: one line
+    const blank = new PNG({ width: 120, height: 80 });
+    blank.data.fill(200);
+    writeFileSync(join(dir, 'blank.png'), PNG.sync.write(blank));
+    const { code, stderr } = await yarnlab('maps', join(dir, 'blank.png'), '--out', join(dir, 'x'));
+    expect(code).toBe(2);
+    expect(stderr.trimEnd().split('\n')).toHaveLength(1);
+    expect(stderr).toMatch(/^error: blank\.png shows no yarn/);
+  });
+});
