@@ -1,5 +1,6 @@
 /**
- * Shared start-up of both pages: viewer on the canvas, controller, page API, and the first
+ * Shared start-up of both pages: viewer on the canvas, controller, photo controller (samples
+ * named by a spec are analysed in the worker before it is built), page API, and the first
  * fabric: `?spec=` when given (an invalid one shows its message over the default sample).
  */
 import { DEFAULT_SPEC } from '../fabric/spec';
@@ -9,18 +10,23 @@ import { FabricController } from './fabric-controller';
 import type { ControllerHooks } from './fabric-controller';
 import { installPageApi } from './page-api';
 import { setPageState, userMessage } from './page-state';
+import { PhotoController } from './photo-controller';
+import type { PhotoHooks } from './photo-controller';
 import { specFromUrl } from './url-spec';
 
 export interface Booted {
   viewer: FabricViewer;
   controller: FabricController;
+  photos: PhotoController;
 }
 
-export function boot(canvas: HTMLCanvasElement, hooks: ControllerHooks = {}): Booted {
+export function boot(canvas: HTMLCanvasElement, hooks: ControllerHooks = {}, photoHooks: PhotoHooks = {}): Booted {
   setPageState('loading');
   const viewer = new FabricViewer(canvas, resolveAppearance);
   const controller = new FabricController(viewer, hooks);
-  installPageApi(controller, viewer);
+  const photos = new PhotoController(controller, viewer, photoHooks);
+  controller.setAppearanceLoader((ids) => photos.ensureAppearances(ids));
+  installPageApi(controller, viewer, photos);
   const fromUrl = specFromUrl();
   const first = fromUrl ?? DEFAULT_SPEC;
   controller.load(first).catch(async (error: unknown) => {
@@ -32,5 +38,5 @@ export function boot(canvas: HTMLCanvasElement, hooks: ControllerHooks = {}): Bo
   window.addEventListener('resize', () => {
     if (viewer.resize()) viewer.requestRender();
   });
-  return { viewer, controller };
+  return { viewer, controller, photos };
 }

@@ -1,39 +1,70 @@
 /**
- * index.html: the designer page — side panel + canvas. Control changes rebuild live while
- * dragging, coalesced to at most one rebuild per animation frame.
+ * index.html: the designer page — side panel + canvas (+ the photo panel when the yarn comes
+ * from a photo). Control changes rebuild live while dragging, coalesced to at most one rebuild
+ * per animation frame. A yarn photo dropped on the canvas (or opened with #photo-input, or a
+ * sample picked in the yarn list) is analysed in a worker and put on the first yarn.
  */
 import { BUILTIN_YARNS } from '../image/procedural-yarn';
 import type { FabricSpec, FabricStats } from '../fabric/spec-types';
 import { boot } from './boot';
 import { Panel } from './panel';
+import type { AppearanceGroup } from './panel';
+import { installPhotoDrop } from './photo-drop';
+import { PhotoPanel } from './photo-panel';
+import type { PhotoProgress } from './photo-controller';
+import type { SampleInfo } from './photo-controller';
 import { urlForSpec } from './url-spec';
 
 const canvas = document.getElementById('viewport') as HTMLCanvasElement;
 const panelRoot = document.getElementById('controls') as HTMLElement;
 const statsEl = document.getElementById('stats');
+const stage = document.getElementById('stage') as HTMLElement;
+const progressEl = document.getElementById('photo-progress');
+const progressBar = progressEl?.querySelector('progress') ?? null;
+const progressText = document.getElementById('photo-progress-text');
 
 let fromPanel = false;
 let urlTimer = 0;
+let samples: SampleInfo[] = [];
 
 function showStats(stats: FabricStats | null): void {
   if (!statsEl || !stats) return;
   statsEl.textContent = `${stats.loops.toLocaleString('en-US')} loops · ${stats.vertices.toLocaleString('en-US')} vertices · ${stats.triangles.toLocaleString('en-US')} triangles · built in ${stats.buildMs} ms`;
 }
 
-const { controller, viewer } = boot(canvas, {
-  onSpec(spec) {
-    if (!fromPanel) panel.reflect(spec);
-    showStats(controller.stats());
-    // keep the address bar shareable, but not on every frame of a drag.
-    clearTimeout(urlTimer);
-    urlTimer = window.setTimeout(() => history.replaceState(null, '', urlForSpec(spec)), 400);
+function showProgress(p: PhotoProgress | null): void {
+  photoPanel?.setBusy(p !== null);
+  if (!progressEl) return;
+  progressEl.hidden = p === null;
+  if (!p) return;
+  if (progressBar) progressBar.value = p.fraction;
+  if (progressText) progressText.textContent = `${p.name}: ${p.stage}…`;
+}
+
+const { controller, viewer, photos } = boot(
+  canvas,
+  {
+    onSpec(spec) {
+      if (!fromPanel) panel.reflect(spec);
+      else panel.reflectResolved(spec);
+      photoPanel.show(photos.viewFor(spec.yarns[0].appearance));
+      showStats(controller.stats());
+      // keep the address bar shareable, but not on every frame of a drag.
+      clearTimeout(urlTimer);
+      urlTimer = window.setTimeout(() => history.replaceState(null, '', urlForSpec(spec)), 400);
+    },
   },
-});
+  {
+    onProgress: showProgress,
+    onAppearances: () => updatePicker(),
+    onView: (view) => photoPanel.show(view),
+  },
+);
 
 let pending: FabricSpec | null = null;
 let scheduled = 0;
-const appearances = Object.entries(BUILTIN_YARNS).map(([id, y]) => ({ id, label: y.label }));
-const panel = new Panel(panelRoot, appearances, (spec) => {
+const builtins = Object.entries(BUILTIN_YARNS).map(([id, y]) => ({ id, label: y.label }));
+const panel = new Panel(panelRoot, builtins, (spec) => {
   pending = spec;
   if (scheduled) return;
   scheduled = requestAnimationFrame(() => {
@@ -48,6 +79,48 @@ const panel = new Panel(panelRoot, appearances, (spec) => {
       fromPanel = false;
     }
   });
+});
+
+function updatePicker(): void {
+  const groups: AppearanceGroup[] = [
+    { label: 'Built-in yarns', options: builtins },
+    { label: 'Sample photos (synthetic)', options: samples.map((s) => ({ id: `sample:${s.id}`, label: s.label })) },
+    { label: 'Your photos', options: photos.photoAppearances() },
+  ];
+  panel.setAppearances(groups);
+}
+
+// the photo row in the Yarn section: open a file, or bring the photo panel back
+const photoRow = document.createElement('div');
+photoRow.className = 'row photo-open';
+photoRow.innerHTML =
+  '<span class="label">Photo</span>' +
+  '<label class="button" for="photo-input">Open photo…</label>' +
+  '<input type="file" id="photo-input" class="visually-hidden" accept="image/jpeg,image/png,image/webp" />' +
+  '<button type="button" id="photo-panel-show" hidden title="Show the photo panel">Details</button>';
+const photoHint = document.createElement('p');
+photoHint.className = 'hint';
+photoHint.textContent = '…or drop a JPEG, PNG or WebP photo of one yarn on the fabric.';
+panel.section('Yarn')?.append(photoRow, photoHint);
+const showButton = photoRow.querySelector('#photo-panel-show') as HTMLButtonElement;
+
+const photoPanelRoot = document.getElementById('photo-panel') as HTMLElement;
+const photoPanel = new PhotoPanel(photoPanelRoot, photos, (visible) => {
+  document.body.classList.toggle('with-photo', visible);
+  showButton.hidden = visible || photos.viewFor(controller.current?.yarns[0].appearance ?? '') === null;
+  // the canvas changed width: frame the fabric again for its new aspect
+  const spec = controller.current;
+  if (viewer.resize() && spec) viewer.setRenderSpec(spec.render);
+});
+showButton.addEventListener('click', () => photoPanel.setVisible(true));
+
+installPhotoDrop(stage, document.getElementById('drop-hint'), photoRow.querySelector('#photo-input'), (file) => {
+  photos.loadPhoto(file, file.name).catch(() => undefined); // errors are shown in #message
+});
+
+void photos.samples().then((list) => {
+  samples = list;
+  updatePicker();
 });
 
 document.getElementById('reset-view')?.addEventListener('click', () => {

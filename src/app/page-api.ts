@@ -1,10 +1,16 @@
 /**
  * `window.yarnlab` (DESIGN.md "Page test API"): load(spec) resolves with the stats after the
  * first frame of that spec is rendered; stats() returns the stats of the fabric on screen.
+ * The photo path (issue 3): loadPhoto(bytes | Blob, name) analyses a yarn photo in the worker,
+ * puts it on the first yarn and resolves with the pipeline's report after the first frame;
+ * bad input rejects with the one sentence also shown in #message (the fabric stays).
  */
+import type { YarnPhotoReport } from '../image/analyze-yarn-photo';
 import type { FabricSpec, FabricStats } from '../fabric/spec-types';
 import type { FabricViewer } from '../render/fabric-viewer';
 import type { FabricController } from './fabric-controller';
+import type { PhotoController, PhotoTimings, SampleInfo } from './photo-controller';
+import type { PhotoOptions } from './photo-protocol';
 
 export interface YarnlabPageApi {
   load(spec: unknown): Promise<FabricStats>;
@@ -13,6 +19,27 @@ export interface YarnlabPageApi {
   spec(): FabricSpec | null;
   /** GPU resources held by the renderer (tests check that rebuilds dispose what they replace). */
   renderInfo(): RenderInfo;
+  /**
+   * Analyses a yarn photo (JPEG, PNG or WebP bytes) and puts it on the first yarn; resolves
+   * with the report after the first frame. A newer loadPhoto/loadSample cancels this one (it
+   * rejects with "The photo analysis was cancelled.").
+   */
+  loadPhoto(photo: Blob | ArrayBuffer | ArrayBufferView, name?: string, options?: PhotoOptions): Promise<YarnPhotoReport>;
+  /** Puts a shipped sample (public/samples/samples.json id: cotton, mohair, boucle) on the first yarn. */
+  loadSample(id: string): Promise<YarnPhotoReport>;
+  /** The shipped samples. */
+  samples(): Promise<SampleInfo[]>;
+  /** The photo behind the first yarn's appearance, when it came from a photo or sample this session. */
+  photo(): PhotoInfo | null;
+}
+
+export interface PhotoInfo {
+  appearance: string;
+  label: string;
+  name: string;
+  options: PhotoOptions;
+  report: YarnPhotoReport;
+  timings: PhotoTimings;
 }
 
 export interface RenderInfo {
@@ -28,7 +55,7 @@ declare global {
   }
 }
 
-export function installPageApi(controller: FabricController, viewer: FabricViewer): YarnlabPageApi {
+export function installPageApi(controller: FabricController, viewer: FabricViewer, photos: PhotoController): YarnlabPageApi {
   const api: YarnlabPageApi = {
     load: (spec) => controller.load(spec),
     stats: () => controller.stats(),
@@ -36,6 +63,15 @@ export function installPageApi(controller: FabricController, viewer: FabricViewe
     renderInfo: () => {
       const info = viewer.renderer.info;
       return { geometries: info.memory.geometries, textures: info.memory.textures, programs: info.programs?.length ?? 0, frames: viewer.frames };
+    },
+    loadPhoto: (photo, name, options) => photos.loadPhoto(photo, name, options),
+    loadSample: (id) => photos.loadSample(id),
+    samples: () => photos.samples(),
+    photo: () => {
+      const id = controller.current?.yarns[0]?.appearance;
+      const v = id ? photos.viewFor(id) : null;
+      if (!v) return null;
+      return structuredClone({ appearance: v.id, label: v.label, name: v.source.name, options: v.options, report: v.report, timings: v.timings });
     },
   };
   window.yarnlab = api;

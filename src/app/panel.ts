@@ -2,7 +2,8 @@
  * The designer's side panel: plain DOM controls with labels and stable ids. Every `input`
  * event reads the whole panel into a spec and hands it to `onChange`; the caller coalesces to
  * one rebuild per animation frame. `reflect(spec)` writes a spec (e.g. from `?spec=`) back into
- * the controls.
+ * the controls. Picking another yarn sets its fuzz width to "auto" (the width its image shows,
+ * Fig. 3) and, for a photo or sample yarn, the tint to white (the photo's own colour).
  */
 import { CHART_PRESETS, CHART_PRESET_NAMES } from '../fabric/chart/chart-presets';
 import type { ChartPreset } from '../fabric/chart/chart-presets';
@@ -30,6 +31,11 @@ interface ChoiceDef {
   set(spec: FabricSpec, value: string): void;
 }
 
+export interface AppearanceGroup {
+  label: string;
+  options: readonly { id: string; label: string }[];
+}
+
 interface ColorDef {
   id: string;
   label: string;
@@ -44,7 +50,7 @@ const RANGES: RangeDef[] = [
   { id: 'loop-height', label: 'Loop height', unit: 'mm', min: 0.5, max: 12, step: 0.05, get: (s) => s.loop.height, set: (s, v) => { s.loop.height = v; } },
   { id: 'loop-depth', label: 'Loop depth', unit: 'mm', min: 0, max: 6, step: 0.05, get: (s) => s.loop.depth, set: (s, v) => { s.loop.depth = v; } },
   { id: 'core-diameter', label: 'Core diameter', unit: 'mm', min: 0.1, max: 4, step: 0.05, get: (s) => s.yarns[0].coreDiameter, set: (s, v) => { s.yarns[0].coreDiameter = v; } },
-  { id: 'fuzz-width', label: 'Fuzz width', unit: 'mm', min: 0, max: 4, step: 0.05, get: (s) => s.yarns[0].fuzzWidth, set: (s, v) => { s.yarns[0].fuzzWidth = v; } },
+  { id: 'fuzz-width', label: 'Fuzz width', unit: 'mm', min: 0, max: 4, step: 0.01, get: (s) => s.yarns[0].fuzzWidth, set: (s, v) => { s.yarns[0].fuzzWidth = v; } },
 ];
 
 const MODEL_OPTIONS: { value: YarnModel; label: string }[] = [
@@ -95,6 +101,9 @@ function formatNumber(v: number, step: number): string {
 export class Panel {
   private base: FabricSpec | null = null;
   private readonly choiceDefs: ChoiceDef[];
+  private readonly sections = new Map<string, HTMLFieldSetElement>();
+  /** the yarn picker changed since the last applied spec: its fuzz width follows the new yarn. */
+  private appearancePicked = false;
 
   constructor(
     private readonly root: HTMLElement,
@@ -113,6 +122,7 @@ export class Panel {
       legend.textContent = title;
       fs.append(legend);
       frag.append(fs);
+      this.sections.set(title, fs);
       return fs;
     };
     const fabric = section('Fabric');
@@ -144,7 +154,10 @@ export class Panel {
       select.id = d.id;
       select.name = d.id;
       for (const o of d.options) select.add(new Option(o.label, o.value));
-      select.addEventListener('input', () => this.emit());
+      select.addEventListener('input', () => {
+        if (d.id === 'appearance') this.appearancePicked = true;
+        this.emit();
+      });
       row.append(select);
       parent.append(row);
     }
@@ -162,6 +175,53 @@ export class Panel {
     this.root.append(frag);
   }
 
+  /** A fieldset of the panel by its legend ("Fabric", "Yarn", "Rendering"), to add rows to. */
+  section(title: string): HTMLFieldSetElement | undefined {
+    return this.sections.get(title);
+  }
+
+  /** Rebuilds the yarn picker with these groups (built-in, samples, photos), keeping its value. */
+  setAppearances(groups: readonly AppearanceGroup[]): void {
+    const select = this.el<HTMLSelectElement>('appearance');
+    const value = select.value;
+    select.replaceChildren();
+    for (const g of groups) {
+      if (g.options.length === 0) continue;
+      const og = document.createElement('optgroup');
+      og.label = g.label;
+      for (const o of g.options) og.append(new Option(o.label, o.id));
+      select.append(og);
+    }
+    if (value && ![...select.options].some((o) => o.value === value)) select.add(new Option(value, value));
+    select.value = value;
+  }
+
+  /**
+   * After a panel edit was applied: shows the values the spec resolved that the panel did not
+   * set itself (the "auto" fuzz width and the tint of a newly picked yarn).
+   */
+  reflectResolved(spec: FabricSpec): void {
+    if (!this.appearancePicked) return;
+    this.appearancePicked = false;
+    const fuzz = RANGES.find((d) => d.id === 'fuzz-width') as RangeDef;
+    this.reflectRange(fuzz, fuzz.get(spec));
+    const tint = COLORS.find((d) => d.id === 'yarn-color') as ColorDef;
+    this.el<HTMLInputElement>(tint.id).value = tint.get(spec);
+    if (this.base) {
+      this.base.yarns[0].fuzzWidth = spec.yarns[0].fuzzWidth;
+      this.base.yarns[0].color = spec.yarns[0].color;
+    }
+  }
+
+  private reflectRange(d: RangeDef, v: number): void {
+    const input = this.el<HTMLInputElement>(d.id);
+    // a spec from a URL may lie outside the slider's usual range: widen it rather than clamp.
+    if (v > Number(input.max)) input.max = String(v);
+    if (v < Number(input.min)) input.min = String(v);
+    input.value = String(v);
+    this.el<HTMLOutputElement>(`${d.id}-value`).textContent = `${formatNumber(v, d.step)}${d.unit ? ' ' + d.unit : ''}`;
+  }
+
   private el<T extends HTMLElement>(id: string): T {
     return this.root.querySelector(`#${id}`) as T;
   }
@@ -169,15 +229,8 @@ export class Panel {
   /** Writes `spec` into the controls; later edits start from it. */
   reflect(spec: FabricSpec): void {
     this.base = structuredClone(spec);
-    for (const d of RANGES) {
-      const input = this.el<HTMLInputElement>(d.id);
-      const v = d.get(spec);
-      // a spec from a URL may lie outside the slider's usual range: widen it rather than clamp.
-      if (v > Number(input.max)) input.max = String(v);
-      if (v < Number(input.min)) input.min = String(v);
-      input.value = String(v);
-      this.el<HTMLOutputElement>(`${d.id}-value`).textContent = `${formatNumber(v, d.step)}${d.unit ? ' ' + d.unit : ''}`;
-    }
+    this.appearancePicked = false;
+    for (const d of RANGES) this.reflectRange(d, d.get(spec));
     for (const d of this.choiceDefs) {
       const select = this.el<HTMLSelectElement>(d.id);
       const v = d.get(spec);
@@ -194,6 +247,11 @@ export class Panel {
     for (const d of RANGES) d.set(spec, Number(this.el<HTMLInputElement>(d.id).value));
     for (const d of this.choiceDefs) d.set(spec, this.el<HTMLSelectElement>(d.id).value);
     for (const d of COLORS) d.set(spec, this.el<HTMLInputElement>(d.id).value);
+    if (this.appearancePicked) {
+      const yarn = spec.yarns[0] as unknown as { fuzzWidth: number | 'auto'; appearance: string; color: string };
+      yarn.fuzzWidth = 'auto';
+      if (!yarn.appearance.startsWith('builtin:')) yarn.color = '#ffffff';
+    }
     return spec;
   }
 

@@ -34,6 +34,11 @@ export function geometryFromYarn(y: BuiltYarn, fabricBounds?: Box3): BufferGeome
   return g;
 }
 
+/** material keys start with the appearance id (ids never contain '|'). */
+function appearanceOfKey(key: string): string {
+  return key.slice(0, key.indexOf('|'));
+}
+
 export class FabricScene {
   readonly group = new Group();
   private readonly textures = new TextureCache();
@@ -119,6 +124,23 @@ export class FabricScene {
       if (used.has(key)) continue;
       disposeYarnMaterial(set);
       this.materials.delete(key);
+    }
+    // an appearance the registry no longer knows (a photo's earlier analysis, replaced by the
+    // live preview) will not come back: free its materials and textures now.
+    for (const [key, set] of this.materials) {
+      if (used.has(key) || this.resolvable(appearanceOfKey(key))) continue;
+      disposeYarnMaterial(set);
+      this.materials.delete(key);
+    }
+    this.textures.retain(new Set([...this.materials.keys()].map(appearanceOfKey)));
+  }
+
+  private resolvable(id: string): boolean {
+    try {
+      this.resolveAppearance(id);
+      return true;
+    } catch {
+      return false;
     }
   }
 

@@ -90,6 +90,15 @@ export class TextureCache {
     return t;
   }
 
+  /** Disposes the textures of every appearance not in `ids` (a retired photo's, say). */
+  retain(ids: ReadonlySet<string>): void {
+    for (const [id, t] of this.byId) {
+      if (ids.has(id)) continue;
+      disposeYarnTextures(t);
+      this.byId.delete(id);
+    }
+  }
+
   dispose(): void {
     for (const t of this.byId.values()) disposeYarnTextures(t);
     this.byId.clear();
