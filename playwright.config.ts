@@ -1,19 +1,11 @@
 import { defineConfig } from '@playwright/test';
+import { CHROMIUM_ARGS, CHROMIUM_PATH } from './src/cli/chromium';
 
 /**
  * Browser tests against the BUILT pages (`npm run test:e2e` runs `vite build` first) in the
  * system Chromium with WebGL2 through SwiftShader (DESIGN.md "Environment facts"). Small
  * viewports keep the suite to a few minutes on two cores.
  */
-const CHROMIUM_ARGS = [
-  '--use-angle=swiftshader',
-  '--enable-unsafe-swiftshader',
-  '--no-sandbox',
-  '--disable-background-networking',
-  '--disable-component-update',
-  '--disable-sync',
-  '--no-first-run',
-];
 
 export default defineConfig({
   testDir: 'tests/e2e',
@@ -30,7 +22,7 @@ export default defineConfig({
     viewport: { width: 480, height: 360 },
     deviceScaleFactor: 1,
     browserName: 'chromium',
-    launchOptions: { executablePath: '/usr/bin/chromium', args: CHROMIUM_ARGS },
+    launchOptions: { executablePath: CHROMIUM_PATH, args: CHROMIUM_ARGS },
     trace: 'off',
     screenshot: 'off',
   },
