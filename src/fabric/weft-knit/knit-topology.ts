@@ -10,8 +10,10 @@ import { Stitch, type CableCross } from '../chart/stitch-chart';
  *
  * The result fixes, per cell, everything the loop geometry needs: how high the loop's head
  * reaches (a held loop is stretched over the courses it was held), which side its head passes
- * (decided by the stitch that draws through it: behind a knit, in front of a purl), and how its
- * neck and head are displaced by a cable crossing.
+ * (decided by the stitch that draws through it: behind a knit, in front of a purl), what kind of
+ * loop it is drawn through, and how its neck and head are displaced by a cable crossing. A cross
+ * also leans the loops next to it in the wale (the loop under the crossed loop, the loop over the
+ * crossing loop), so stitch-loops.ts can spread the travel over three courses as a real cable does.
  */
 export interface KnitTopology {
   wales: number;
@@ -32,7 +34,25 @@ export interface KnitTopology {
   neckLayer: Int8Array;
   /** +1 when this tuck is caught by a knit (lies behind its legs), −1 by a purl. */
   tuckSide: Int8Array;
+  /** side of the loop a knit or purl is drawn through (+1 knit-like, −1 purl); 0 when none (bottom edge). */
+  belowSide: Int8Array;
+  /** cell of the knit or purl loop drawn through this one; −1 when none (still on the needle at the top edge). */
+  drawnBy: Int32Array;
+  /** cell of the (oldest) loop this knit or purl is drawn through; −1 when none. */
+  below: Int32Array;
+  /**
+   * Cable stacks: a cross moves a whole column of loops (the crossed loop and the loops under it,
+   * the crossing loop and the loops over it, CROSS_REACH each way) from one set of needles to
+   * another. crossCourse is the course of the cross (−1: the loop is in no cable stack),
+   * crossTravel the wales the stack moves (signed, +x), crossLayer its group (+1 front, −1 back).
+   */
+  crossCourse: Int32Array;
+  crossTravel: Float32Array;
+  crossLayer: Int8Array;
 }
+
+/** Loops of a cable stack marked on each side of a cross (see KnitTopology.crossCourse). */
+export const CROSS_REACH = 3;
 
 export interface StitchSource {
   wales: number;
@@ -56,7 +76,15 @@ export function knitTopology(src: StitchSource): KnitTopology {
     neckShift: new Float32Array(n),
     neckLayer: new Int8Array(n),
     tuckSide: new Int8Array(n),
+    belowSide: new Int8Array(n),
+    drawnBy: new Int32Array(n).fill(-1),
+    below: new Int32Array(n).fill(-1),
+    crossCourse: new Int32Array(n).fill(-1),
+    crossTravel: new Float32Array(n),
+    crossLayer: new Int8Array(n),
   };
+  // Crosses met on the way: [new loop, old loop, travel, layer] each.
+  const crosses: number[] = [];
   // held[w]: cells (course·wales + wale) of loops on needle w, waiting to be knocked over.
   let held: number[][] = Array.from({ length: wales }, () => []);
   const source = new Int32Array(wales);
@@ -87,14 +115,22 @@ export function knitTopology(src: StitchSource): KnitTopology {
         const shift = source[w] - w; // wales from the new loop to the loops it is drawn through
         for (const old of next[w]) {
           topo.headCourse[old] = c;
+          topo.drawnBy[old] = cell;
           if (topo.stitch[old] === Stitch.Tuck) topo.tuckSide[old] = side;
           topo.headSide[old] = side;
           // The crossing is shared: the old head moves half-way toward the new loop, the new neck half-way back.
           topo.headShift[old] = -shift / 2;
           topo.headLayer[old] = layer[w];
+          if (shift !== 0) crosses.push(cell, old, -shift, layer[w]);
         }
-        topo.neckShift[cell] = shift / 2;
-        topo.neckLayer[cell] = layer[w];
+        const first = next[w][0];
+        if (first !== undefined) {
+          // (A cross in the first course has no old loops to cross: its loops stay plain.)
+          topo.below[cell] = first;
+          topo.belowSide[cell] = topo.stitch[first] === Stitch.Purl ? -1 : 1;
+          topo.neckShift[cell] = shift / 2;
+          topo.neckLayer[cell] = layer[w];
+        }
         next[w] = [cell];
       } else if (stitch === Stitch.Tuck) {
         next[w] = [...next[w], cell];
@@ -103,13 +139,37 @@ export function knitTopology(src: StitchSource): KnitTopology {
     }
     held = next;
   }
-  // Loops still on the needles at the top edge: free heads, on their own side.
+  // Cable stacks: from each cross, down through the loops under the crossed one and up through
+  // the loops over the crossing one.
+  for (let i = 0; i < crosses.length; i += 4) {
+    const [xNew, xOld, travel, group] = [crosses[i], crosses[i + 1], crosses[i + 2], crosses[i + 3]];
+    const course = Math.floor(xNew / wales);
+    for (let j = 0, cell = xOld; j < CROSS_REACH && cell >= 0; j++, cell = topo.below[cell]) markStack(topo, cell, course, travel, group);
+    for (let j = 0, cell = xNew; j < CROSS_REACH && cell >= 0; j++, cell = topo.drawnBy[cell]) markStack(topo, cell, course, travel, group);
+  }
+  // Loops still on the needles at the top edge: free heads, shaped as if the fabric went on the
+  // way it came (the stitch below stands in for the missing one above), so the edge course looks
+  // like the ones inside. Likewise the first course is shaped as if drawn through loops like the
+  // ones of the second course.
+  const sideOfStitch = (s: number): number => (s === Stitch.Purl ? -1 : 1);
+  const isLoop = (s: number): boolean => s === Stitch.Knit || s === Stitch.Purl;
   for (let i = 0; i < n; i++) {
     if (topo.headCourse[i] === courses) {
       const s = topo.stitch[i];
-      topo.headSide[i] = s === Stitch.Purl ? -1 : 1;
+      const under = i - wales;
+      topo.headSide[i] = sideOfStitch(under >= 0 && isLoop(topo.stitch[under]) ? topo.stitch[under] : s);
       if (s === Stitch.Tuck) topo.tuckSide[i] = 1;
     }
   }
+  for (let w = 0; w < wales && courses > 1; w++) {
+    const over = topo.stitch[wales + w];
+    if (isLoop(topo.stitch[w]) && isLoop(over)) topo.belowSide[w] = sideOfStitch(over);
+  }
   return topo;
+}
+
+function markStack(topo: KnitTopology, cell: number, course: number, travel: number, group: number): void {
+  topo.crossCourse[cell] = course;
+  topo.crossTravel[cell] = travel;
+  topo.crossLayer[cell] = group;
 }
