@@ -49,6 +49,10 @@ export interface KnitTopology {
   crossCourse: Int32Array;
   crossTravel: Float32Array;
   crossLayer: Int8Array;
+  /** the stack's column within its group (0 … half − 1, left to right before the cross). */
+  crossColumn: Int8Array;
+  /** stitches per group of that cross (2 for 2/2, 3 for 3/3). */
+  crossHalf: Int8Array;
 }
 
 /** Loops of a cable stack marked on each side of a cross (see KnitTopology.crossCourse). */
@@ -82,13 +86,17 @@ export function knitTopology(src: StitchSource): KnitTopology {
     crossCourse: new Int32Array(n).fill(-1),
     crossTravel: new Float32Array(n),
     crossLayer: new Int8Array(n),
+    crossColumn: new Int8Array(n),
+    crossHalf: new Int8Array(n),
   };
-  // Crosses met on the way: [new loop, old loop, travel, layer] each.
+  // Crosses met on the way: [new loop, old loop, travel, layer, column, half] each.
   const crosses: number[] = [];
   // held[w]: cells (course·wales + wale) of loops on needle w, waiting to be knocked over.
   let held: number[][] = Array.from({ length: wales }, () => []);
   const source = new Int32Array(wales);
   const layer = new Int8Array(wales);
+  const column = new Int8Array(wales);
+  const half = new Int8Array(wales);
   for (let c = 0; c < courses; c++) {
     // Cable rows: the new loop at needle w is drawn through the loops from needle source[w].
     for (let w = 0; w < wales; w++) source[w] = w;
@@ -97,6 +105,10 @@ export function knitTopology(src: StitchSource): KnitTopology {
       const a = cross.column;
       const h = cross.half;
       for (let i = 0; i < h; i++) {
+        column[a + h + i] = i;
+        column[a + i] = i;
+        half[a + h + i] = h;
+        half[a + i] = h;
         // the left group moves right by h, the right group moves left by h
         source[a + h + i] = a + i;
         source[a + i] = a + h + i;
@@ -121,13 +133,19 @@ export function knitTopology(src: StitchSource): KnitTopology {
           // The crossing is shared: the old head moves half-way toward the new loop, the new neck half-way back.
           topo.headShift[old] = -shift / 2;
           topo.headLayer[old] = layer[w];
-          if (shift !== 0) crosses.push(cell, old, -shift, layer[w]);
+          if (shift !== 0) crosses.push(cell, old, -shift, layer[w], column[w], half[w]);
         }
         const first = next[w][0];
         if (first !== undefined) {
           // (A cross in the first course has no old loops to cross: its loops stay plain.)
           topo.below[cell] = first;
-          topo.belowSide[cell] = topo.stitch[first] === Stitch.Purl ? -1 : 1;
+          // The kind of loop it is drawn through: the needle's old loop (a tuck held with it does not count).
+          for (const old of next[w]) {
+            if (topo.stitch[old] !== Stitch.Tuck) {
+              topo.belowSide[cell] = topo.stitch[old] === Stitch.Purl ? -1 : 1;
+              break;
+            }
+          }
           topo.neckShift[cell] = shift / 2;
           topo.neckLayer[cell] = layer[w];
         }
@@ -141,11 +159,11 @@ export function knitTopology(src: StitchSource): KnitTopology {
   }
   // Cable stacks: from each cross, down through the loops under the crossed one and up through
   // the loops over the crossing one.
-  for (let i = 0; i < crosses.length; i += 4) {
-    const [xNew, xOld, travel, group] = [crosses[i], crosses[i + 1], crosses[i + 2], crosses[i + 3]];
+  for (let i = 0; i < crosses.length; i += 6) {
+    const [xNew, xOld, travel, group, col, size] = crosses.slice(i, i + 6);
     const course = Math.floor(xNew / wales);
-    for (let j = 0, cell = xOld; j < CROSS_REACH && cell >= 0; j++, cell = topo.below[cell]) markStack(topo, cell, course, travel, group);
-    for (let j = 0, cell = xNew; j < CROSS_REACH && cell >= 0; j++, cell = topo.drawnBy[cell]) markStack(topo, cell, course, travel, group);
+    for (let j = 0, cell = xOld; j < CROSS_REACH && cell >= 0; j++, cell = topo.below[cell]) markStack(topo, cell, course, travel, group, col, size);
+    for (let j = 0, cell = xNew; j < CROSS_REACH && cell >= 0; j++, cell = topo.drawnBy[cell]) markStack(topo, cell, course, travel, group, col, size);
   }
   // Loops still on the needles at the top edge: free heads, shaped as if the fabric went on the
   // way it came (the stitch below stands in for the missing one above), so the edge course looks
@@ -168,8 +186,10 @@ export function knitTopology(src: StitchSource): KnitTopology {
   return topo;
 }
 
-function markStack(topo: KnitTopology, cell: number, course: number, travel: number, group: number): void {
+function markStack(topo: KnitTopology, cell: number, course: number, travel: number, group: number, col: number, size: number): void {
   topo.crossCourse[cell] = course;
   topo.crossTravel[cell] = travel;
   topo.crossLayer[cell] = group;
+  topo.crossColumn[cell] = col;
+  topo.crossHalf[cell] = size;
 }

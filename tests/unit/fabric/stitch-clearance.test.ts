@@ -162,9 +162,9 @@ const sideOf = (stitch: number): number => (stitch === STITCH.purl ? -1 : 1);
  * caught like the held loop). Along the course yarn around X (X and half of each neighbour), the
  * xy crossings with B, collapsed into runs of one sign, must read behind B, in front of B's head,
  * behind B — measured toward X's own front (+z for a knit, −z for a purl: a purl is drawn
- * through from the back) — and the in-front crossings are exactly X's two legs. A neighbour of
- * another cable group passes in front of B's stack as a cable should; that is checked by
- * cableOrderErrors, not here.
+ * through from the back) — and the in-front crossings are exactly X's two legs. In a cable a
+ * neighbour may pass in front of B's stack (the other group, or a slanted neighbour column of
+ * its own); the group order is checked by cableOrderErrors, not here.
  */
 function interlaceErrors(f: Fabric): string[] {
   const { topo, wales } = f;
@@ -178,7 +178,7 @@ function interlaceErrors(f: Fabric): string[] {
     const u0 = kx > 0 ? -0.5 : 0, u1 = kx + 1 < wales ? 1.5 : 1;
     const yarn = loopSamples(f, cx, kx, u0, u1);
     const own = (q: Crossing): number => u0 + q.ua * (u1 - u0);
-    const otherGroup = (u: number): boolean => u < 0 || u > 1 ? topo.crossLayer[x + (u < 0 ? -1 : 1)] !== topo.crossLayer[x] : false;
+    const otherGroup = (u: number): boolean => (u < 0 || u > 1 ? topo.crossLayer[x] !== 0 || topo.crossLayer[x + (u < 0 ? -1 : 1)] !== topo.crossLayer[x] : false);
     const cross = crossings(yarn, loopSamples(f, cb, kb))
       .sort((p, q) => p.ua - q.ua)
       .filter((q) => !(otherGroup(own(q)) && Math.sign(q.za - q.zb) === sx));
@@ -243,17 +243,16 @@ function loopCurve(points: Float64Array, first: number): NurbsCurve {
 const presetRows = (name: ChartPreset): readonly string[] => CHART_PRESETS[name];
 
 /** Charts beyond the presets: tuck and miss (plain and in rib). */
-// Issue 4 is in progress: the stitch shapes of knit/purl combinations and misses are tuned;
-// cable crossings (cable-6, honeycomb) and tucks still interpenetrate and are not checked here yet.
-const TUNED_PRESETS: ChartPreset[] = ['jersey', 'rib-1x1', 'rib-2x2', 'garter', 'seed'];
 const TUCK_MISS: Record<string, readonly string[]> = {
+  tuck: ['kkkk', 'ktkk'],
   miss: ['kkkk', 'kskk'],
+  'tuck in rib': ['kpkp', 'ktkp'],
   'miss in rib': ['kpkp', 'kskp'],
 };
 
 describe('stitch presets: no yarn–yarn interpenetration beyond 10% of the core diameter', () => {
   for (const D of [1, 0.4]) {
-    for (const name of TUNED_PRESETS) {
+    for (const name of CHART_PRESET_NAMES) {
       it(`${name} (D = ${D} mm): centerlines ≥ 0.9·D apart, between courses and along a course`, () => {
         const f = fabric(presetRows(name), defaultWeftLoop(D));
         const { min, where } = clearance(f, 2.2 * D, 1.5 * D);
@@ -298,8 +297,8 @@ describe('stitch presets: joins and interlacing', () => {
     }
   });
 
-  it('every knit loop is drawn through from the back and every purl loop from the front, in every tuned preset', () => {
-    for (const name of TUNED_PRESETS) {
+  it('every knit loop is drawn through from the back and every purl loop from the front, in every preset', () => {
+    for (const name of CHART_PRESET_NAMES) {
       const f = fabric(presetRows(name), defaultWeftLoop(1));
       expect(interlaceErrors(f), name).toEqual([]);
     }
