@@ -42,7 +42,12 @@ export function buildFabric(spec: FabricSpec, options: BuildOptions = {}): Built
       replicated: false,
       tile: null,
       buildMs: Math.round(buildMs * 100) / 100,
+      period: { wales: spec.wales, courses: spec.courses },
+      instances: 0,
+      storedVertices: vertices,
+      geometryBytes: 0,
     },
+    storage: geometry.yarns.length > 0 && geometry.yarns[0].centerlines.length > 0 ? [geometry.yarns[0].centerlines[0]] : [],
   };
 }
 
@@ -53,9 +58,8 @@ export function buildFabric(spec: FabricSpec, options: BuildOptions = {}): Built
 export function releaseFabric(fabric: BuiltFabric): void {
   for (const y of fabric.yarns) {
     giveBack(y.mesh.positions, y.mesh.normals, y.mesh.uvs, y.mesh.indices);
-    // every course's centerline is a view of one shared samples buffer
-    if (y.centerlines.length > 0) giveBack(y.centerlines[0]);
   }
+  giveBack(...fabric.storage);
 }
 
 export function meshBounds(positionArrays: Float32Array[]): Bounds {

@@ -1,17 +1,51 @@
 import type { MeshData } from '../yarn/mesh-data';
 import type { FabricSpec, FabricStats, YarnSpec } from './spec-types';
 
-/** What a builder hands to render/ and cli/: one mesh per yarn, plus centerlines for dumps. */
+/** What a builder hands to render/ and cli/: meshes per yarn (and per tile patch), plus centerlines for dumps. */
 export type YarnRole = 'course' | 'bar' | 'warp' | 'weft';
+
+/**
+ * One continuous stretch of yarn in a stored mesh: part of a course (a run of loops of one yarn,
+ * or the part of a course inside one tile patch) or a whole course.
+ */
+export interface YarnPiece {
+  /** the fabric course it lies in, for the stored copy (instance i adds steps[2i]). */
+  course: number;
+  /**
+   * first sample within its course's chain of samples (loop k starts at k·samplesPerLoop), for
+   * the stored copy (instance i adds steps[2i + 1]·samplesPerLoop).
+   */
+  firstSample: number;
+  sampleCount: number;
+  /** where its vertices start in the yarn's mesh (sampleCount·section points of them, sample-major). */
+  firstVertex: number;
+  /** its centerline samples, xyz, mm (the stored copy). */
+  centerline: Float64Array;
+}
+
+/**
+ * Where a stored mesh is drawn (minimal-period replication): one translated copy per instance.
+ * The stored copy is instance 0 only if steps say (0, 0); it is never drawn by itself.
+ */
+export interface YarnInstances {
+  count: number;
+  /** per instance: (course step, wale step) from the stored copy; Int32 pairs. */
+  steps: Int32Array;
+  /** per instance: translation xyz, mm = (waleStep·loop.width, courseStep·loop.height, 0). */
+  offsets: Float32Array;
+}
 
 export interface BuiltYarn {
   /** the spec's yarn this geometry uses (id, model, widths, appearance, colour). */
   yarn: YarnSpec;
   role: YarnRole;
-  /** swept geometry of every piece of this yarn in the fabric, merged. */
+  /** swept geometry of every piece of this yarn in this mesh, merged. */
   mesh: MeshData;
-  /** sampled centerlines, one Float64Array of xyz triples per continuous piece (e.g. per course), mm. */
+  /** sampled centerlines of the stored pieces, xyz triples, mm (= pieces[i].centerline). */
   centerlines: Float64Array[];
+  pieces: YarnPiece[];
+  /** null: the mesh is drawn once, where it is. Otherwise drawn once per instance. */
+  instances: YarnInstances | null;
   /** core radius r, mm. */
   radius: number;
 }
@@ -24,7 +58,9 @@ export interface Bounds {
 export interface BuiltFabric {
   spec: FabricSpec;
   yarns: BuiltYarn[];
-  /** axis-aligned bounds of all geometry, mm (includes fuzz). */
+  /** axis-aligned bounds of all geometry of the whole fabric (instances included), mm (includes fuzz). */
   bounds: Bounds;
   stats: FabricStats;
+  /** pooled arrays besides the meshes (centerline storage) that releaseFabric gives back. */
+  storage: ArrayBufferView[];
 }

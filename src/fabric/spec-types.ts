@@ -58,6 +58,18 @@ export interface ChartSpecValue {
   rows: string[];
 }
 
+/**
+ * Which yarn knits each stitch (multi-yarn fabrics, Fig. 11–12). Stripes: a yarn id per course in
+ * knitting order (first course first), repeated upward. Blocks: a grid of one-character symbols
+ * drawn like the chart (top row first), repeated like it, each symbol a yarn id by `key`
+ * (intarsia-like colour blocks; each block's yarn is carried up at the block's edge).
+ * Neither: course i is knitted with yarns[i mod n].
+ */
+export type YarnLayout =
+  | { kind: 'rotate' }
+  | { kind: 'stripes'; stripes: string[] }
+  | { kind: 'blocks'; rows: string[]; key: Record<string, string> };
+
 export interface FabricSpec {
   version: 1;
   kind: 'weft-knit';
@@ -65,6 +77,8 @@ export interface FabricSpec {
   courses: number;
   /** stitch chart, repeated over the fabric (default: jersey). */
   chart: ChartSpecValue;
+  /** yarn per course (`stripes`) or per stitch (`blocks`); from the input's `stripes` / `blocks` keys. */
+  layout: YarnLayout;
   loop: LoopSpec;
   yarns: YarnSpec[];
   mesh: MeshSpec;
@@ -79,9 +93,20 @@ export interface FabricStats {
   loops: number;
   yarns: number;
   controlPoints: number;
+  /** vertices of the whole fabric as drawn (instances expanded). */
   vertices: number;
+  /** triangles of the whole fabric as drawn (instances expanded). */
   triangles: number;
   replicated: boolean;
+  /** the tile that is built once and instanced (a multiple of the period); null loop by loop. */
   tile: { wales: number; courses: number } | null;
   buildMs: number;
+  /** the smallest 2-D period of stitch chart × yarn assignment, in loops (extension). */
+  period: { wales: number; courses: number };
+  /** instanced copies drawn, over all patches (0 loop by loop) (extension). */
+  instances: number;
+  /** vertices held in meshes: all of them loop by loop, the tile and edge patches replicated (extension). */
+  storedVertices: number;
+  /** bytes of geometry for the GPU: vertex attributes, indices and instance matrices (extension). */
+  geometryBytes: number;
 }

@@ -7,7 +7,7 @@ import type { MeshData } from '../../yarn/mesh-data';
 import { sectionForModel } from '../../yarn/section-for-model';
 import { sweepIndexCount, sweepInto, sweepVertexCount } from '../../yarn/sweep';
 import { giveBack, takeFloat32, takeUint32 } from '../../yarn/typed-array-pool';
-import type { BuiltYarn } from '../built-fabric';
+import type { BuiltYarn, YarnPiece } from '../built-fabric';
 import type { FabricSpec, YarnSpec } from '../spec-types';
 import { knitCenterlines } from './knit-centerlines';
 
@@ -57,6 +57,7 @@ export function buildWeftKnit(spec: FabricSpec, appearanceOf: (yarn: YarnSpec) =
       indices: takeUint32(iPerCourse * courseList.length),
     };
     const centerlines: Float64Array[] = [];
+    const pieces: YarnPiece[] = [];
     courseList.forEach((c, k) => {
       const positions = lines.positions.subarray(c * n * 3, (c + 1) * n * 3);
       const tangents = lines.tangents.subarray(c * n * 3, (c + 1) * n * 3);
@@ -64,8 +65,9 @@ export function buildWeftKnit(spec: FabricSpec, appearanceOf: (yarn: YarnSpec) =
       else fabricAlignedFrames(positions, tangents, n, frames);
       sweepInto(target, k * vPerCourse, k * iPerCourse, positions, frames, n, section, { repeatLength });
       centerlines.push(positions);
+      pieces.push({ course: c, firstSample: 0, sampleCount: n, firstVertex: k * vPerCourse, centerline: positions });
     });
-    yarns.push({ yarn, role: 'course', mesh: target, centerlines, radius: yarn.coreDiameter / 2 });
+    yarns.push({ yarn, role: 'course', mesh: target, centerlines, pieces, instances: null, radius: yarn.coreDiameter / 2 });
   });
   // Centerline samples stay alive in the yarns' `centerlines`; the rest is scratch.
   giveBack(lines.controlPoints, lines.tangents);
