@@ -58,17 +58,13 @@ export interface ChartSpecValue {
   rows: string[];
 }
 
-/**
- * Which yarn knits each stitch (multi-yarn fabrics, Fig. 11–12). Stripes: a yarn id per course in
- * knitting order (first course first), repeated upward. Blocks: a grid of one-character symbols
- * drawn like the chart (top row first), repeated like it, each symbol a yarn id by `key`
- * (intarsia-like colour blocks; each block's yarn is carried up at the block's edge).
- * Neither: course i is knitted with yarns[i mod n].
- */
-export type YarnLayout =
-  | { kind: 'rotate' }
-  | { kind: 'stripes'; stripes: string[] }
-  | { kind: 'blocks'; rows: string[]; key: Record<string, string> };
+/** Per-stitch yarns (intarsia-like colour blocks), the spec's `blocks` key. */
+export interface YarnBlocks {
+  /** one-character symbols, drawn like the chart (top row first), repeated like it. */
+  rows: string[];
+  /** symbol → yarn id. */
+  key: Record<string, string>;
+}
 
 export interface FabricSpec {
   version: 1;
@@ -77,8 +73,13 @@ export interface FabricSpec {
   courses: number;
   /** stitch chart, repeated over the fabric (default: jersey). */
   chart: ChartSpecValue;
-  /** yarn per course (`stripes`) or per stitch (`blocks`); from the input's `stripes` / `blocks` keys. */
-  layout: YarnLayout;
+  /**
+   * Which yarn knits each stitch (multi-yarn fabrics, Fig. 11–12), at most one of the two:
+   * `stripes`, a yarn id per course in knitting order (first course first), repeated upward;
+   * `blocks`, a yarn id per stitch. With neither, course i is knitted with yarns[i mod n].
+   */
+  stripes?: string[];
+  blocks?: YarnBlocks;
   loop: LoopSpec;
   yarns: YarnSpec[];
   mesh: MeshSpec;

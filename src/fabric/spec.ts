@@ -69,7 +69,7 @@ export function parseSpec(input: unknown): FabricSpec {
   const maxCore = Math.max(...yarns.map((y) => y.coreDiameter));
   const loop = readLoop(top, maxCore);
   const render = readRender(top);
-  const spec: FabricSpec = { version: 1, kind, wales, courses, chart, layout: { kind: 'rotate' }, loop, yarns, mesh, replicate, seed, render };
+  const spec: FabricSpec = { version: 1, kind, wales, courses, chart, loop, yarns, mesh, replicate, seed, render };
   checkSize(spec);
   tiledChart(chartOf(chart), wales, courses); // a cable cut by the fabric's edge is an error
   return spec;
