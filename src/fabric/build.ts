@@ -7,6 +7,8 @@ import { buildWeftKnit, type AppearanceInfo } from './weft-knit/build-weft-knit'
 export interface BuildOptions {
   /** resolves a yarn's appearance (aspect, core ratio); defaults to the built-in yarns. */
   appearanceOf?: (yarn: YarnSpec) => AppearanceInfo;
+  /** called now and then during a long build with the share done (0..1), e.g. to post progress from a worker. */
+  onProgress?: (fraction: number) => void;
 }
 
 const now = (): number => (typeof performance !== 'undefined' ? performance.now() : Date.now());
