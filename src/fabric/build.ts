@@ -1,8 +1,10 @@
 import { appearanceById } from '../image/appearance-registry';
 import { giveBack } from '../yarn/typed-array-pool';
-import type { Bounds, BuiltFabric } from './built-fabric';
+import type { Bounds, BuiltFabric, BuiltYarn } from './built-fabric';
+import { yarnAt, type YarnAssignment } from './layout/yarn-layout';
 import type { FabricSpec, YarnSpec } from './spec-types';
 import { buildWeftKnit, type AppearanceInfo } from './weft-knit/build-weft-knit';
+import { knitPlan } from './weft-knit/knit-plan';
 
 export interface BuildOptions {
   /** resolves a yarn's appearance (aspect, core ratio); defaults to the built-in yarns. */
@@ -13,6 +15,9 @@ export interface BuildOptions {
 
 const now = (): number => (typeof performance !== 'undefined' ? performance.now() : Date.now());
 
+/** Bytes of one instance's transform on the GPU (a 4 × 4 float matrix, as InstancedMesh holds it). */
+export const INSTANCE_MATRIX_BYTES = 64;
+
 /** Build the whole fabric of a (normalized) spec: the pure function between spec and render/. */
 export function buildFabric(spec: FabricSpec, options: BuildOptions = {}): BuiltFabric {
   const resolve = options.appearanceOf ?? ((yarn: YarnSpec) => appearanceById(yarn.appearance));
@@ -20,37 +25,63 @@ export function buildFabric(spec: FabricSpec, options: BuildOptions = {}): Built
   // buildMs is the geometry build.
   const appearances = new Map(spec.yarns.map((y) => [y, resolve(y)]));
   const t0 = now();
-  const geometry = buildWeftKnit(spec, (yarn) => appearances.get(yarn) ?? resolve(yarn));
+  const plan = knitPlan(spec);
+  const geometry = buildWeftKnit(spec, plan, (yarn) => appearances.get(yarn) ?? resolve(yarn), options.onProgress);
+  const bounds = fabricBounds(geometry.yarns);
   const buildMs = now() - t0;
   let vertices = 0;
   let triangles = 0;
-  let pieces = 0;
+  let storedVertices = 0;
+  let geometryBytes = 0;
+  let instances = 0;
   for (const y of geometry.yarns) {
-    vertices += y.mesh.positions.length / 3;
-    triangles += y.mesh.indices.length / 3;
-    pieces += y.centerlines.length;
+    const copies = y.instances?.count ?? 1;
+    const v = y.mesh.positions.length / 3;
+    vertices += v * copies;
+    triangles += (y.mesh.indices.length / 3) * copies;
+    storedVertices += v;
+    geometryBytes += y.mesh.positions.byteLength + y.mesh.normals.byteLength + y.mesh.uvs.byteLength + y.mesh.indices.byteLength;
+    if (y.instances) {
+      instances += y.instances.count;
+      geometryBytes += y.instances.count * INSTANCE_MATRIX_BYTES;
+    }
   }
+  const tiles = plan.tiles;
   return {
     spec,
     yarns: geometry.yarns,
-    bounds: meshBounds(geometry.yarns.map((y) => y.mesh.positions)),
+    bounds,
     stats: {
       kind: spec.kind,
       loops: spec.wales * spec.courses,
-      yarns: pieces,
-      controlPoints: geometry.controlPoints,
+      yarns: yarnPieceCount(plan.assignment, spec.wales, spec.courses),
+      // the whole fabric's, 8W + 1 per course (Table 1), however many were computed
+      controlPoints: (8 * spec.wales + 1) * spec.courses,
       vertices,
       triangles,
-      replicated: false,
-      tile: null,
+      replicated: plan.replicated,
+      tile: plan.replicated && tiles ? { wales: tiles.wales.tile, courses: tiles.courses.tile } : null,
       buildMs: Math.round(buildMs * 100) / 100,
-      period: { wales: spec.wales, courses: spec.courses },
-      instances: 0,
-      storedVertices: vertices,
-      geometryBytes: 0,
+      period: plan.period ?? { wales: spec.wales, courses: spec.courses },
+      instances,
+      storedVertices,
+      geometryBytes,
     },
-    storage: geometry.yarns.length > 0 && geometry.yarns[0].centerlines.length > 0 ? [geometry.yarns[0].centerlines[0]] : [],
+    storage: geometry.storage,
   };
+}
+
+/** Continuous yarn pieces of the whole fabric: per course, one per run of stitches of one yarn. */
+function yarnPieceCount(a: YarnAssignment, wales: number, courses: number): number {
+  const perRow = new Int32Array(a.height);
+  for (let r = 0; r < a.height; r++) {
+    let runs = 1;
+    for (let k = 1; k < wales; k++) if (yarnAt(a, r, k) !== yarnAt(a, r, k - 1)) runs++;
+    perRow[r] = runs;
+  }
+  let total = 0;
+  for (let c = 0; c < courses; c++) total += perRow[c % a.height];
+  return total;
 }
 
 /**
@@ -58,10 +89,27 @@ export function buildFabric(spec: FabricSpec, options: BuildOptions = {}): Built
  * nothing reads the fabric any more (e.g. after its GPU buffers were replaced).
  */
 export function releaseFabric(fabric: BuiltFabric): void {
-  for (const y of fabric.yarns) {
-    giveBack(y.mesh.positions, y.mesh.normals, y.mesh.uvs, y.mesh.indices);
-  }
+  for (const y of fabric.yarns) giveBack(y.mesh.positions, y.mesh.normals, y.mesh.uvs, y.mesh.indices);
   giveBack(...fabric.storage);
+}
+
+/** Bounds of every yarn's mesh, grown by its instances' translations. */
+export function fabricBounds(yarns: readonly BuiltYarn[]): Bounds {
+  const min: [number, number, number] = [Infinity, Infinity, Infinity];
+  const max: [number, number, number] = [-Infinity, -Infinity, -Infinity];
+  for (const y of yarns) {
+    const b = meshBounds([y.mesh.positions]);
+    if (y.mesh.positions.length === 0) continue;
+    const o = y.instances?.offsets ?? [0, 0, 0];
+    for (let i = 0; i < o.length; i += 3) {
+      for (let a = 0; a < 3; a++) {
+        min[a] = Math.min(min[a], b.min[a] + o[i + a]);
+        max[a] = Math.max(max[a], b.max[a] + o[i + a]);
+      }
+    }
+  }
+  if (min[0] === Infinity) return { min: [0, 0, 0], max: [0, 0, 0] };
+  return { min, max };
 }
 
 export function meshBounds(positionArrays: Float32Array[]): Bounds {

@@ -1,4 +1,4 @@
-import type { BuiltFabric, YarnRole } from './built-fabric';
+import type { BuiltFabric, BuiltYarn, YarnRole } from './built-fabric';
 
 /** `--dump centerlines` (DESIGN.md "CLI"): every yarn piece of the whole fabric, mm. */
 export interface CenterlineDump {
@@ -6,24 +6,53 @@ export interface CenterlineDump {
 }
 
 /**
- * One entry per continuous yarn piece (a course of a weft knit), in fabric order. `color` is the
- * yarn's effective colour: the appearance's mean colour times the spec's tint, as sRGB hex.
+ * One entry per continuous yarn piece of the whole fabric (a course, or a run of stitches of one
+ * yarn within a course), in fabric order: by course, then along it. Replicated patches are
+ * expanded (each instance's translation added) and the parts of one course that lie in
+ * neighbouring patches are joined again, so the dump is the same whichever way the fabric was
+ * built. `color` is the yarn's effective colour: the appearance's mean colour times the spec's
+ * tint, as sRGB hex.
  */
 export function dumpCenterlines(fabric: BuiltFabric, meanColorOf: (appearanceId: string) => [number, number, number]): CenterlineDump {
-  const entries: Array<{ order: number; entry: CenterlineDump['yarns'][number] }> = [];
-  const n = fabric.spec.yarns.length;
-  fabric.yarns.forEach((y) => {
-    const si = fabric.spec.yarns.indexOf(y.yarn);
-    const color = tintedHex(meanColorOf(y.yarn.appearance), y.yarn.color);
-    y.centerlines.forEach((line, k) => {
+  const S = fabric.spec.mesh.samplesPerLoop;
+  const parts: Array<{ course: number; first: number; yarn: BuiltYarn; line: Float64Array; dx: number; dy: number }> = [];
+  for (const y of fabric.yarns) {
+    const inst = y.instances;
+    const count = inst?.count ?? 1;
+    for (let i = 0; i < count; i++) {
+      const dc = inst ? inst.steps[2 * i] : 0;
+      const dw = inst ? inst.steps[2 * i + 1] : 0;
+      // in double precision from the steps (the Float32 offsets are for the GPU)
+      const dx = dw * fabric.spec.loop.width;
+      const dy = dc * fabric.spec.loop.height;
+      for (const p of y.pieces) parts.push({ course: p.course + dc, first: p.firstSample + dw * S, yarn: y, line: p.centerline, dx, dy });
+    }
+  }
+  parts.sort((a, b) => a.course - b.course || a.first - b.first);
+  const colors = new Map<BuiltYarn, string>();
+  const colorOf = (y: BuiltYarn): string => {
+    let c = colors.get(y);
+    if (c === undefined) colors.set(y, (c = tintedHex(meanColorOf(y.yarn.appearance), y.yarn.color)));
+    return c;
+  };
+  const yarns: CenterlineDump['yarns'] = [];
+  let last: { course: number; end: number; id: string; points: Array<[number, number, number]> } | null = null;
+  for (const part of parts) {
+    const samples = part.line.length / 3;
+    // A part that continues the previous one (same course and yarn, starting on its last sample) joins it.
+    const joins = last !== null && last.course === part.course && last.id === part.yarn.yarn.id && last.end === part.first;
+    if (!joins) {
       const points: Array<[number, number, number]> = [];
-      for (let i = 0; i < line.length; i += 3) points.push([round(line[i]), round(line[i + 1]), round(line[i + 2])]);
-      // weft knit: spec yarn si takes courses si, si + n, si + 2n, …
-      entries.push({ order: si + k * n, entry: { id: y.yarn.id, role: y.role, color, radius: y.radius, points } });
-    });
-  });
-  entries.sort((a, b) => a.order - b.order);
-  return { yarns: entries.map((e) => e.entry) };
+      yarns.push({ id: part.yarn.yarn.id, role: part.yarn.role, color: colorOf(part.yarn), radius: part.yarn.radius, points });
+      last = { course: part.course, end: part.first, id: part.yarn.yarn.id, points };
+    }
+    const target = last!;
+    for (let i = joins ? 1 : 0; i < samples; i++) {
+      target.points.push([round(part.line[3 * i] + part.dx), round(part.line[3 * i + 1] + part.dy), round(part.line[3 * i + 2])]);
+    }
+    target.end = part.first + samples - 1;
+  }
+  return { yarns };
 }
 
 function round(x: number): number {

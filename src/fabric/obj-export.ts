@@ -1,16 +1,17 @@
 import type { BuiltFabric } from './built-fabric';
 
 /**
- * Wavefront OBJ of a built fabric, one `o` object per yarn (mm, +z toward the viewer), with
- * texture coordinates and normals. Yields text chunks so a 2-million-vertex fabric never becomes
- * one giant string.
+ * Wavefront OBJ of a built fabric, one `o` object per built mesh and instance (mm, +z toward the
+ * viewer; replicated patches expanded, since OBJ has no instancing), with texture coordinates and
+ * normals. Yields text chunks so a 2-million-vertex fabric never becomes one giant string.
  */
 export function* objChunks(fabric: BuiltFabric, chunkLines = 20000): Generator<string> {
   yield `# Yarnlab ${fabric.spec.kind} ${fabric.spec.wales}x${fabric.spec.courses}, units: mm\n`;
   let base = 1;
-  for (const y of fabric.yarns) {
+  for (const y of fabric.yarns) for (let copy = 0; copy < (y.instances?.count ?? 1); copy++) {
     const { positions, normals, uvs, indices } = y.mesh;
     const n = positions.length / 3;
+    const o = y.instances ? [y.instances.offsets[3 * copy], y.instances.offsets[3 * copy + 1], y.instances.offsets[3 * copy + 2]] : [0, 0, 0];
     yield `o ${y.yarn.id}\n# model ${y.yarn.model}, appearance ${y.yarn.appearance}, colour ${y.yarn.color}\n`;
     let lines: string[] = [];
     const flush = function* (): Generator<string> {
@@ -20,7 +21,7 @@ export function* objChunks(fabric: BuiltFabric, chunkLines = 20000): Generator<s
       }
     };
     for (let i = 0; i < n; i++) {
-      lines.push(`v ${fmt(positions[3 * i])} ${fmt(positions[3 * i + 1])} ${fmt(positions[3 * i + 2])}`);
+      lines.push(`v ${fmt(positions[3 * i] + o[0])} ${fmt(positions[3 * i + 1] + o[1])} ${fmt(positions[3 * i + 2] + o[2])}`);
       if (lines.length >= chunkLines) yield* flush();
     }
     for (let i = 0; i < n; i++) {

@@ -2,6 +2,9 @@ import { APPEARANCE_ID, coreRatioOf } from '../image/appearance-registry';
 import { defaultWeftLoop } from '../loops/weft-loop';
 import { chartOf, readChartSpec } from './chart/chart-spec';
 import { tiledChart } from './chart/tiled-chart';
+import { readBlocks, readStripes } from './layout/yarn-layout';
+import { proxySize } from './period/tile-plan';
+import { knitPlan, type KnitPlan } from './weft-knit/knit-plan';
 import { SpecError, describeValue } from './spec-error';
 import { isObject, join, readEnum, readInteger, readNumber, readObject, readString, type JsonObject } from './spec-reader';
 import type { FabricSpec, LightingPreset, LoopSpec, ReplicateMode, ViewName, YarnModel, YarnSpec } from './spec-types';
@@ -21,7 +24,7 @@ export const SPEC_LIMITS = {
   maxVertices: 20_000_000,
 } as const;
 
-const TOP_KEYS = ['version', 'kind', 'wales', 'courses', 'chart', 'loop', 'yarns', 'mesh', 'replicate', 'seed', 'render'] as const;
+const TOP_KEYS = ['version', 'kind', 'wales', 'courses', 'chart', 'stripes', 'blocks', 'loop', 'yarns', 'mesh', 'replicate', 'seed', 'render'] as const;
 const YARN_KEYS = ['id', 'model', 'coreDiameter', 'fuzzWidth', 'appearance', 'color'] as const;
 const LOOP_KEYS = ['width', 'height', 'depth'] as const;
 const MESH_KEYS = ['samplesPerLoop', 'radialSegments'] as const;
@@ -43,7 +46,7 @@ export const DEFAULT_SPEC_INPUT = {
   courses: 12,
   yarns: [{ id: 'mohair', model: 'grooved-ribbon', coreDiameter: 1.0, fuzzWidth: 0.7, appearance: 'builtin:fuzzy' }],
   mesh: { samplesPerLoop: 24, radialSegments: 8 },
-  replicate: 'never',
+  replicate: 'auto',
   seed: 1,
   render: { view: 'front', lighting: 'vsm' },
 } as const;
@@ -61,17 +64,17 @@ export function parseSpec(input: unknown): FabricSpec {
   const chart = readChartSpec(top.chart);
   const yarns = readYarns(top);
   const mesh = readMesh(top);
-  const replicate = readEnum(top, 'replicate', '', REPLICATE, 'never');
-  if (replicate !== 'never') {
-    throw new SpecError('replicate', `replicate "${replicate}" needs minimal-period replication, which this version does not build yet; use "never".`);
-  }
+  const replicate = readEnum(top, 'replicate', '', REPLICATE, 'auto');
+  const stripes = readStripes(top.stripes, yarns);
+  const blocks = readBlocks(top.blocks, yarns);
+  if (stripes && blocks) throw new SpecError('blocks', 'blocks and stripes cannot both be given: stripes give a yarn per course, blocks one per stitch.');
   const seed = readInteger(top, 'seed', '', 0, 0xffffffff, 1);
   const maxCore = Math.max(...yarns.map((y) => y.coreDiameter));
   const loop = readLoop(top, maxCore);
   const render = readRender(top);
-  const spec: FabricSpec = { version: 1, kind, wales, courses, chart, loop, yarns, mesh, replicate, seed, render };
-  checkSize(spec);
+  const spec: FabricSpec = { version: 1, kind, wales, courses, chart, ...(stripes ? { stripes } : {}), ...(blocks ? { blocks } : {}), loop, yarns, mesh, replicate, seed, render };
   tiledChart(chartOf(chart), wales, courses); // a cable cut by the fabric's edge is an error
+  checkSize(spec, knitPlan(spec));
   return spec;
 }
 
@@ -157,13 +160,26 @@ function sectionPoints(model: YarnModel, radialSegments: number): number {
   return 8;
 }
 
-function checkSize(spec: FabricSpec): void {
+/**
+ * `replicate: "always"` needs a tile between the borders; a loop-by-loop build (never, or a fabric
+ * without a period) must fit a browser tab. A replicated build stores only its proxy fabric.
+ */
+function checkSize(spec: FabricSpec, plan: KnitPlan): void {
+  if (spec.replicate === 'always' && !plan.replicated) {
+    const why = plan.tiles
+      ? ''
+      : plan.period
+        ? `: the stitch chart × yarn layout repeats every ${plan.period.wales} wales × ${plan.period.courses} courses, and a tile needs border strips beside it`
+        : ': the stitch chart × yarn layout has no period (a column never knits, or the repeat is larger than any fabric)';
+    throw new SpecError('replicate', `replicate "always" cannot tile a ${spec.wales} × ${spec.courses} fabric${why}; make it larger or use "auto".`);
+  }
   const ring = Math.max(...spec.yarns.map((y) => sectionPoints(y.model, spec.mesh.radialSegments)));
-  const vertices = spec.courses * (spec.wales * spec.mesh.samplesPerLoop + 1) * ring;
+  const built = plan.replicated && plan.tiles ? proxySize(plan.tiles) : { wales: spec.wales, courses: spec.courses };
+  const vertices = built.courses * (built.wales * spec.mesh.samplesPerLoop + 1) * ring;
   if (vertices > SPEC_LIMITS.maxVertices) {
     throw new SpecError(
       'wales',
-      `wales × courses = ${spec.wales} × ${spec.courses} would need ${vertices.toLocaleString('en-US')} vertices, over the limit of ${SPEC_LIMITS.maxVertices.toLocaleString('en-US')} for a loop-by-loop build; lower wales, courses or mesh.samplesPerLoop.`,
+      `wales × courses = ${spec.wales} × ${spec.courses} would need ${vertices.toLocaleString('en-US')} vertices, over the limit of ${SPEC_LIMITS.maxVertices.toLocaleString('en-US')} for a loop-by-loop build; lower wales, courses or mesh.samplesPerLoop${spec.replicate === 'never' ? ', or let it replicate ("replicate": "auto")' : ''}.`,
     );
   }
 }

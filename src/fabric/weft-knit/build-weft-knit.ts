@@ -1,4 +1,5 @@
-import { FRAME_STRIDE, fabricAlignedFrames, rotationMinimizingFrames } from '../../loops/frames';
+import { FRAME_STRIDE } from '../../loops/frames';
+import { loopFrames } from '../../loops/loop-frames';
 import type { YarnAppearance } from '../../yarn/appearance';
 import { repeatLengthMm } from '../../yarn/appearance';
 import { mapCoreBandToCore } from '../../yarn/core-band-mapping';
@@ -6,17 +7,23 @@ import type { CrossSection } from '../../yarn/cross-section';
 import type { MeshData } from '../../yarn/mesh-data';
 import { sectionForModel } from '../../yarn/section-for-model';
 import { sweepIndexCount, sweepInto, sweepVertexCount } from '../../yarn/sweep';
-import { giveBack, takeFloat32, takeUint32 } from '../../yarn/typed-array-pool';
-import type { BuiltYarn, YarnPiece } from '../built-fabric';
+import { giveBack, takeFloat32, takeFloat64, takeUint32 } from '../../yarn/typed-array-pool';
+import type { BuiltYarn, YarnInstances, YarnPiece } from '../built-fabric';
+import { yarnAt } from '../layout/yarn-layout';
+import { proxySize, type AxisSplit } from '../period/tile-plan';
 import type { FabricSpec, YarnSpec } from '../spec-types';
 import { knitCenterlines } from './knit-centerlines';
+import type { KnitPlan } from './knit-plan';
 
 /** What the builder needs to know of a yarn's appearance (the rest is for render/). */
 export type AppearanceInfo = Pick<YarnAppearance, 'aspect' | 'coreRatio'>;
 
 export interface WeftKnitGeometry {
   yarns: BuiltYarn[];
-  controlPoints: number;
+  /** control points computed (the proxy's when replicated). */
+  builtControlPoints: number;
+  /** pooled arrays the pieces' centerlines view. */
+  storage: ArrayBufferView[];
 }
 
 /** The section a yarn is swept with, its texture core band mapped onto its geometric core. */
@@ -25,51 +32,163 @@ export function yarnSection(yarn: YarnSpec, radialSegments: number, appearance: 
   return yarn.model === 'tube' ? section : mapCoreBandToCore(section, yarn.coreDiameter, yarn.fuzzWidth, appearance.coreRatio);
 }
 
-/**
- * Plain weft knit (jersey), loop by loop: every course is a chain of 9-point NURBS loops,
- * sampled, framed (rotation-minimizing for tubes, fabric-aligned for ribbons so they face the
- * viewer as in Fig. 7) and swept. Courses take the spec's yarns in turn (course i uses
- * yarns[i mod n]); all courses of one yarn are merged into one mesh.
- */
-export function buildWeftKnit(spec: FabricSpec, appearanceOf: (yarn: YarnSpec) => AppearanceInfo): WeftKnitGeometry {
-  const { wales, courses, loop, mesh } = spec;
-  const lines = knitCenterlines(spec.chart, wales, courses, loop, mesh.samplesPerLoop);
-  const n = lines.samplesPerCourse;
-  const frames = new Float64Array(n * FRAME_STRIDE);
-  const yarns: BuiltYarn[] = [];
+/** A piece of one axis of the fabric: loops [from, to) of the built grid, drawn at these steps. */
+interface AxisRegion {
+  from: number;
+  to: number;
+  steps: number[];
+}
 
-  spec.yarns.forEach((yarn, yi) => {
-    const courseList: number[] = [];
-    for (let c = yi; c < courses; c += spec.yarns.length) courseList.push(c);
-    if (courseList.length === 0) return;
+/** Loop by loop: the whole axis, once. Replicated: low strip, tile (repeated), high strip (after the last tile). */
+function axisRegions(size: number, split: AxisSplit | null): AxisRegion[] {
+  if (!split) return [{ from: 0, to: size, steps: [0] }];
+  const { low, tile, repeats } = split;
+  const steps = Array.from({ length: repeats }, (_, i) => i * tile);
+  return [
+    { from: 0, to: low, steps: [0] },
+    { from: low, to: low + tile, steps },
+    { from: low + tile, to: low + tile + split.high, steps: [(repeats - 1) * tile] },
+  ];
+}
+
+interface Run {
+  yarn: number;
+  course: number;
+  from: number;
+  to: number;
+}
+
+/**
+ * A weft knit from its stitch chart and yarn assignment (§4.3 of the fuzzy-yarn paper): every
+ * course a chain of 9-point NURBS loops, sampled, framed loop by loop (loop-frames.ts: tubes
+ * rotation-minimizing with the twist taken out per loop, ribbons fabric-aligned so they face the
+ * viewer as in Fig. 7) and swept, each run of stitches with its own yarn's section and texture.
+ *
+ * Loop by loop, every course is built. Replicated (§5.3, Table 1), only the small proxy fabric of
+ * tile-plan.ts is built and cut into nine patches — corners, edge strips and the tile — each
+ * drawn at its instances' translations; a patch's geometry is exactly the whole fabric's there.
+ * Texture: u runs with arc length along each course; where the fabric has a tile, each yarn's
+ * repeat length in course c is stretched (by under half a repeat per tile) so that a tile's arc
+ * holds a whole number of repeats, in both modes, so instances continue the texture seamlessly.
+ */
+export function buildWeftKnit(spec: FabricSpec, plan: KnitPlan, appearanceOf: (yarn: YarnSpec) => AppearanceInfo, onProgress?: (fraction: number) => void): WeftKnitGeometry {
+  const { loop, mesh } = spec;
+  const S = mesh.samplesPerLoop;
+  const tiles = plan.tiles;
+  const size = plan.replicated && tiles ? proxySize(tiles) : { wales: spec.wales, courses: spec.courses };
+  const lines = knitCenterlines(spec.chart, size.wales, size.courses, loop, S);
+  const n = lines.samplesPerCourse;
+  onProgress?.(0.25);
+
+  // Arc length from each course's start, per sample (texture u and the tile's repeat count).
+  const arcs = takeFloat64(n * size.courses);
+  for (let c = 0; c < size.courses; c++) {
+    const p = lines.positions;
+    let a = 0;
+    arcs[c * n] = 0;
+    for (let i = 1, q = 3 * c * n + 3; i < n; i++, q += 3) {
+      const dx = p[q] - p[q - 3];
+      const dy = p[q + 1] - p[q - 2];
+      const dz = p[q + 2] - p[q - 1];
+      a += Math.sqrt(dx * dx + dy * dy + dz * dz);
+      arcs[c * n + i] = a;
+    }
+  }
+  const yarnInfo = spec.yarns.map((yarn) => {
     const appearance = appearanceOf(yarn);
-    const section = yarnSection(yarn, mesh.radialSegments, appearance);
     // The texture's core band (share k of its width) is the yarn's core D, so the whole texture
     // spans D/k mm across and the tile D/k·aspect mm along the yarn, whatever the model.
-    const repeatLength = repeatLengthMm(appearance, yarn.coreDiameter / Math.max(appearance.coreRatio, 1e-3));
-    const vPerCourse = sweepVertexCount(n, section);
-    const iPerCourse = sweepIndexCount(n, section);
-    // Pooled storage (see typed-array-pool.ts): the sweep writes every element.
-    const target: MeshData = {
-      positions: takeFloat32(vPerCourse * courseList.length * 3),
-      normals: takeFloat32(vPerCourse * courseList.length * 3),
-      uvs: takeFloat32(vPerCourse * courseList.length * 2),
-      indices: takeUint32(iPerCourse * courseList.length),
-    };
-    const centerlines: Float64Array[] = [];
-    const pieces: YarnPiece[] = [];
-    courseList.forEach((c, k) => {
-      const positions = lines.positions.subarray(c * n * 3, (c + 1) * n * 3);
-      const tangents = lines.tangents.subarray(c * n * 3, (c + 1) * n * 3);
-      if (yarn.model === 'tube') rotationMinimizingFrames(positions, tangents, n, frames);
-      else fabricAlignedFrames(positions, tangents, n, frames);
-      sweepInto(target, k * vPerCourse, k * iPerCourse, positions, frames, n, section, { repeatLength });
-      centerlines.push(positions);
-      pieces.push({ course: c, firstSample: 0, sampleCount: n, firstVertex: k * vPerCourse, centerline: positions });
-    });
-    yarns.push({ yarn, role: 'course', mesh: target, centerlines, pieces, instances: null, radius: yarn.coreDiameter / 2 });
+    const repeat = repeatLengthMm(appearance, yarn.coreDiameter / Math.max(appearance.coreRatio, 1e-3));
+    return { yarn, section: yarnSection(yarn, mesh.radialSegments, appearance), repeat, frames: yarn.model === 'tube' ? ('rmf' as const) : ('fabric' as const) };
   });
-  // Centerline samples stay alive in the yarns' `centerlines`; the rest is scratch.
-  giveBack(lines.controlPoints, lines.tangents);
-  return { yarns, controlPoints: lines.pointsPerCourse * courses };
+  const repeatIn = (yi: number, c: number): number => {
+    const base = yarnInfo[yi].repeat;
+    if (!tiles) return base;
+    // course c's tile arc, in the grid being built (the real fabric's course maps to the same row)
+    const from = tiles.wales.low * S;
+    const L = arcs[c * n + from + tiles.wales.tile * S] - arcs[c * n + from];
+    return L / Math.max(1, Math.round(L / base));
+  };
+
+  const xs = axisRegions(size.wales, plan.replicated ? tiles!.wales : null);
+  const ys = axisRegions(size.courses, plan.replicated ? tiles!.courses : null);
+  const yarns: BuiltYarn[] = [];
+  // Frames are local to each loop (loop-frames.ts), so a run's frames are computed for its loops only.
+  const frames = takeFloat64(n * FRAME_STRIDE);
+
+  const totalCourses = ys.reduce((s, r) => s + (r.to - r.from), 0);
+  let coursesDone = 0;
+  for (const ry of ys) {
+    for (const rx of xs) {
+      // Runs of one yarn along each course of this patch.
+      const runs: Run[] = [];
+      for (let c = ry.from; c < ry.to; c++) {
+        let from = rx.from;
+        let yarn = yarnAt(plan.assignment, c, from);
+        for (let k = rx.from + 1; k <= rx.to; k++) {
+          const next = k < rx.to ? yarnAt(plan.assignment, c, k) : -1;
+          if (next !== yarn) {
+            runs.push({ yarn, course: c, from, to: k });
+            from = k;
+            yarn = next;
+          }
+        }
+      }
+      const instances = instancesOf(ry.steps, rx.steps, loop.width, loop.height);
+      yarnInfo.forEach((info, yi) => {
+        const mine = runs.filter((r) => r.yarn === yi);
+        if (mine.length === 0) return;
+        let vertices = 0;
+        let indices = 0;
+        for (const r of mine) {
+          const count = (r.to - r.from) * S + 1;
+          vertices += sweepVertexCount(count, info.section);
+          indices += sweepIndexCount(count, info.section);
+        }
+        // Pooled storage (see typed-array-pool.ts): the sweep writes every element.
+        const target: MeshData = { positions: takeFloat32(vertices * 3), normals: takeFloat32(vertices * 3), uvs: takeFloat32(vertices * 2), indices: takeUint32(indices) };
+        const pieces: YarnPiece[] = [];
+        let v = 0;
+        let i = 0;
+        for (const r of mine) {
+          const first = r.from * S;
+          const count = (r.to - r.from) * S + 1;
+          const c = r.course;
+          const positions = lines.positions.subarray(c * n * 3, (c + 1) * n * 3);
+          const repeatLength = repeatIn(yi, c);
+          loopFrames(positions, lines.tangents.subarray(c * n * 3, (c + 1) * n * 3), count, frames, S, info.frames, first);
+          sweepInto(target, v, i, positions, frames, count, info.section, { repeatLength, uStart: arcs[c * n + first] / repeatLength }, first);
+          pieces.push({ course: c, firstSample: first, sampleCount: count, firstVertex: v, centerline: positions.subarray(first * 3, (first + count) * 3) });
+          v += sweepVertexCount(count, info.section);
+          i += sweepIndexCount(count, info.section);
+        }
+        yarns.push({ yarn: info.yarn, role: 'course', mesh: target, centerlines: pieces.map((p) => p.centerline), pieces, instances, radius: info.yarn.coreDiameter / 2 });
+      });
+    }
+    coursesDone += ry.to - ry.from;
+    onProgress?.(0.25 + (0.75 * coursesDone) / totalCourses);
+  }
+  // Centerline samples stay alive in the pieces; the rest is scratch.
+  giveBack(lines.controlPoints, lines.tangents, arcs, frames);
+  return { yarns, builtControlPoints: lines.pointsPerCourse * size.courses, storage: [lines.positions] };
+}
+
+/** Instances of a patch: every course step × every wale step (null for a patch drawn once where it is). */
+function instancesOf(courseSteps: number[], waleSteps: number[], w: number, h: number): YarnInstances | null {
+  if (courseSteps.length === 1 && waleSteps.length === 1 && courseSteps[0] === 0 && waleSteps[0] === 0) return null;
+  const count = courseSteps.length * waleSteps.length;
+  const steps = new Int32Array(2 * count);
+  const offsets = new Float32Array(3 * count);
+  let i = 0;
+  for (const dc of courseSteps) {
+    for (const dw of waleSteps) {
+      steps[2 * i] = dc;
+      steps[2 * i + 1] = dw;
+      offsets[3 * i] = dw * w;
+      offsets[3 * i + 1] = dc * h;
+      offsets[3 * i + 2] = 0;
+      i++;
+    }
+  }
+  return { count, steps, offsets };
 }

@@ -28,7 +28,9 @@ describe('yarnlab build', () => {
     const { code, stdout } = await yarnlab('build', specPath, '--stats');
     expect(code).toBe(0);
     const stats = JSON.parse(stdout);
-    expect(Object.keys(stats).sort()).toEqual(['buildMs', 'controlPoints', 'kind', 'loops', 'replicated', 'tile', 'triangles', 'vertices', 'yarns'].sort());
+    // DESIGN.md's keys, then this version's extensions (replication: period, instances, stored vertices, GPU bytes)
+    const design = ['buildMs', 'controlPoints', 'kind', 'loops', 'replicated', 'tile', 'triangles', 'vertices', 'yarns'];
+    expect(Object.keys(stats).sort()).toEqual([...design, 'period', 'instances', 'storedVertices', 'geometryBytes'].sort());
     expect(stats).toMatchObject({ kind: 'weft-knit', loops: 400, controlPoints: 3220, replicated: false, tile: null });
   });
 

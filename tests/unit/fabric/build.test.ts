@@ -13,7 +13,7 @@ describe('buildFabric (weft knit, loop by loop)', () => {
     [50, 20050],
     [100, 80100],
   ])('a %i-square jersey has 8N² + N = %i control points (Table 1)', (n, expected) => {
-    const stats = buildFabric(jersey(n)).stats;
+    const stats = buildFabric(jersey(n, 'tube', { replicate: 'never' })).stats;
     expect(stats.controlPoints).toBe(expected);
     expect(stats.loops).toBe(n * n);
     expect(stats.vertices).toBe(n * (24 * n + 1) * 9);

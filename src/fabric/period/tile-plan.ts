@@ -1,0 +1,100 @@
+import { Stitch, type StitchChart } from '../chart/stitch-chart';
+import { CROSS_REACH } from '../weft-knit/knit-topology';
+import type { Period } from './minimal-period';
+
+/**
+ * How a fabric is cut for minimal-period replication (§5.3, Table 1 of the fuzzy-yarn paper).
+ *
+ * A loop's shape depends on its neighbourhood only: the stitches beside it (shared sinkers,
+ * cable groups), the loops it is drawn through and that draw through it, a loop held over tucks
+ * and misses, and the fabric's edges. So along each axis the fabric splits into a border strip
+ * `low` loops wide, `repeats` tiles of the tile size, and a border strip `high` wide, both strips
+ * at least `margin` wide: every loop inside a tile is then as far from an edge as its shape can
+ * see, and all tiles are the same up to a translation. Building the small "proxy" fabric
+ * low + tile + high on each axis, loop by loop, gives all nine pieces (corners, edge strips, the
+ * tile) exactly as they are in the whole fabric: the proxy has the same edges at the same distance,
+ * and the same chart phase everywhere since the tile is a multiple of the period.
+ */
+export interface AxisSplit {
+  low: number;
+  tile: number;
+  repeats: number;
+  high: number;
+}
+
+export interface TilePlan {
+  period: Period;
+  wales: AxisSplit;
+  courses: AxisSplit;
+}
+
+/**
+ * Tiles are grown to at least this many loops a side (fewer instances, and a tile's arc holds
+ * enough texture repeats that rounding them to a whole number hardly stretches the texture)…
+ */
+export const TILE_MIN = 6;
+/** …and at most this many (or one period), choosing the size that leaves the smallest proxy. */
+export const TILE_MAX = 16;
+
+/** Loops on each side of a tile whose context reaches into it. */
+export function contextMargins(chart: StitchChart): { wales: number; courses: number } | null {
+  let half = 0;
+  for (const row of chart.cables) for (const x of row ?? []) half = Math.max(half, x.half);
+  // The longest stretch (cyclic) of a column without a knit or purl: a loop is held that long.
+  let hold = 0;
+  for (let col = 0; col < chart.width; col++) {
+    let run = 0;
+    let longest = 0;
+    let loops = 0;
+    for (let i = 0; i < 2 * chart.height; i++) {
+      const s = chart.cells[(i % chart.height) * chart.width + col];
+      if (s === Stitch.Knit || s === Stitch.Purl) {
+        run = 0;
+        loops++;
+      } else longest = Math.max(longest, ++run);
+    }
+    if (loops === 0) return null; // a needle that never knits holds its loop forever: no period
+    hold = Math.max(hold, longest);
+  }
+  // Wales: the shared sinkers reach one loop over, a cable's groups its width. Courses: the loop
+  // drawn through and the one drawing through, a held loop its hold, a cable stack CROSS_REACH.
+  // (tests/unit/fabric/replication.test.ts checks every preset against the loop-by-loop build.)
+  const cables = half > 0;
+  return { wales: cables ? 2 * half + 2 : 2, courses: hold + 2 + (cables ? CROSS_REACH + 1 : 0) };
+}
+
+function splitAxis(size: number, period: number, margin: number): AxisSplit | null {
+  const room = size - 2 * margin;
+  if (room < period) return null;
+  // Multiples of the period from TILE_MIN to TILE_MAX loops (the period alone when it is larger,
+  // or when nothing larger fits): the one whose tile + remainder — the proxy beyond its two
+  // margins — is smallest, the larger tile on a tie.
+  let best = period;
+  let bestCost = period + (room % period);
+  const kMin = Math.max(1, Math.ceil(TILE_MIN / period));
+  const kMax = Math.max(kMin, Math.floor(TILE_MAX / period));
+  for (let k = kMin; k <= kMax && period * k <= room; k++) {
+    const tile = period * k;
+    const cost = tile + (room % tile);
+    if (cost <= bestCost || best < TILE_MIN) {
+      best = tile;
+      bestCost = cost;
+    }
+  }
+  const repeats = Math.floor(room / best);
+  return { low: margin, tile: best, repeats, high: size - margin - repeats * best };
+}
+
+/** The plan for a fabric of wales × courses, or null when no tile fits between the borders. */
+export function planTiles(wales: number, courses: number, period: Period | null, margins: { wales: number; courses: number } | null): TilePlan | null {
+  if (!period || !margins) return null;
+  const w = splitAxis(wales, period.wales, margins.wales);
+  const c = splitAxis(courses, period.courses, margins.courses);
+  if (!w || !c) return null;
+  return { period, wales: w, courses: c };
+}
+
+/** Loops of the proxy fabric (low + tile + high on each axis). */
+export function proxySize(plan: TilePlan): { wales: number; courses: number } {
+  return { wales: plan.wales.low + plan.wales.tile + plan.wales.high, courses: plan.courses.low + plan.courses.tile + plan.courses.high };
+}

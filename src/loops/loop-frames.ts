@@ -1,0 +1,63 @@
+import { FRAME_STRIDE, fabricAlignedFrames, rotationMinimizingFrames } from './frames';
+
+/**
+ * Frames loop by loop, so that a loop's frames depend on that loop's samples alone — the
+ * condition for minimal-period replication (§5.3 of the fuzzy-yarn paper): a tile's yarn then
+ * gets the same frames as the same loops in a loop-by-loop build, and its ends meet the
+ * neighbouring tiles' exactly.
+ *
+ * Every span of `span` samples (one loop) starts and ends on the canonical frame of its end
+ * samples: N = the fabric normal +z projected ⟂ T (what rotationMinimizingFrames starts from).
+ * Tubes ('rmf'): a rotation-minimizing frame from the start, whose twist mismatch φ at the end
+ * is taken out linearly in arc length (N turned about T by −φ·s/L), the least twist that meets
+ * both ends. Ribbons ('fabric'): fabric-aligned frames, already a function of the tangent.
+ */
+export type LoopFrameKind = 'rmf' | 'fabric';
+
+export function loopFrames(positions: Float64Array, tangents: Float64Array, count: number, out: Float64Array, span: number, kind: LoopFrameKind, offset = 0): void {
+  if (!Number.isInteger(span) || span < 1) throw new RangeError(`loopFrames: span must be an integer ≥ 1, got ${span}.`);
+  for (let s0 = 0; s0 < count - 1 || (count === 1 && s0 === 0); s0 += span) {
+    const n = Math.min(span, count - 1 - s0) + 1;
+    const off = offset + s0;
+    if (kind === 'fabric') {
+      fabricAlignedFrames(positions, tangents, n, out, { offset: off });
+      continue;
+    }
+    rotationMinimizingFrames(positions, tangents, n, out, { offset: off });
+    if (n < 2) continue;
+    const e = FRAME_STRIDE * (off + n - 1);
+    const nx = out[e + 3], ny = out[e + 4], nz = out[e + 5];
+    const bx = out[e + 6], by = out[e + 7], bz = out[e + 8];
+    // The canonical frame at the end sample (the next loop starts on it).
+    rotationMinimizingFrames(positions, tangents, 1, out, { offset: off + n - 1 });
+    const cx = out[e + 3], cy = out[e + 4], cz = out[e + 5];
+    const phi = Math.atan2(cx * bx + cy * by + cz * bz, cx * nx + cy * ny + cz * nz);
+    if (phi === 0) continue;
+    let total = 0;
+    for (let i = 1; i < n; i++) total += distance(positions, off + i - 1, off + i);
+    if (!(total > 0)) continue;
+    let arc = 0;
+    for (let i = 1; i < n - 1; i++) {
+      arc += distance(positions, off + i - 1, off + i);
+      const theta = (phi * arc) / total;
+      const c = Math.cos(theta);
+      const s = Math.sin(theta);
+      const f = FRAME_STRIDE * (off + i);
+      const x = out[f + 3], y = out[f + 4], z = out[f + 5];
+      const u = out[f + 6], v = out[f + 7], w = out[f + 8];
+      out[f + 3] = c * x + s * u;
+      out[f + 4] = c * y + s * v;
+      out[f + 5] = c * z + s * w;
+      out[f + 6] = c * u - s * x;
+      out[f + 7] = c * v - s * y;
+      out[f + 8] = c * w - s * z;
+    }
+  }
+}
+
+function distance(p: Float64Array, i: number, j: number): number {
+  const dx = p[3 * j] - p[3 * i];
+  const dy = p[3 * j + 1] - p[3 * i + 1];
+  const dz = p[3 * j + 2] - p[3 * i + 2];
+  return Math.sqrt(dx * dx + dy * dy + dz * dz);
+}

@@ -1,0 +1,184 @@
+import { describe, expect, it } from 'vitest';
+import { buildFabric, releaseFabric } from '../../../src/fabric/build';
+import type { BuiltFabric, BuiltYarn } from '../../../src/fabric/built-fabric';
+import { dumpCenterlines } from '../../../src/fabric/centerline-dump';
+import { CHART_PRESET_NAMES } from '../../../src/fabric/chart/chart-presets';
+import { parseSpec } from '../../../src/fabric/spec';
+
+/**
+ * Issue 4, item 5: the replicated build (a proxy fabric cut into tile, edge strips and corners,
+ * drawn by instances) and the loop-by-loop build of the same 30 × 30 fabric give the same vertex
+ * positions within 1e-4 mm, sampled over instances, and the same centerline dump.
+ */
+const grey = (): [number, number, number] => [0.5, 0.5, 0.5];
+
+function spec30(extra: Record<string, unknown>, replicate: 'never' | 'always', model = 'tube') {
+  return parseSpec({
+    version: 1,
+    kind: 'weft-knit',
+    wales: 30,
+    courses: 30,
+    yarns: [
+      { id: 'a', model, coreDiameter: 1 },
+      { id: 'b', model: model === 'tube' ? 'grooved-ribbon' : 'tube', coreDiameter: 1, appearance: 'builtin:red' },
+    ],
+    mesh: { samplesPerLoop: 12, radialSegments: 6 },
+    replicate,
+    ...extra,
+  });
+}
+
+/** The piece of `fabric` (loop by loop) holding sample `s` of course `c` in yarn `id`. */
+function locate(fabric: BuiltFabric, id: string, c: number, s: number): { y: BuiltYarn; vertex: number; ring: number } | null {
+  for (const y of fabric.yarns) {
+    if (y.yarn.id !== id) continue;
+    const ring = y.mesh.positions.length / 3 / y.pieces.reduce((n, p) => n + p.sampleCount, 0);
+    for (const p of y.pieces) {
+      if (p.course === c && s >= p.firstSample && s < p.firstSample + p.sampleCount) return { y, vertex: p.firstVertex + (s - p.firstSample) * ring, ring };
+    }
+  }
+  return null;
+}
+
+interface Comparison {
+  compared: number;
+  position: number;
+  normal: number;
+  u: number;
+  v: number;
+}
+
+/** Every vertex of every piece, for every `stride`-th instance of each replicated mesh. */
+function compare(rep: BuiltFabric, lbl: BuiltFabric, stride: number): Comparison {
+  const S = rep.spec.mesh.samplesPerLoop;
+  const out: Comparison = { compared: 0, position: 0, normal: 0, u: 0, v: 0 };
+  for (const y of rep.yarns) {
+    const count = y.instances?.count ?? 1;
+    for (let i = 0; i < count; i += i + stride < count ? stride : Math.max(1, count - 1 - i)) {
+      const dc = y.instances ? y.instances.steps[2 * i] : 0;
+      const dw = y.instances ? y.instances.steps[2 * i + 1] : 0;
+      const ox = y.instances ? y.instances.offsets[3 * i] : 0;
+      const oy = y.instances ? y.instances.offsets[3 * i + 1] : 0;
+      for (const p of y.pieces) {
+        const ring = y.mesh.positions.length / 3 / y.pieces.reduce((n, q) => n + q.sampleCount, 0);
+        for (let s = 0; s < p.sampleCount; s++) {
+          const at = locate(lbl, y.yarn.id, p.course + dc, p.firstSample + dw * S + s);
+          expect(at, `course ${p.course + dc} sample ${p.firstSample + dw * S + s} of yarn ${y.yarn.id}`).not.toBeNull();
+          expect(at!.ring).toBe(ring);
+          for (let r = 0; r < ring; r++) {
+            const a = p.firstVertex + s * ring + r;
+            const b = at!.vertex + r;
+            const P = y.mesh.positions;
+            const Q = at!.y.mesh.positions;
+            out.position = Math.max(out.position, Math.abs(P[3 * a] + ox - Q[3 * b]), Math.abs(P[3 * a + 1] + oy - Q[3 * b + 1]), Math.abs(P[3 * a + 2] - Q[3 * b + 2]));
+            for (let k = 0; k < 3; k++) out.normal = Math.max(out.normal, Math.abs(y.mesh.normals[3 * a + k] - at!.y.mesh.normals[3 * b + k]));
+            // u runs on along the course: an instance's u differs by a whole number of repeats.
+            const du = y.mesh.uvs[2 * a] - at!.y.mesh.uvs[2 * b];
+            out.u = Math.max(out.u, Math.abs(du - Math.round(du)));
+            out.v = Math.max(out.v, Math.abs(y.mesh.uvs[2 * a + 1] - at!.y.mesh.uvs[2 * b + 1]));
+            out.compared++;
+          }
+        }
+      }
+    }
+  }
+  return out;
+}
+
+function maxDumpDifference(a: BuiltFabric, b: BuiltFabric): number {
+  const da = dumpCenterlines(a, grey).yarns;
+  const db = dumpCenterlines(b, grey).yarns;
+  expect(db.map((y) => [y.id, y.points.length])).toEqual(da.map((y) => [y.id, y.points.length]));
+  let worst = 0;
+  da.forEach((y, i) => y.points.forEach((p, j) => p.forEach((x, k) => (worst = Math.max(worst, Math.abs(x - db[i].points[j][k]))))));
+  return worst;
+}
+
+/** The dump rounds to 1e-4 mm: two equal points may differ by one rounding step. */
+const DUMP_STEP = 1e-4 + 1e-9;
+
+const CASES: Array<[string, Record<string, unknown>]> = [
+  // (the honeycomb's 8-wide chart needs a multiple of 8 wales: its cables may not run off the edge)
+  ...CHART_PRESET_NAMES.map((preset): [string, Record<string, unknown>] => [preset, { chart: { preset }, ...(preset === 'honeycomb' ? { wales: 32 } : {}) }]),
+  ['tuck and miss', { chart: { rows: ['kkkk', 'ktks', 'kkkk', 'kskt'] } }],
+  ['stripes a a b', { stripes: ['a', 'a', 'b'] }],
+  ['colour blocks', { chart: { preset: 'rib-2x2' }, blocks: { rows: ['aabb', 'abba', 'bbaa'], key: { a: 'a', b: 'b' } } }],
+];
+
+describe('minimal-period replication equals the loop-by-loop build (30 × 30)', () => {
+  it.each(CASES)('%s', (_name, extra) => {
+    const rep = buildFabric(spec30(extra, 'always'));
+    const lbl = buildFabric(spec30(extra, 'never'));
+    expect(rep.stats.replicated).toBe(true);
+    expect(lbl.stats.replicated).toBe(false);
+    expect(rep.yarns.some((y) => (y.instances?.count ?? 0) > 1)).toBe(true);
+    const diff = compare(rep, lbl, 1);
+    expect(diff.compared).toBeGreaterThanOrEqual(lbl.stats.storedVertices);
+    expect(diff.position).toBeLessThan(1e-4);
+    expect(diff.normal).toBeLessThan(1e-4);
+    expect(diff.u).toBeLessThan(1e-3);
+    expect(diff.v).toBe(0);
+    expect(maxDumpDifference(rep, lbl)).toBeLessThanOrEqual(DUMP_STEP);
+    // the same loops, yarn pieces and control points whichever way it was built
+    for (const key of ['loops', 'yarns', 'controlPoints', 'triangles'] as const) expect(rep.stats[key]).toBe(lbl.stats[key]);
+    expect(rep.bounds.min.map((x, i) => Math.abs(x - lbl.bounds.min[i]))).toEqual([0, 0, 0].map(() => expect.closeTo(0, 4)));
+    expect(rep.bounds.max.map((x, i) => Math.abs(x - lbl.bounds.max[i]))).toEqual([0, 0, 0].map(() => expect.closeTo(0, 4)));
+    releaseFabric(rep);
+    releaseFabric(lbl);
+  });
+
+  it('holds for ribbons too (fabric-aligned frames) and for sizes that leave uneven borders', () => {
+    for (const [w, c] of [[31, 29], [45, 37]]) {
+      const make = (replicate: 'never' | 'always') => buildFabric(parseSpec({ version: 1, kind: 'weft-knit', wales: w, courses: c, chart: { preset: 'seed' }, yarns: [{ id: 'a', model: 'grooved-ribbon' }], mesh: { samplesPerLoop: 12 }, replicate }));
+      const rep = make('always');
+      const lbl = make('never');
+      const diff = compare(rep, lbl, 3);
+      expect(diff.position).toBeLessThan(1e-4);
+      expect(diff.normal).toBeLessThan(1e-4);
+      expect(maxDumpDifference(rep, lbl)).toBeLessThanOrEqual(DUMP_STEP);
+    }
+  });
+});
+
+describe('replicated fabrics at scale', () => {
+  const jersey = (n: number, replicate: string) => parseSpec({ version: 1, kind: 'weft-knit', wales: n, courses: n, yarns: [{ id: 'a', model: 'tube' }], replicate });
+
+  it('store O(tile) geometry: 1000 × 1000 holds no more vertices than 100 × 100', () => {
+    const small = buildFabric(jersey(100, 'auto'));
+    const large = buildFabric(jersey(1000, 'auto'));
+    expect(small.stats.replicated).toBe(true);
+    expect(large.stats.replicated).toBe(true);
+    expect(large.stats.loops).toBe(1_000_000);
+    expect(large.stats.controlPoints).toBe(8_001_000);
+    expect(large.stats.storedVertices).toBeLessThanOrEqual(small.stats.storedVertices);
+    // drawn: the whole fabric (seam rings of the patches counted twice)
+    const loopByLoop = 1000 * (24 * 1000 + 1) * 9;
+    expect(large.stats.vertices).toBeGreaterThanOrEqual(loopByLoop);
+    expect(large.stats.vertices).toBeLessThan(loopByLoop * 1.02);
+    // geometry bytes: the stored meshes and 64 bytes per instance, a tiny share of the whole
+    expect(large.stats.geometryBytes).toBeLessThan(8e6);
+    expect(large.stats.instances).toBeGreaterThan(1000);
+    const [w, h] = [large.spec.loop.width, large.spec.loop.height];
+    expect(large.bounds.max[0] - large.bounds.min[0]).toBeGreaterThan(999 * w);
+    expect(large.bounds.max[1] - large.bounds.min[1]).toBeGreaterThan(999 * h);
+  });
+
+  it('auto replicates above 500 loops (the paper’s threshold), never and always force a mode', () => {
+    expect(buildFabric(jersey(22, 'auto')).stats.replicated).toBe(false); // 484 loops
+    expect(buildFabric(jersey(23, 'auto')).stats.replicated).toBe(true); // 529 loops
+    expect(buildFabric(jersey(23, 'never')).stats.replicated).toBe(false);
+    expect(buildFabric(jersey(12, 'always')).stats.replicated).toBe(true);
+  });
+
+  it('the dump of a replicated fabric lists every course once, whole', () => {
+    const f = buildFabric(jersey(40, 'always'));
+    const dump = dumpCenterlines(f, grey);
+    expect(dump.yarns).toHaveLength(40);
+    for (const [c, y] of dump.yarns.entries()) {
+      expect(y.points).toHaveLength(40 * 24 + 1);
+      expect(y.points[0][0]).toBeCloseTo(0, 4);
+      expect(y.points[0][1]).toBeCloseTo(c * f.spec.loop.height, 4);
+      expect(y.points[y.points.length - 1][0]).toBeCloseTo(40 * f.spec.loop.width, 4);
+    }
+  });
+});
