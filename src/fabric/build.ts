@@ -1,7 +1,8 @@
 import { appearanceById } from '../image/appearance-registry';
 import { giveBack } from '../yarn/typed-array-pool';
 import type { Bounds, BuiltFabric, BuiltYarn } from './built-fabric';
-import { yarnAt, type YarnAssignment } from './layout/yarn-layout';
+import type { YarnAssignment } from './layout/yarn-layout';
+import { carryTurns, courseRuns } from './layout/yarn-runs';
 import type { FabricSpec, YarnSpec } from './spec-types';
 import { buildWeftKnit, type AppearanceInfo } from './weft-knit/build-weft-knit';
 import { knitPlan } from './weft-knit/knit-plan';
@@ -54,7 +55,7 @@ export function buildFabric(spec: FabricSpec, options: BuildOptions = {}): Built
     stats: {
       kind: spec.kind,
       loops: spec.wales * spec.courses,
-      yarns: yarnPieceCount(plan.assignment, spec.wales, spec.courses),
+      yarns: yarnPieceCount(plan.assignment, spec.wales, spec.courses, spec.blocks !== undefined),
       // the whole fabric's, 8W + 1 per course (Table 1), however many were computed
       controlPoints: (8 * spec.wales + 1) * spec.courses,
       vertices,
@@ -71,16 +72,17 @@ export function buildFabric(spec: FabricSpec, options: BuildOptions = {}): Built
   };
 }
 
-/** Continuous yarn pieces of the whole fabric: per course, one per run of stitches of one yarn. */
-function yarnPieceCount(a: YarnAssignment, wales: number, courses: number): number {
-  const perRow = new Int32Array(a.height);
-  for (let r = 0; r < a.height; r++) {
-    let runs = 1;
-    for (let k = 1; k < wales; k++) if (yarnAt(a, r, k) !== yarnAt(a, r, k - 1)) runs++;
-    perRow[r] = runs;
-  }
+/**
+ * Continuous yarn pieces of the whole fabric (the dump's entries), counted from the layout's
+ * period rather than the built patches: per course one per run of stitches of one yarn, plus the
+ * blocks' turns between courses (which repeat every lcm(layout height, 2) courses).
+ */
+function yarnPieceCount(a: YarnAssignment, wales: number, courses: number, blocks: boolean): number {
+  const cycle = blocks ? (a.height % 2 === 0 ? a.height : 2 * a.height) : a.height;
+  const runs = Array.from({ length: cycle + 1 }, (_, r) => courseRuns(a, r, 0, wales));
+  const turns = runs.slice(0, cycle).map((lower, r) => (blocks ? carryTurns(lower, runs[r + 1], r, wales).length : 0));
   let total = 0;
-  for (let c = 0; c < courses; c++) total += perRow[c % a.height];
+  for (let c = 0; c < courses; c++) total += runs[c % cycle].length + (c + 1 < courses ? turns[c % cycle] : 0);
   return total;
 }
 

@@ -21,6 +21,11 @@ export interface YarnPiece {
   firstVertex: number;
   /** its centerline samples, xyz, mm (the stored copy). */
   centerline: Float64Array;
+  /**
+   * A block's yarn carried up from this course to the next (intarsia turn, layout/yarn-runs.ts);
+   * then firstSample is where it leaves the course, and its samples are its own.
+   */
+  carry?: boolean;
 }
 
 /**

@@ -10,12 +10,13 @@ export interface CenterlineDump {
  * yarn within a course), in fabric order: by course, then along it. Replicated patches are
  * expanded (each instance's translation added) and the parts of one course that lie in
  * neighbouring patches are joined again, so the dump is the same whichever way the fabric was
- * built. `color` is the yarn's effective colour: the appearance's mean colour times the spec's
+ * built. A block's yarn carried up to the next course (intarsia) is an entry of its own after
+ * the run it leaves. `color` is the yarn's effective colour: the appearance's mean colour times the spec's
  * tint, as sRGB hex.
  */
 export function dumpCenterlines(fabric: BuiltFabric, meanColorOf: (appearanceId: string) => [number, number, number]): CenterlineDump {
   const S = fabric.spec.mesh.samplesPerLoop;
-  const parts: Array<{ course: number; first: number; yarn: BuiltYarn; line: Float64Array; dx: number; dy: number }> = [];
+  const parts: Array<{ course: number; first: number; carry: boolean; yarn: BuiltYarn; line: Float64Array; dx: number; dy: number }> = [];
   for (const y of fabric.yarns) {
     const inst = y.instances;
     const count = inst?.count ?? 1;
@@ -25,10 +26,11 @@ export function dumpCenterlines(fabric: BuiltFabric, meanColorOf: (appearanceId:
       // in double precision from the steps (the Float32 offsets are for the GPU)
       const dx = dw * fabric.spec.loop.width;
       const dy = dc * fabric.spec.loop.height;
-      for (const p of y.pieces) parts.push({ course: p.course + dc, first: p.firstSample + dw * S, yarn: y, line: p.centerline, dx, dy });
+      for (const p of y.pieces) parts.push({ course: p.course + dc, first: p.firstSample + dw * S, carry: p.carry === true, yarn: y, line: p.centerline, dx, dy });
     }
   }
-  parts.sort((a, b) => a.course - b.course || a.first - b.first);
+  // by course, along it, a block's turn up to the next course after the run it leaves
+  parts.sort((a, b) => a.course - b.course || a.first - b.first || Number(a.carry) - Number(b.carry));
   const colors = new Map<BuiltYarn, string>();
   const colorOf = (y: BuiltYarn): string => {
     let c = colors.get(y);
@@ -36,21 +38,24 @@ export function dumpCenterlines(fabric: BuiltFabric, meanColorOf: (appearanceId:
     return c;
   };
   const yarns: CenterlineDump['yarns'] = [];
-  let last: { course: number; end: number; id: string; points: Array<[number, number, number]> } | null = null;
+  // per yarn id, the run entry that the next part of its course may continue
+  const open = new Map<string, { course: number; end: number; points: Array<[number, number, number]> }>();
   for (const part of parts) {
     const samples = part.line.length / 3;
-    // A part that continues the previous one (same course and yarn, starting on its last sample) joins it.
-    const joins = last !== null && last.course === part.course && last.id === part.yarn.yarn.id && last.end === part.first;
-    if (!joins) {
-      const points: Array<[number, number, number]> = [];
-      yarns.push({ id: part.yarn.yarn.id, role: part.yarn.role, color: colorOf(part.yarn), radius: part.yarn.radius, points });
-      last = { course: part.course, end: part.first, id: part.yarn.yarn.id, points };
+    const id = part.yarn.yarn.id;
+    const prev = open.get(id);
+    // A part that continues a run (same course and yarn, starting on its last sample) joins it.
+    const joins = !part.carry && prev !== undefined && prev.course === part.course && prev.end === part.first;
+    let points: Array<[number, number, number]>;
+    if (joins) points = prev.points;
+    else {
+      points = [];
+      yarns.push({ id, role: part.yarn.role, color: colorOf(part.yarn), radius: part.yarn.radius, points });
     }
-    const target = last!;
     for (let i = joins ? 1 : 0; i < samples; i++) {
-      target.points.push([round(part.line[3 * i] + part.dx), round(part.line[3 * i + 1] + part.dy), round(part.line[3 * i + 2])]);
+      points.push([round(part.line[3 * i] + part.dx), round(part.line[3 * i + 1] + part.dy), round(part.line[3 * i + 2])]);
     }
-    target.end = part.first + samples - 1;
+    if (!part.carry) open.set(id, { course: part.course, end: part.first + samples - 1, points });
   }
   return { yarns };
 }

@@ -9,10 +9,10 @@ import { sectionForModel } from '../../yarn/section-for-model';
 import { sweepIndexCount, sweepInto, sweepVertexCount } from '../../yarn/sweep';
 import { giveBack, takeFloat32, takeFloat64, takeUint32 } from '../../yarn/typed-array-pool';
 import type { BuiltYarn, YarnInstances, YarnPiece } from '../built-fabric';
-import { yarnAt } from '../layout/yarn-layout';
+import { carryTurns, courseRuns, type CarryTurn, type YarnRun } from '../layout/yarn-runs';
 import { proxySize, type AxisSplit } from '../period/tile-plan';
 import type { FabricSpec, YarnSpec } from '../spec-types';
-import { knitCenterlines } from './knit-centerlines';
+import { knitCenterlines, type KnitCenterlines } from './knit-centerlines';
 import type { KnitPlan } from './knit-plan';
 
 /** What the builder needs to know of a yarn's appearance (the rest is for render/). */
@@ -51,11 +51,35 @@ function axisRegions(size: number, split: AxisSplit | null): AxisRegion[] {
   ];
 }
 
-interface Run {
-  yarn: number;
-  course: number;
-  from: number;
-  to: number;
+/** Samples of a block turn. */
+export const TURN_SAMPLES = 9;
+
+/**
+ * A block's yarn carried up to the next course (a turn of layout/yarn-runs.ts): a cubic Bézier
+ * leaving course c at the wale boundary the way the yarn was going, and entering course c + 1
+ * the way that course is knitted (back the other way), bowed behind the fabric by a core
+ * diameter so it passes behind the loops' sinkers instead of through them.
+ */
+function writeTurn(out: Float64Array, tangents: Float64Array, lines: KnitCenterlines, n: number, S: number, t: CarryTurn, h: number, D: number): void {
+  const P = lines.positions;
+  const T = lines.tangents;
+  const a = 3 * (t.course * n + t.from * S);
+  const b = 3 * ((t.course + 1) * n + t.to * S);
+  const sign = t.course % 2 === 0 ? 1 : -1; // leaving rightward after an even course
+  const reach = 0.45 * h;
+  const unit = (q: number, k: number): number => T[q + k] / Math.hypot(T[q], T[q + 1], T[q + 2]);
+  const c0 = [0, 1, 2].map((k) => P[a + k]);
+  const c3 = [0, 1, 2].map((k) => P[b + k]);
+  const c1 = [0, 1, 2].map((k) => c0[k] + sign * unit(a, k) * reach + (k === 2 ? -D : 0));
+  const c2 = [0, 1, 2].map((k) => c3[k] + sign * unit(b, k) * reach + (k === 2 ? -D : 0));
+  for (let i = 0; i < TURN_SAMPLES; i++) {
+    const u = i / (TURN_SAMPLES - 1);
+    const v = 1 - u;
+    for (let k = 0; k < 3; k++) {
+      out[3 * i + k] = v * v * v * c0[k] + 3 * v * v * u * c1[k] + 3 * v * u * u * c2[k] + u * u * u * c3[k];
+      tangents[3 * i + k] = 3 * (v * v * (c1[k] - c0[k]) + 2 * v * u * (c2[k] - c1[k]) + u * u * (c3[k] - c2[k]));
+    }
+  }
 }
 
 /**
@@ -116,30 +140,36 @@ export function buildWeftKnit(spec: FabricSpec, plan: KnitPlan, appearanceOf: (y
   // Frames are local to each loop (loop-frames.ts), so a run's frames are computed for its loops only.
   const frames = takeFloat64(n * FRAME_STRIDE);
 
+  // Intarsia turns (blocks only: stripes and yarns in turn knit whole courses).
+  const turns: CarryTurn[][] = [];
+  if (spec.blocks) {
+    let lower = courseRuns(plan.assignment, 0, 0, size.wales);
+    for (let c = 0; c + 1 < size.courses; c++) {
+      const upper = courseRuns(plan.assignment, c + 1, 0, size.wales);
+      turns.push(carryTurns(lower, upper, c, size.wales));
+      lower = upper;
+    }
+  }
+  const turnLines = takeFloat64(3 * TURN_SAMPLES * turns.reduce((k, t) => k + t.length, 0));
+  const turnTangents = takeFloat64(3 * TURN_SAMPLES);
+  let turnCount = 0;
+
   const totalCourses = ys.reduce((s, r) => s + (r.to - r.from), 0);
   let coursesDone = 0;
   for (const ry of ys) {
     for (const rx of xs) {
-      // Runs of one yarn along each course of this patch.
-      const runs: Run[] = [];
-      for (let c = ry.from; c < ry.to; c++) {
-        let from = rx.from;
-        let yarn = yarnAt(plan.assignment, c, from);
-        for (let k = rx.from + 1; k <= rx.to; k++) {
-          const next = k < rx.to ? yarnAt(plan.assignment, c, k) : -1;
-          if (next !== yarn) {
-            runs.push({ yarn, course: c, from, to: k });
-            from = k;
-            yarn = next;
-          }
-        }
-      }
+      // Runs of one yarn along each course of this patch, and the block turns that start in it.
+      const runs: YarnRun[] = [];
+      for (let c = ry.from; c < ry.to; c++) runs.push(...courseRuns(plan.assignment, c, rx.from, rx.to));
+      const myTurns: CarryTurn[] = [];
+      for (let c = ry.from; c < ry.to; c++) for (const t of turns[c] ?? []) if (t.from > rx.from && t.from <= rx.to) myTurns.push(t);
       const instances = instancesOf(ry.steps, rx.steps, loop.width, loop.height);
       yarnInfo.forEach((info, yi) => {
         const mine = runs.filter((r) => r.yarn === yi);
-        if (mine.length === 0) return;
-        let vertices = 0;
-        let indices = 0;
+        const carried = myTurns.filter((t) => t.yarn === yi);
+        if (mine.length === 0 && carried.length === 0) return;
+        let vertices = carried.length * sweepVertexCount(TURN_SAMPLES, info.section);
+        let indices = carried.length * sweepIndexCount(TURN_SAMPLES, info.section);
         for (const r of mine) {
           const count = (r.to - r.from) * S + 1;
           vertices += sweepVertexCount(count, info.section);
@@ -162,6 +192,15 @@ export function buildWeftKnit(spec: FabricSpec, plan: KnitPlan, appearanceOf: (y
           v += sweepVertexCount(count, info.section);
           i += sweepIndexCount(count, info.section);
         }
+        for (const t of carried) {
+          const line = turnLines.subarray(3 * TURN_SAMPLES * turnCount, 3 * TURN_SAMPLES * ++turnCount);
+          writeTurn(line, turnTangents, lines, n, S, t, loop.height, info.yarn.coreDiameter);
+          loopFrames(line, turnTangents, TURN_SAMPLES, frames, TURN_SAMPLES - 1, info.frames);
+          sweepInto(target, v, i, line, frames, TURN_SAMPLES, info.section, { repeatLength: info.repeat, uStart: 0 });
+          pieces.push({ course: t.course, firstSample: t.from * S, sampleCount: TURN_SAMPLES, firstVertex: v, centerline: line, carry: true });
+          v += sweepVertexCount(TURN_SAMPLES, info.section);
+          i += sweepIndexCount(TURN_SAMPLES, info.section);
+        }
         yarns.push({ yarn: info.yarn, role: 'course', mesh: target, centerlines: pieces.map((p) => p.centerline), pieces, instances, radius: info.yarn.coreDiameter / 2 });
       });
     }
@@ -169,8 +208,8 @@ export function buildWeftKnit(spec: FabricSpec, plan: KnitPlan, appearanceOf: (y
     onProgress?.(0.25 + (0.75 * coursesDone) / totalCourses);
   }
   // Centerline samples stay alive in the pieces; the rest is scratch.
-  giveBack(lines.controlPoints, lines.tangents, arcs, frames);
-  return { yarns, builtControlPoints: lines.pointsPerCourse * size.courses, storage: [lines.positions] };
+  giveBack(lines.controlPoints, lines.tangents, arcs, frames, turnTangents);
+  return { yarns, builtControlPoints: lines.pointsPerCourse * size.courses, storage: [lines.positions, turnLines] };
 }
 
 /** Instances of a patch: every course step × every wale step (null for a patch drawn once where it is). */

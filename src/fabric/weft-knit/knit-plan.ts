@@ -22,7 +22,10 @@ export interface KnitPlan {
 export function knitPlan(spec: FabricSpec): KnitPlan {
   const chart = chartOf(spec.chart);
   const assignment = yarnAssignment(spec);
-  const period = minimalPeriod(chart, assignment);
+  const found = minimalPeriod(chart, assignment);
+  // Blocks are knitted flat, so a block's yarn turns at alternate ends on even and odd courses
+  // (yarn-runs.ts): a tile must span an even number of courses to repeat the turns.
+  const period = found && spec.blocks && found.courses % 2 === 1 ? { ...found, courses: 2 * found.courses } : found;
   const tiles = planTiles(spec.wales, spec.courses, period, contextMargins(chart));
   const wanted = spec.replicate === 'always' || (spec.replicate === 'auto' && spec.wales * spec.courses > AUTO_REPLICATE_LOOPS);
   return { chart, assignment, period, tiles, replicated: wanted && tiles !== null };

@@ -28,14 +28,25 @@ function spec30(extra: Record<string, unknown>, replicate: 'never' | 'always', m
   });
 }
 
-/** The piece of `fabric` (loop by loop) holding sample `s` of course `c` in yarn `id`. */
+/** The piece of `fabric` (loop by loop, not a block turn) holding sample `s` of course `c` in yarn `id`. */
 function locate(fabric: BuiltFabric, id: string, c: number, s: number): { y: BuiltYarn; vertex: number; ring: number } | null {
   for (const y of fabric.yarns) {
     if (y.yarn.id !== id) continue;
     const ring = y.mesh.positions.length / 3 / y.pieces.reduce((n, p) => n + p.sampleCount, 0);
     for (const p of y.pieces) {
-      if (p.course === c && s >= p.firstSample && s < p.firstSample + p.sampleCount) return { y, vertex: p.firstVertex + (s - p.firstSample) * ring, ring };
+      if (!p.carry && p.course === c && s >= p.firstSample && s < p.firstSample + p.sampleCount) return { y, vertex: p.firstVertex + (s - p.firstSample) * ring, ring };
     }
+  }
+  return null;
+}
+
+/** Sample `s` of the block turn leaving course `c` at sample `first`. */
+function locateTurn(fabric: BuiltFabric, id: string, c: number, first: number, s: number): { y: BuiltYarn; vertex: number; ring: number } | null {
+  for (const y of fabric.yarns) {
+    if (y.yarn.id !== id) continue;
+    const ring = y.mesh.positions.length / 3 / y.pieces.reduce((n, p) => n + p.sampleCount, 0);
+    const p = y.pieces.find((q) => q.carry && q.course === c && q.firstSample === first);
+    if (p) return { y, vertex: p.firstVertex + s * ring, ring };
   }
   return null;
 }
@@ -62,7 +73,7 @@ function compare(rep: BuiltFabric, lbl: BuiltFabric, stride: number): Comparison
       for (const p of y.pieces) {
         const ring = y.mesh.positions.length / 3 / y.pieces.reduce((n, q) => n + q.sampleCount, 0);
         for (let s = 0; s < p.sampleCount; s++) {
-          const at = locate(lbl, y.yarn.id, p.course + dc, p.firstSample + dw * S + s);
+          const at = p.carry ? locateTurn(lbl, y.yarn.id, p.course + dc, p.firstSample + dw * S, s) : locate(lbl, y.yarn.id, p.course + dc, p.firstSample + dw * S + s);
           expect(at, `course ${p.course + dc} sample ${p.firstSample + dw * S + s} of yarn ${y.yarn.id}`).not.toBeNull();
           expect(at!.ring).toBe(ring);
           for (let r = 0; r < ring; r++) {
