@@ -3,7 +3,7 @@ import { parseArgs, type ParseArgsConfig } from 'node:util';
 import { buildFabric } from '../fabric/build';
 import { dumpCenterlines } from '../fabric/centerline-dump';
 import { objChunks } from '../fabric/obj-export';
-import { SpecError, parseSpec } from '../fabric/spec';
+import { SPEC_LIMITS, SpecError, parseSpec } from '../fabric/spec';
 import { appearanceById } from '../image/appearance-registry';
 import { UsageError } from './cli-error';
 import { loadSpecFile } from './load-spec';
@@ -16,6 +16,11 @@ const USAGE = `usage:
 
 /** Run the CLI; returns the exit code (0 ok, 2 bad input, 1 internal failure). */
 export async function main(argv: string[]): Promise<number> {
+  // `yarnlab build … --dump centerlines | head`: a reader that stops early is not an error.
+  process.stdout.once('error', (error: NodeJS.ErrnoException) => {
+    if (error.code === 'EPIPE') process.exit(0);
+    throw error;
+  });
   const [command, ...rest] = argv;
   try {
     switch (command) {
@@ -81,6 +86,10 @@ async function buildCommand(args: string[]): Promise<number> {
   }
   const { spec } = await loadSpecFile(file, (values.set as string[] | undefined) ?? []);
   const fabric = buildFabric(spec);
+  if (out !== undefined && fabric.stats.vertices > SPEC_LIMITS.maxVertices) {
+    // OBJ has no instancing: a replicated fabric is written out whole.
+    throw new UsageError(`--out ${out}: the fabric has ${fabric.stats.vertices.toLocaleString('en-US')} vertices once its instances are expanded, over the ${SPEC_LIMITS.maxVertices.toLocaleString('en-US')} an OBJ export writes; lower wales or courses.`);
+  }
   if (out !== undefined) {
     const handle = await open(out, 'w');
     try {
