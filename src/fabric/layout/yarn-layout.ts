@@ -53,7 +53,8 @@ export function readStripes(value: unknown, yarns: readonly YarnSpec[]): string[
   // A pasted "a a b" or "a,a,b" is accepted as well as an array.
   const list = typeof value === 'string' ? value.split(/[\s,]+/).filter((s) => s.length > 0) : value;
   if (!Array.isArray(list) || list.length === 0 || list.length > MAX_STRIPES) {
-    throw new SpecError('stripes', `stripes must be an array of 1–${MAX_STRIPES} yarn ids (one per course, first course first), got ${describeValue(value)}.`);
+    const got = Array.isArray(value) && value.length === 0 ? 'an empty list' : describeValue(value);
+    throw new SpecError('stripes', `stripes must be an array of 1–${MAX_STRIPES} yarn ids (one per course, first course first), got ${got}.`);
   }
   list.forEach((id, i) => {
     if (typeof id !== 'string' || !ids.has(id)) throw unknownYarn(join('stripes', i), id, yarns);
@@ -67,18 +68,21 @@ export function readBlocks(value: unknown, yarns: readonly YarnSpec[]): YarnBloc
   const o = readObject(value, 'blocks', ['rows', 'key']);
   const ids = new Set(yarns.map((y) => y.id));
   if (!isObject(o.key) || Object.keys(o.key).length === 0) {
-    throw new SpecError('blocks.key', `blocks.key must be an object mapping one-character symbols to yarn ids, got ${describeValue(o.key)}.`);
+    const got = isObject(o.key) ? 'an empty object' : describeValue(o.key);
+    throw new SpecError('blocks.key', `blocks.key must be an object mapping one-character symbols to yarn ids, got ${got}.`);
   }
   const key: Record<string, string> = {};
   for (const [symbol, id] of Object.entries(o.key)) {
     const path = `blocks.key.${symbol}`;
-    if ([...symbol].length !== 1 || /\s/.test(symbol)) throw new SpecError(path, `${path}: block symbols must be single characters (not spaces), got "${symbol}".`);
+    // one UTF-16 unit, as rows are read cell by cell (an emoji is two)
+    if (symbol.length !== 1 || /\s/.test(symbol)) throw new SpecError(path, `${path}: block symbols must be single characters (letters, digits or marks; not spaces or emoji), got "${symbol}".`);
     if (typeof id !== 'string' || !ids.has(id)) throw unknownYarn(path, id, yarns);
     key[symbol] = id;
   }
   const raw = typeof o.rows === 'string' ? o.rows.split(/\r?\n/).filter((r) => r.trim().length > 0) : o.rows;
   if (!Array.isArray(raw) || raw.length === 0 || raw.length > MAX_CHART_SIZE) {
-    throw new SpecError('blocks.rows', `blocks.rows must be an array of 1–${MAX_CHART_SIZE} row strings (top row first), got ${describeValue(o.rows)}.`);
+    const got = Array.isArray(raw) && raw.length === 0 ? 'no rows' : describeValue(o.rows);
+    throw new SpecError('blocks.rows', `blocks.rows must be an array of 1–${MAX_CHART_SIZE} row strings (top row first), got ${got}.`);
   }
   const rows = raw.map((r, i) => {
     if (typeof r !== 'string') throw new SpecError(`blocks.rows[${i}]`, `blocks.rows[${i}] must be a string of block symbols.`);
