@@ -1,0 +1,238 @@
+/**
+ * The designer panel's structure controls (issue 4): the chart textarea and its preset select,
+ * more yarns, the yarn layout (in turn / stripes / blocks), typed wales and courses, and the
+ * replication select. Invalid text shows the parser's one sentence in #message, keeps the last
+ * good fabric, and stays in its field. Small tube fabrics keep SwiftShader quick.
+ */
+import { expect, test } from '@playwright/test';
+import type { Page } from '@playwright/test';
+import { diffImages } from './golden';
+import { canvasShot, loadSpec, openPage, waitForState } from './page-helpers';
+
+const SMALL = {
+  version: 1,
+  wales: 8,
+  courses: 6,
+  yarns: [{ id: 'a', model: 'tube', coreDiameter: 1, appearance: 'builtin:smooth' }],
+  mesh: { samplesPerLoop: 12, radialSegments: 6 },
+  replicate: 'never',
+  render: { view: 'front', lighting: 'ambient' },
+};
+
+async function openSmall(page: Page, spec: object = SMALL): Promise<void> {
+  await openPage(page, `index.html?spec=${encodeURIComponent(JSON.stringify(spec))}`);
+  await waitForState(page, 'ready');
+}
+
+const spec = (page: Page) => page.evaluate(() => window.yarnlab!.spec());
+const stats = (page: Page) => page.evaluate(() => window.yarnlab!.stats());
+
+test.describe('chart', () => {
+  test('the textarea shows the chart, a preset fills it, typed rows rebuild', async ({ page }) => {
+    await openSmall(page);
+    const chart = page.locator('#chart-rows');
+    await expect(chart).toHaveValue('k');
+    await expect(page.locator('#stitch')).toHaveValue('jersey');
+    await expect(page.locator('#chart-legend')).toContainText('purl');
+    const jersey = await canvasShot(page);
+
+    await page.locator('#stitch').selectOption('rib-2x2');
+    await expect(chart).toHaveValue('kkpp');
+    await expect.poll(async () => (await spec(page))?.chart).toEqual({ preset: 'rib-2x2', rows: ['kkpp'] });
+    await waitForState(page, 'ready');
+
+    // a pasted block of rows (spaces are ignored); the select follows to "custom chart"
+    await chart.fill('k p\nk p\n');
+    await expect.poll(async () => (await spec(page))?.chart.rows).toEqual(['kp', 'kp']);
+    await expect(page.locator('#stitch')).toHaveValue('custom');
+    expect((await spec(page))?.chart.preset).toBeNull();
+    await waitForState(page, 'ready');
+    expect(diffImages(await canvasShot(page), jersey).fraction).toBeGreaterThan(0.002);
+    await expect(chart).toHaveValue('k p\nk p\n'); // the user's text as typed
+
+    // rows that spell a preset select it
+    await chart.fill('kkpp');
+    await expect.poll(async () => (await spec(page))?.chart).toEqual({ preset: 'rib-2x2', rows: ['kkpp'] });
+    await expect(page.locator('#stitch')).toHaveValue('rib-2x2');
+  });
+
+  test('a bad symbol or ragged rows show one sentence, keep the fabric and the text', async ({ page }) => {
+    await openSmall(page);
+    const chart = page.locator('#chart-rows');
+    await chart.fill('kp');
+    await expect.poll(async () => (await spec(page))?.chart.rows).toEqual(['kp']);
+    await waitForState(page, 'ready');
+    const good = await stats(page);
+    const before = await canvasShot(page);
+
+    await chart.fill('kkpp\nkkxp');
+    await waitForState(page, 'error');
+    const message = page.locator('#message');
+    await expect(message).toBeVisible();
+    await expect(message).toContainText('row 1 from the bottom');
+    await expect(message).toContainText('column 3');
+    await expect(message).toContainText('"x"');
+    expect(await message.textContent()).toMatch(/^[^\n]+[.!?]$/);
+    expect(await stats(page)).toEqual(good);
+    expect((await spec(page))?.chart.rows).toEqual(['kp']);
+    expect(diffImages(await canvasShot(page), before).fraction).toBeLessThan(0.001);
+    await expect(chart).toHaveValue('kkpp\nkkxp');
+
+    // the last good spec coming back (as after a photo is analysed) leaves the draft alone
+    const current = await spec(page);
+    const { error } = await loadSpec(page, current);
+    expect(error).toBeNull();
+    await expect(chart).toHaveValue('kkpp\nkkxp');
+
+    await chart.fill('kkp\nkkpp');
+    await waitForState(page, 'error');
+    await expect(message).toContainText('every row needs the same width');
+    await expect(message).toContainText('row 1 from the bottom');
+    expect(await stats(page)).toEqual(good);
+    await expect(chart).toHaveValue('kkp\nkkpp');
+
+    // a spec with another chart replaces the draft
+    const { error: other } = await loadSpec(page, { ...SMALL, chart: { preset: 'seed' } });
+    expect(other).toBeNull();
+    await expect(chart).toHaveValue('pk\nkp');
+    await expect(page.locator('#stitch')).toHaveValue('seed');
+    await expect(message).toBeHidden();
+
+    await chart.fill('kkpp');
+    await expect.poll(async () => (await spec(page))?.chart.rows).toEqual(['kkpp']);
+    await waitForState(page, 'ready');
+    await expect(message).toBeHidden();
+  });
+});
+
+test.describe('yarns', () => {
+  test('a second yarn in stripes', async ({ page }) => {
+    await openSmall(page);
+    await expect(page.locator('#yarn-b-appearance')).toHaveCount(0);
+    await page.locator('#add-yarn').click();
+    await expect(page.locator('#yarn-b-appearance')).toBeVisible();
+    await expect(page.locator('#yarn-b-model')).toHaveValue('tube');
+    await expect.poll(async () => (await spec(page))?.yarns.map((y) => y.id)).toEqual(['a', 'b']);
+    // with neither stripes nor blocks the courses take the yarns in turn
+    expect((await spec(page))?.stripes).toBeUndefined();
+    await page.locator('#yarn-b-color').fill('#3050c0');
+    await expect.poll(async () => (await spec(page))?.yarns[1].color).toBe('#3050c0');
+
+    await page.locator('#yarn-layout').selectOption('stripes');
+    const stripes = page.locator('#stripes');
+    await expect(stripes).toBeVisible();
+    await expect(stripes).toHaveValue('a a b b');
+    await expect.poll(async () => (await spec(page))?.stripes).toEqual(['a', 'a', 'b', 'b']);
+    await stripes.fill('a a a b');
+    await expect.poll(async () => (await spec(page))?.stripes).toEqual(['a', 'a', 'a', 'b']);
+    await waitForState(page, 'ready');
+    const good = await stats(page);
+
+    await stripes.fill('a, c');
+    await waitForState(page, 'error');
+    await expect(page.locator('#message')).toContainText('"c"');
+    await expect(page.locator('#message')).toContainText('stripes[1]');
+    expect(await stats(page)).toEqual(good);
+    await expect(stripes).toHaveValue('a, c');
+
+    await stripes.fill('a,b');
+    await expect.poll(async () => (await spec(page))?.stripes).toEqual(['a', 'b']);
+    await expect(page.locator('#message')).toBeHidden();
+
+    // removing yarn b gives its courses to yarn a
+    await page.locator('#yarn-b-remove').click();
+    await expect(page.locator('#yarn-b-appearance')).toHaveCount(0);
+    await expect(stripes).toHaveValue('a,a');
+    await expect.poll(async () => (await spec(page))?.yarns.length).toBe(1);
+    expect((await spec(page))?.stripes).toEqual(['a', 'a']);
+
+    await page.locator('#yarn-layout').selectOption('in-turn');
+    await expect(stripes).toBeHidden();
+    await expect.poll(async () => (await spec(page))?.stripes).toBeUndefined();
+  });
+
+  test('colour blocks, and the panel holds up to four yarns', async ({ page }) => {
+    await openSmall(page);
+    const add = page.locator('#add-yarn');
+    await add.click();
+    await page.locator('#yarn-layout').selectOption('blocks');
+    const blocks = page.locator('#blocks');
+    await expect(blocks).toBeVisible();
+    await expect(blocks).toHaveValue('aabb\naabb');
+    await expect.poll(async () => (await spec(page))?.blocks).toEqual({ rows: ['aabb', 'aabb'], key: { a: 'a', b: 'b' } });
+    await waitForState(page, 'ready');
+    const before = await canvasShot(page);
+
+    await blocks.fill('ab\nba');
+    await expect.poll(async () => (await spec(page))?.blocks).toEqual({ rows: ['ab', 'ba'], key: { a: 'a', b: 'b' } });
+    await waitForState(page, 'ready');
+    expect(diffImages(await canvasShot(page), before).fraction).toBeGreaterThan(0.005);
+    const good = await stats(page);
+
+    await blocks.fill('ab\nbx');
+    await waitForState(page, 'error');
+    await expect(page.locator('#message')).toContainText('column 2');
+    await expect(page.locator('#message')).toContainText('"x"');
+    expect(await stats(page)).toEqual(good);
+    await expect(blocks).toHaveValue('ab\nbx');
+
+    await blocks.fill('abc\nbca');
+    await add.click();
+    await expect.poll(async () => (await spec(page))?.blocks?.key).toEqual({ a: 'a', b: 'b', c: 'c' });
+    await add.click();
+    await expect.poll(async () => (await spec(page))?.yarns.map((y) => y.id)).toEqual(['a', 'b', 'c', 'd']);
+    await expect(add).toBeDisabled();
+    // distinct tints for the added yarns
+    expect(new Set((await spec(page))?.yarns.slice(1).map((y) => y.color)).size).toBe(3);
+  });
+
+  test('a spec with stripes and named yarns is shown in letters', async ({ page }) => {
+    const named = {
+      ...SMALL,
+      yarns: [
+        { id: 'cream', model: 'tube', appearance: 'builtin:smooth' },
+        { id: 'rust', model: 'ribbon', appearance: 'builtin:red', color: '#ffaa88' },
+      ],
+      stripes: ['cream', 'cream', 'rust'],
+    };
+    await openSmall(page, named);
+    await expect(page.locator('#yarn-layout')).toHaveValue('stripes');
+    await expect(page.locator('#stripes')).toHaveValue('a a b');
+    await expect(page.locator('#yarn-b-model')).toHaveValue('ribbon');
+    await expect(page.locator('#yarn-b-appearance')).toHaveValue('builtin:red');
+    await expect(page.locator('#yarn-b-color')).toHaveValue('#ffaa88');
+    // the next panel edit names the yarns by their letters, stripes included
+    await page.locator('#lighting').selectOption('none');
+    await expect.poll(async () => (await spec(page))?.stripes).toEqual(['a', 'a', 'b']);
+    expect((await spec(page))?.yarns.map((y) => y.id)).toEqual(['a', 'b']);
+  });
+});
+
+test.describe('size and replication', () => {
+  test('wales and courses can be typed beyond the slider; replication has its select', async ({ page }) => {
+    await openSmall(page);
+    await expect(page.locator('#wales-number')).toHaveValue('8');
+    await page.locator('#wales-number').fill('64');
+    await expect.poll(async () => (await spec(page))?.wales).toBe(64);
+    await expect(page.locator('#wales')).toHaveValue('50'); // the slider stops at its end
+    await expect(page.locator('#wales-value')).toHaveText('64');
+    await waitForState(page, 'ready');
+    expect((await stats(page))?.loops).toBe(64 * 6);
+
+    // the slider drives the number field
+    await page.locator('#courses').fill('3');
+    await expect(page.locator('#courses-number')).toHaveValue('3');
+    await expect.poll(async () => (await spec(page))?.courses).toBe(3);
+    await page.locator('#courses-number').fill('6');
+    await expect.poll(async () => (await spec(page))?.courses).toBe(6);
+    await expect(page.locator('#courses')).toHaveValue('6');
+
+    const replicate = page.locator('#replicate');
+    await expect(replicate.locator('option')).toHaveCount(3);
+    await expect(replicate).toHaveValue('never');
+    await replicate.selectOption('always');
+    await expect.poll(async () => (await spec(page))?.replicate).toBe('always');
+    await waitForState(page, 'ready');
+    expect((await stats(page))?.replicated).toBe(true);
+  });
+});
