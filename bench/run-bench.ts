@@ -1,19 +1,20 @@
 import { buildFabric, releaseFabric } from '../src/fabric/build';
 import { clearPool, setPoolLimit } from '../src/yarn/typed-array-pool';
-import { parseSpec } from '../src/fabric/spec';
 import { catmullRomTubeBaseline, nurbsTubeBaseline } from './baselines';
 import { medianMs } from './stats';
 import { printPhotoBench, runPhotoBench } from './photo-bench';
+import { BENCH_POOL_LIMIT, plainSpec, runTable1, type LoopByLoopResult, type Table1Result } from './table1';
+import { PAPER_TABLE1, table1Markdown, table1MemoryLine, table1TargetLines } from './table1-format';
 
 /**
- * `npm run bench`: Table 1 of the fuzzy-yarn paper (plain stitch, loop by loop) on this machine:
- * our full build (NURBS sampling, frames, sweep into typed arrays) against three.js NURBSCurve +
- * TubeGeometry and CatmullRomCurve3 + TubeGeometry over the same control points and tessellation,
- * all in this one process. Tube model, 24 samples per loop, 8 radial segments.
+ * `npm run bench`: Table 1 of the fuzzy-yarn paper (plain stitch) on this machine. First loop by
+ * loop: our full build (NURBS sampling, frames, sweep into typed arrays) against three.js
+ * NURBSCurve + TubeGeometry and CatmullRomCurve3 + TubeGeometry over the same control points and
+ * tessellation, all in this one process. Then Table 1 itself (bench/table1.ts): loop-by-loop and
+ * replicated times next to the paper's, vertices and GPU bytes, and 1000×1000 replicated.
+ * Tube model, 24 samples per loop, 8 radial segments.
  */
 const SIZES = [20, 50, 100] as const;
-/** Table 1 of the fuzzy-yarn paper, loop-by-loop modelling time (ms). */
-const PAPER_MS: Record<number, number> = { 20: 163, 50: 733, 100: 3627 };
 
 export interface BenchRow {
   size: string;
@@ -35,22 +36,15 @@ export interface BenchRow {
 export async function runBench(options: { json: boolean; runs?: number }): Promise<BenchRow[]> {
   const runs = options.runs ?? 5;
   const rows: BenchRow[] = [];
+  const loopByLoop = new Map<number, LoopByLoopResult>();
   for (const n of SIZES) {
-    const spec = parseSpec({
-      version: 1,
-      kind: 'weft-knit',
-      wales: n,
-      courses: n,
-      yarns: [{ id: 'a', model: 'tube', coreDiameter: 1.0 }],
-      mesh: { samplesPerLoop: 24, radialSegments: 8 },
-      replicate: 'never',
-      seed: 1,
-    });
+    const spec = plainSpec(n, 'never');
     let built = buildFabric(spec);
     const yarnlabMs = medianMs(runs, () => {
       releaseFabric(built);
       built = buildFabric(spec);
     });
+    loopByLoop.set(n, { ms: yarnlabMs, stats: built.stats });
     releaseFabric(built);
     clearPool();
     setPoolLimit(0);
@@ -58,7 +52,8 @@ export async function runBench(options: { json: boolean; runs?: number }): Promi
       releaseFabric(built);
       built = buildFabric(spec);
     });
-    setPoolLimit(768 * 1024 * 1024);
+    setPoolLimit(BENCH_POOL_LIMIT);
+    releaseFabric(built);
     const r = spec.yarns[0].coreDiameter / 2;
     const baselineRuns = n >= 100 ? Math.max(5, Math.min(runs, 5)) : runs;
     const nurbs = nurbsTubeBaseline(n, n, spec.loop, r, spec.mesh.samplesPerLoop, spec.mesh.radialSegments);
@@ -79,15 +74,18 @@ export async function runBench(options: { json: boolean; runs?: number }): Promi
       speedupVsCatmullRomTube: round(catmullRomTubeMs / yarnlabMs),
       coldSpeedupVsNurbsTube: round(nurbsTubeMs / yarnlabColdMs),
       coldSpeedupVsCatmullRomTube: round(catmullRomTubeMs / yarnlabColdMs),
-      paperLoopByLoopMs: PAPER_MS[n],
+      paperLoopByLoopMs: PAPER_TABLE1[n].loopByLoopMs,
     });
     if (!options.json) process.stderr.write(`measured ${n}×${n}\n`);
   }
+  const table1 = runTable1(loopByLoop, { runs, log: options.json ? undefined : (line) => process.stderr.write(line + '\n') });
   const photo = runPhotoBench({ runs });
   if (options.json) {
-    process.stdout.write(JSON.stringify({ runs, machine: `${process.platform} ${process.arch}, node ${process.version}`, jersey: rows, photo }, null, 2) + '\n');
+    const t1 = { ...table1, loopByLoopRuns: runs, markdown: table1Markdown(table1.rows), targets: table1TargetLines(table1.rows), memory: table1MemoryLine(table1.rows) };
+    process.stdout.write(JSON.stringify({ runs, machine: `${process.platform} ${process.arch}, node ${process.version}`, jersey: rows, table1: t1, photo }, null, 2) + '\n');
   } else {
     printTable(rows, runs);
+    printTable1(table1, runs);
     printPhotoBench(photo);
   }
   return rows;
@@ -107,4 +105,17 @@ function printTable(rows: BenchRow[], runs: number): void {
   process.stdout.write(`Jersey, loop by loop (tube, 24 samples/loop, 8 radial segments), median of ${runs} runs after a warm-up.\n`);
   process.stdout.write('yarnlab ms: rebuild with recycled storage (the live-slider case); cold ms: into fresh memory (first-touch page faults included).\n');
   process.stdout.write(fmt(header) + '\n' + lines.map(fmt).join('\n') + '\n');
+}
+
+function printTable1(t: Table1Result, runs: number): void {
+  process.stdout.write(
+    '\nTable 1 of the fuzzy-yarn paper, plain stitch (tube, 24 samples/loop, 8 radial segments), ours next to the paper\'s.\n' +
+      `LbL ms: loop by loop ("replicate": "never"), the warm median of ${runs} runs above. ` +
+      `repl. ms: minimal-period replication ("replicate": "always"; "auto" builds 20×20 loop by loop, 400 ≤ 500 loops, as the paper does), ` +
+      `warm median of ${t.replicatedRuns} runs; cold: median of ${t.coldRuns} into fresh memory (pool cleared and off).\n` +
+      'GPU MB (10^6 B): vertex attributes (32 B a vertex) + Uint32 indices + 64 B per instance matrix; drawn vertices count every instance.\n\n',
+  );
+  process.stdout.write(table1Markdown(t.rows) + '\n');
+  for (const line of table1TargetLines(t.rows)) process.stdout.write(line + '\n');
+  process.stdout.write(table1MemoryLine(t.rows) + '\n\n');
 }
