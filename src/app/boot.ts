@@ -6,7 +6,7 @@
 import { DEFAULT_SPEC } from '../fabric/spec';
 import { FabricViewer } from '../render/fabric-viewer';
 import { resolveAppearance } from './appearances';
-import { FabricController } from './fabric-controller';
+import { FabricController, isSuperseded } from './fabric-controller';
 import type { ControllerHooks } from './fabric-controller';
 import { installPageApi } from './page-api';
 import { setPageState, userMessage } from './page-state';
@@ -30,8 +30,9 @@ export function boot(canvas: HTMLCanvasElement, hooks: ControllerHooks = {}, pho
   const fromUrl = specFromUrl();
   const first = fromUrl ?? DEFAULT_SPEC;
   controller.load(first).catch(async (error: unknown) => {
-    // the URL's spec was invalid: show the sample, then put its message back up.
-    if (fromUrl === null) return;
+    // the URL's spec was invalid: show the sample, then put its message back up (not when a
+    // newer load() replaced it: that one owns the screen now).
+    if (fromUrl === null || isSuperseded(error)) return;
     await controller.load(DEFAULT_SPEC).catch(() => undefined);
     controller.reportError(userMessage(error));
   });

@@ -2,11 +2,13 @@
  * index.html: the designer page — side panel + canvas (+ the photo panel when the yarn comes
  * from a photo). Control changes rebuild live while dragging, coalesced to at most one rebuild
  * per animation frame. A yarn photo dropped on the canvas (or opened with #photo-input, or a
- * sample picked in the yarn list) is analysed in a worker and put on the first yarn.
+ * sample picked in the yarn list) is analysed in a worker and put on the first yarn. Large
+ * fabrics are built in the build worker; #build-progress shows while one runs.
  */
 import { BUILTIN_YARNS } from '../image/procedural-yarn';
 import type { FabricSpec, FabricStats } from '../fabric/spec-types';
 import { boot } from './boot';
+import { BuildProgress } from './build-progress';
 import { Panel } from './panel';
 import type { AppearanceGroup } from './panel';
 import { installPhotoDrop } from './photo-drop';
@@ -22,6 +24,7 @@ const stage = document.getElementById('stage') as HTMLElement;
 const progressEl = document.getElementById('photo-progress');
 const progressBar = progressEl?.querySelector('progress') ?? null;
 const progressText = document.getElementById('photo-progress-text');
+const buildProgress = new BuildProgress(document.getElementById('build-progress'));
 
 let fromPanel = false;
 let urlTimer = 0;
@@ -44,8 +47,9 @@ function showProgress(p: PhotoProgress | null): void {
 const { controller, viewer, photos } = boot(
   canvas,
   {
-    onSpec(spec) {
-      if (!fromPanel) panel.reflect(spec);
+    onSpec(spec, live) {
+      // a live edit whose build finished later in the worker also came from the panel
+      if (!fromPanel && !live) panel.reflect(spec);
       else panel.reflectResolved(spec);
       photoPanel.show(photos.viewFor(spec.yarns[0].appearance));
       showStats(controller.stats());
@@ -53,6 +57,7 @@ const { controller, viewer, photos } = boot(
       clearTimeout(urlTimer);
       urlTimer = window.setTimeout(() => history.replaceState(null, '', urlForSpec(spec)), 400);
     },
+    onBuildProgress: (fraction) => buildProgress.set(fraction),
   },
   {
     onProgress: showProgress,

@@ -84,3 +84,18 @@ export function clearPool(): void {
 export function pooledByteCount(): number {
   return pooledBytes;
 }
+
+/**
+ * Take in buffers another realm's pool handed out: a fabric built in the build worker and
+ * retired on the page comes back to the worker transferred (fabric-build-client.ts), as new
+ * ArrayBuffer objects this pool never saw. Buffers of a pooled size class join the pool as if
+ * this pool had handed them out; others are left to the GC.
+ */
+export function adoptBuffers(buffers: Iterable<ArrayBuffer>): void {
+  for (const buffer of buffers) {
+    const bytes = buffer.byteLength;
+    if (bytes < MIN_POOLED_BYTES || sizeClass(bytes) !== bytes) continue;
+    ours.add(buffer);
+    giveBack(new Uint8Array(buffer));
+  }
+}
