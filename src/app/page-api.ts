@@ -47,6 +47,16 @@ export interface RenderInfo {
   textures: number;
   programs: number;
   frames: number;
+  /** draw calls of the last frame (shadow pass, VSM blur and scene together). */
+  drawCalls: number;
+  /** instanced meshes of the fabric (one instanced draw per tile patch and pass). */
+  instancedMeshes: number;
+  /** copies the instanced meshes draw, all together. */
+  instances: number;
+  /** bytes of the fabric's vertex attributes, index buffers and instance matrices. */
+  geometryBytes: number;
+  /** material types of the compiled programs that read per-instance matrices (MeshDepthMaterial: the shadow pass). */
+  instancedPrograms: string[];
 }
 
 declare global {
@@ -62,7 +72,18 @@ export function installPageApi(controller: FabricController, viewer: FabricViewe
     spec: () => (controller.current ? structuredClone(controller.current) : null),
     renderInfo: () => {
       const info = viewer.renderer.info;
-      return { geometries: info.memory.geometries, textures: info.memory.textures, programs: info.programs?.length ?? 0, frames: viewer.frames };
+      const geometry = viewer.geometryInfo();
+      return {
+        geometries: info.memory.geometries,
+        textures: info.memory.textures,
+        programs: info.programs?.length ?? 0,
+        frames: viewer.frames,
+        drawCalls: viewer.drawCalls,
+        instancedMeshes: geometry.instancedMeshes,
+        instances: geometry.instances,
+        geometryBytes: geometry.bytes,
+        instancedPrograms: viewer.instancedPrograms(),
+      };
     },
     loadPhoto: (photo, name, options) => photos.loadPhoto(photo, name, options),
     loadSample: (id) => photos.loadSample(id),

@@ -3,10 +3,19 @@
  * typed arrays in BufferAttributes without copying. Rebuilding replaces (and disposes) the
  * geometries; textures are cached per appearance id and materials per
  * (appearance, model, tint, lit/unlit), so dragging a slider only re-uploads vertex data.
+ *
+ * Minimal-period replication (Table 1 of the fuzzy-yarn paper): a built yarn with `instances`
+ * holds one tile patch, drawn as an InstancedMesh — one draw call for every copy, each copy a
+ * translation matrix. The materials are the ordinary ones: three.js compiles them with
+ * USE_INSTANCING for an InstancedMesh, and every vertex shader we use (physical, basic, depth,
+ * distance) applies `instanceMatrix` in its project_vertex / worldpos_vertex chunks, which our
+ * onBeforeCompile patches leave alone (they edit fragment shaders only). The shadow pass draws
+ * the same InstancedMesh with the custom depth material, so shadows are cast by every copy.
  */
-import { Box3, BufferAttribute, BufferGeometry, Group, Mesh, Sphere, Vector3 } from 'three';
+import { Box3, BufferAttribute, BufferGeometry, Group, InstancedBufferAttribute, InstancedMesh, Mesh, Sphere, Vector3 } from 'three';
 import { releaseFabric } from '../fabric/build';
-import type { BuiltFabric, BuiltYarn } from '../fabric/built-fabric';
+import type { BuiltFabric, BuiltYarn, YarnInstances } from '../fabric/built-fabric';
+import type { MeshData } from '../yarn/mesh-data';
 import type { YarnAppearance } from '../yarn/appearance';
 import { TextureCache } from './textures';
 import { createYarnMaterial, disposeYarnMaterial } from './yarn-material';
@@ -18,20 +27,70 @@ export type AppearanceResolver = (id: string) => YarnAppearance;
 const MATERIAL_CACHE_LIMIT = 24;
 
 export function geometryFromYarn(y: BuiltYarn, fabricBounds?: Box3): BufferGeometry {
+  return geometryFromMesh(y.mesh, fabricBounds);
+}
+
+function geometryFromMesh(mesh: MeshData, bounds?: Box3): BufferGeometry {
   const g = new BufferGeometry();
-  g.setAttribute('position', new BufferAttribute(y.mesh.positions, 3));
-  g.setAttribute('normal', new BufferAttribute(y.mesh.normals, 3));
-  g.setAttribute('uv', new BufferAttribute(y.mesh.uvs, 2));
-  g.setIndex(new BufferAttribute(y.mesh.indices, 1));
-  if (fabricBounds) {
+  g.setAttribute('position', new BufferAttribute(mesh.positions, 3));
+  g.setAttribute('normal', new BufferAttribute(mesh.normals, 3));
+  g.setAttribute('uv', new BufferAttribute(mesh.uvs, 2));
+  g.setIndex(new BufferAttribute(mesh.indices, 1));
+  if (bounds) {
     // the builder already knows the bounds; skip a pass over every vertex.
-    g.boundingBox = fabricBounds.clone();
-    g.boundingSphere = fabricBounds.getBoundingSphere(new Sphere());
+    g.boundingBox = bounds.clone();
+    g.boundingSphere = bounds.getBoundingSphere(new Sphere());
   } else {
     g.computeBoundingBox();
     g.computeBoundingSphere();
   }
   return g;
+}
+
+/**
+ * Column-major 4×4 translation matrices, one per instance (three.js `instanceMatrix` layout:
+ * the translation sits in elements 12–14).
+ */
+export function instanceMatrices(instances: YarnInstances): Float32Array {
+  const { count, offsets } = instances;
+  const m = new Float32Array(count * 16);
+  for (let i = 0; i < count; i++) {
+    const o = 16 * i;
+    m[o] = 1;
+    m[o + 5] = 1;
+    m[o + 10] = 1;
+    m[o + 12] = offsets[3 * i];
+    m[o + 13] = offsets[3 * i + 1];
+    m[o + 14] = offsets[3 * i + 2];
+    m[o + 15] = 1;
+  }
+  return m;
+}
+
+/** What the fabric holds for the GPU (uploaded on the first frame that draws it). */
+export interface FabricGeometryInfo {
+  /** plain meshes (one draw each). */
+  meshes: number;
+  /** instanced meshes (one instanced draw each). */
+  instancedMeshes: number;
+  /** copies drawn by the instanced meshes, all together. */
+  instances: number;
+  /** distinct BufferGeometries (a MeshData shared by several built yarns is uploaded once). */
+  geometries: number;
+  /** bytes of vertex attributes (position, normal, uv). */
+  vertexBytes: number;
+  /** bytes of index buffers. */
+  indexBytes: number;
+  /** bytes of instance matrices. */
+  instanceBytes: number;
+  /** all of the above. */
+  bytes: number;
+}
+
+/** A drawn yarn: the built yarn it shows (for material swaps) and its mesh. */
+interface DrawnYarn {
+  yarn: BuiltYarn;
+  mesh: Mesh | InstancedMesh;
 }
 
 /** material keys start with the appearance id (ids never contain '|'). */
@@ -43,7 +102,9 @@ export class FabricScene {
   readonly group = new Group();
   private readonly textures = new TextureCache();
   private readonly materials = new Map<string, YarnMaterialSet>();
-  private meshes: Mesh[] = [];
+  private drawn: DrawnYarn[] = [];
+  /** one geometry per distinct MeshData of the current fabric. */
+  private geometries = new Map<MeshData, BufferGeometry>();
   private unlit = false;
   private fabric: BuiltFabric | null = null;
 
@@ -53,6 +114,11 @@ export class FabricScene {
 
   get current(): BuiltFabric | null {
     return this.fabric;
+  }
+
+  /** The meshes on screen, in the order of the fabric's yarns (empty and zero-instance ones skipped). */
+  get meshes(): readonly (Mesh | InstancedMesh)[] {
+    return this.drawn.map((d) => d.mesh);
   }
 
   /** Replaces the meshes with those of `fabric`; `unlit` selects the Fig. 9a material. */
@@ -65,18 +131,33 @@ export class FabricScene {
     this.fabric = fabric;
     this.unlit = unlit;
     const box = new Box3(new Vector3(...fabric.bounds.min), new Vector3(...fabric.bounds.max));
+    const sphere = box.getBoundingSphere(new Sphere());
     const used = new Set<string>();
     for (const y of fabric.yarns) {
       if (y.mesh.indices.length === 0) continue;
+      if (y.instances && y.instances.count <= 0) continue;
       const { key, set } = this.materialFor(y, unlit);
       used.add(key);
-      const mesh = new Mesh(geometryFromYarn(y, box), set.material);
+      let mesh: Mesh | InstancedMesh;
+      if (y.instances) {
+        // a tile patch: its own bounds (raycasts test each copy against them); the copies
+        // together span the fabric, and culling (camera and shadow frustum) uses that box.
+        const geometry = this.geometryFor(y.mesh, null);
+        const im = new InstancedMesh(geometry, set.material, 0);
+        im.instanceMatrix = new InstancedBufferAttribute(instanceMatrices(y.instances), 16);
+        im.count = y.instances.count;
+        im.boundingBox = box.clone();
+        im.boundingSphere = sphere.clone();
+        mesh = im;
+      } else {
+        mesh = new Mesh(this.geometryFor(y.mesh, box), set.material);
+      }
       mesh.name = `yarn:${y.yarn.id}`;
       mesh.customDepthMaterial = set.depth;
       mesh.customDistanceMaterial = set.distance;
       mesh.castShadow = true;
       mesh.receiveShadow = true;
-      this.meshes.push(mesh);
+      this.drawn.push({ yarn: y, mesh });
       this.group.add(mesh);
     }
     this.pruneMaterials(used);
@@ -86,14 +167,51 @@ export class FabricScene {
   setUnlit(unlit: boolean): void {
     if (!this.fabric || unlit === this.unlit) return;
     this.unlit = unlit;
-    const yarns = this.fabric.yarns.filter((y) => y.mesh.indices.length > 0);
-    yarns.forEach((y, i) => {
-      const { set } = this.materialFor(y, unlit);
-      const mesh = this.meshes[i];
+    for (const { yarn, mesh } of this.drawn) {
+      const { set } = this.materialFor(yarn, unlit);
       mesh.material = set.material;
       mesh.customDepthMaterial = set.depth;
       mesh.customDistanceMaterial = set.distance;
-    });
+    }
+  }
+
+  /** Counts and bytes of what the current fabric holds for the GPU. */
+  geometryInfo(): FabricGeometryInfo {
+    const info: FabricGeometryInfo = {
+      meshes: 0,
+      instancedMeshes: 0,
+      instances: 0,
+      geometries: this.geometries.size,
+      vertexBytes: 0,
+      indexBytes: 0,
+      instanceBytes: 0,
+      bytes: 0,
+    };
+    for (const g of this.geometries.values()) {
+      for (const a of Object.values(g.attributes)) info.vertexBytes += a.array.byteLength;
+      if (g.index) info.indexBytes += g.index.array.byteLength;
+    }
+    for (const { mesh } of this.drawn) {
+      if (mesh instanceof InstancedMesh) {
+        info.instancedMeshes++;
+        info.instances += mesh.count;
+        info.instanceBytes += mesh.instanceMatrix.array.byteLength;
+      } else {
+        info.meshes++;
+      }
+    }
+    info.bytes = info.vertexBytes + info.indexBytes + info.instanceBytes;
+    return info;
+  }
+
+  /** One geometry per MeshData: built yarns that share a mesh share its GPU buffers. */
+  private geometryFor(mesh: MeshData, bounds: Box3 | null): BufferGeometry {
+    let g = this.geometries.get(mesh);
+    if (!g) {
+      g = geometryFromMesh(mesh, bounds ?? undefined);
+      this.geometries.set(mesh, g);
+    }
+    return g;
   }
 
   private materialFor(y: BuiltYarn, unlit: boolean): { key: string; set: YarnMaterialSet } {
@@ -145,11 +263,14 @@ export class FabricScene {
   }
 
   private clearMeshes(): void {
-    for (const m of this.meshes) {
-      this.group.remove(m);
-      m.geometry.dispose();
+    for (const { mesh } of this.drawn) {
+      this.group.remove(mesh);
+      // an InstancedMesh's dispose frees its instance-matrix buffer on the GPU.
+      mesh.dispose();
     }
-    this.meshes = [];
+    for (const g of this.geometries.values()) g.dispose();
+    this.drawn = [];
+    this.geometries = new Map();
   }
 
   dispose(): void {

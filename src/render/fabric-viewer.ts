@@ -10,7 +10,7 @@ import type { BuiltFabric } from '../fabric/built-fabric';
 import type { RenderSpec } from '../fabric/spec-types';
 import { Backdrop } from './backdrop';
 import { FabricScene } from './fabric-scene';
-import type { AppearanceResolver } from './fabric-scene';
+import type { AppearanceResolver, FabricGeometryInfo } from './fabric-scene';
 import { applyLighting, createLightRig, shadowMapTypeFor } from './lights';
 import type { LightRig } from './lights';
 import { createControls, createRenderer } from './renderer';
@@ -29,6 +29,8 @@ export class FabricViewer {
   private readonly resizeObserver: ResizeObserver | null = null;
   /** frames drawn so far (tests and the page API can tell a new frame happened). */
   frames = 0;
+  /** draw calls of the last frame: shadow pass, VSM blur passes and the scene. */
+  drawCalls = 0;
 
   constructor(readonly canvas: HTMLCanvasElement, resolveAppearance: AppearanceResolver) {
     this.renderer = createRenderer(canvas);
@@ -110,7 +112,29 @@ export class FabricViewer {
       this.frameRequested = 0;
     }
     this.renderer.render(this.scene, this.camera);
+    this.drawCalls = this.renderer.info.render.calls;
     this.frames++;
+  }
+
+  /** Meshes, instances and bytes of the fabric's geometry on the GPU. */
+  geometryInfo(): FabricGeometryInfo {
+    return this.fabricScene.geometryInfo();
+  }
+
+  /**
+   * Material types of the compiled programs whose vertex stage reads the per-instance matrix
+   * (MeshPhysicalMaterial or MeshBasicMaterial for drawing, MeshDepthMaterial for the shadow
+   * pass): which passes drew instanced copies.
+   */
+  instancedPrograms(): string[] {
+    const programs = this.renderer.info.programs ?? [];
+    const types = new Set<string>();
+    for (const p of programs) {
+      const attributes = p.getAttributes() as Record<string, unknown>;
+      // WebGLProgram keeps its material's type (not in @types/three).
+      if ('instanceMatrix' in attributes) types.add((p as unknown as { type: string }).type);
+    }
+    return [...types].sort();
   }
 
   get currentRenderSpec(): RenderSpec | null {

@@ -108,6 +108,11 @@ export function frameOfCamera(camera: PerspectiveCamera): ViewFrame {
  * H/2 = r + fuzz width of the widest yarn. It depends on the path and the yarn's nominal width
  * only, not on the section model, so tube, ribbon and grooved ribbon of one spec are framed
  * identically and their widths compare directly (Fig. 7: fuzz "increases the loop width").
+ *
+ * A replicated yarn stores the centerlines of its tile only: its box is the tile's box swept
+ * over the instance offsets (translations only, so the union of the copies' boxes is the tile
+ * box grown by the offsets' own min and max). Every view (front, back, side, iso) fits the
+ * same whole-fabric box.
  */
 export function framingBounds(fabric: BuiltFabric): Bounds {
   const min: [number, number, number] = [Infinity, Infinity, Infinity];
@@ -115,14 +120,26 @@ export function framingBounds(fabric: BuiltFabric): Bounds {
   let grow = 0;
   for (const y of fabric.yarns) {
     grow = Math.max(grow, y.yarn.coreDiameter / 2 + y.yarn.fuzzWidth);
-    for (const line of y.centerlines) {
-      for (let i = 0; i < line.length; i += 3) {
+    const tile = centerlineBox(y.centerlines);
+    if (!tile) continue;
+    const inst = y.instances;
+    if (inst && inst.count <= 0) continue;
+    const lo = [0, 0, 0];
+    const hi = [0, 0, 0];
+    if (inst) {
+      lo.fill(Infinity);
+      hi.fill(-Infinity);
+      for (let i = 0; i < inst.count; i++) {
         for (let k = 0; k < 3; k++) {
-          const v = line[i + k];
-          if (v < min[k]) min[k] = v;
-          if (v > max[k]) max[k] = v;
+          const v = inst.offsets[3 * i + k];
+          if (v < lo[k]) lo[k] = v;
+          if (v > hi[k]) hi[k] = v;
         }
       }
+    }
+    for (let k = 0; k < 3; k++) {
+      min[k] = Math.min(min[k], tile.min[k] + lo[k]);
+      max[k] = Math.max(max[k], tile.max[k] + hi[k]);
     }
   }
   if (min[0] === Infinity) return fabric.bounds;
@@ -130,4 +147,19 @@ export function framingBounds(fabric: BuiltFabric): Bounds {
     min: [min[0] - grow, min[1] - grow, min[2] - grow],
     max: [max[0] + grow, max[1] + grow, max[2] + grow],
   };
+}
+
+function centerlineBox(lines: Float64Array[]): Bounds | null {
+  const min: [number, number, number] = [Infinity, Infinity, Infinity];
+  const max: [number, number, number] = [-Infinity, -Infinity, -Infinity];
+  for (const line of lines) {
+    for (let i = 0; i < line.length; i += 3) {
+      for (let k = 0; k < 3; k++) {
+        const v = line[i + k];
+        if (v < min[k]) min[k] = v;
+        if (v > max[k]) max[k] = v;
+      }
+    }
+  }
+  return min[0] === Infinity ? null : { min, max };
 }

@@ -120,6 +120,8 @@ export function createYarnMaterial(input: YarnMaterialInput, options: YarnMateri
   if (options.alphaMode === 'coverage') addCoverageAlpha(material, options.coverageGain);
   material.name = `yarn:${t.albedo.name.replace(/:albedo$/, '')}:${model}${input.unlit ? ':unlit' : ''}`;
   const { depth, distance } = shadowMaterials(t, side, options.shadowAlphaTest);
+  depth.name = `${material.name}:depth`;
+  distance.name = `${material.name}:distance`;
   return { material, depth, distance };
 }
 

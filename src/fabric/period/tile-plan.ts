@@ -65,22 +65,23 @@ export function contextMargins(chart: StitchChart): { wales: number; courses: nu
 
 function splitAxis(size: number, period: number, margin: number): AxisSplit | null {
   const room = size - 2 * margin;
-  if (room < period) return null;
-  // Multiples of the period from TILE_MIN to TILE_MAX loops (the period alone when it is larger,
-  // or when nothing larger fits): the one whose tile + remainder — the proxy beyond its two
-  // margins — is smallest, the larger tile on a tie.
-  let best = period;
-  let bestCost = period + (room % period);
+  // Multiples of the period from TILE_MIN to TILE_MAX loops (the period alone when it is larger):
+  // the one whose tile + remainder — the proxy beyond its two margins — is smallest, the larger
+  // tile on a tie. No smaller tile: its arc would hold too few texture repeats to round them to a
+  // whole number without visibly stretching the texture (and a fabric that small has no need).
   const kMin = Math.max(1, Math.ceil(TILE_MIN / period));
   const kMax = Math.max(kMin, Math.floor(TILE_MAX / period));
+  let best = 0;
+  let bestCost = Infinity;
   for (let k = kMin; k <= kMax && period * k <= room; k++) {
     const tile = period * k;
     const cost = tile + (room % tile);
-    if (cost <= bestCost || best < TILE_MIN) {
+    if (cost <= bestCost) {
       best = tile;
       bestCost = cost;
     }
   }
+  if (best === 0) return null;
   const repeats = Math.floor(room / best);
   return { low: margin, tile: best, repeats, high: size - margin - repeats * best };
 }

@@ -18,16 +18,17 @@ const MARGINS = [0, 1, 2, 3, 6, 8, 11];
 /** The axis split the documented rule gives (tile-plan.ts splitAxis), by exhaustive search. */
 function oracle(size: number, period: number, margin: number): AxisSplit | null {
   const room = size - 2 * margin;
-  if (room < period) return null;
   // Multiples of the period from TILE_MIN to TILE_MAX loops (or the period alone when larger)
-  // that fit; the smallest tile + remainder wins, the larger tile on a tie; the period alone
-  // when none of them fits.
+  // that fit; the smallest tile + remainder wins, the larger tile on a tie; none: no plan.
   const candidates: number[] = [];
   for (let tile = period; tile <= room; tile += period) {
     if ((tile >= TILE_MIN && tile <= TILE_MAX) || (tile === period && period > TILE_MAX)) candidates.push(tile);
   }
-  if (period >= TILE_MIN && period <= TILE_MAX && !candidates.includes(period)) candidates.push(period);
-  let best = period;
+  // the smallest multiple reaching TILE_MIN may exceed TILE_MAX for an awkward period (e.g. 9 → 9, 13 → 13)
+  const first = period * Math.ceil(TILE_MIN / period);
+  if (candidates.length === 0 && first <= room && first > TILE_MAX) candidates.push(first);
+  if (candidates.length === 0) return null;
+  let best = 0;
   let cost = Infinity;
   for (const tile of candidates) {
     const c = tile + (room % tile);
@@ -39,6 +40,9 @@ function oracle(size: number, period: number, margin: number): AxisSplit | null 
   const repeats = Math.floor(room / best);
   return { low: margin, tile: best, repeats, high: size - margin - repeats * best };
 }
+
+/** The smallest tile the rule accepts for a period. */
+const smallestTile = (period: number): number => period * Math.max(1, Math.ceil(TILE_MIN / period));
 
 /** What is wrong with a split of `size` loops (null when nothing): plain checks, so 20 000 splits stay fast. */
 function splitProblem(s: AxisSplit, size: number, period: number, margin: number): string | null {
@@ -55,7 +59,7 @@ function splitProblem(s: AxisSplit, size: number, period: number, margin: number
 }
 
 describe('planTiles', () => {
-  it('splits every size 1..200 into low + repeats·tile + high, or returns null exactly when no period fits between the margins', () => {
+  it('splits every size 1..200 into low + repeats·tile + high, or returns null exactly when no tile of at least TILE_MIN loops (a multiple of the period) fits between the margins', () => {
     let plans = 0;
     let nulls = 0;
     const problems: string[] = [];
@@ -65,7 +69,7 @@ describe('planTiles', () => {
           // the same numbers along wales, and a fixed feasible course axis (and vice versa)
           const along = planTiles(size, 40, { wales: pw, courses: 2 }, { wales: mw, courses: 2 });
           const across = planTiles(40, size, { wales: 2, courses: pw }, { wales: 2, courses: mw });
-          const fits = size - 2 * mw >= pw;
+          const fits = size - 2 * mw >= smallestTile(pw);
           const where = `size ${size}, period ${pw}, margin ${mw}`;
           if ((along === null) !== !fits || (across === null) !== !fits) problems.push(`${where}: null should be ${!fits}`);
           if (!along || !across) {
@@ -131,8 +135,10 @@ describe('planTiles', () => {
     // a period larger than TILE_MAX is its own tile
     expect(planTiles(100, 10, { wales: 40, courses: 1 }, { wales: 2, courses: 2 })!.wales).toEqual({ low: 2, tile: 40, repeats: 2, high: 18 });
     // exactly one period between the margins
-    expect(planTiles(14, 5, { wales: 10, courses: 1 }, { wales: 2, courses: 2 })!.wales).toEqual({ low: 2, tile: 10, repeats: 1, high: 2 });
-    expect(planTiles(13, 5, { wales: 10, courses: 1 }, { wales: 2, courses: 2 })).toBeNull();
+    expect(planTiles(14, 10, { wales: 10, courses: 1 }, { wales: 2, courses: 2 })!.wales).toEqual({ low: 2, tile: 10, repeats: 1, high: 2 });
+    expect(planTiles(13, 10, { wales: 10, courses: 1 }, { wales: 2, courses: 2 })).toBeNull();
+    // a jersey too small for a 6-loop tile between its margins has no plan (no 1-loop tiles)
+    expect(planTiles(9, 20, { wales: 1, courses: 1 }, { wales: 2, courses: 2 })).toBeNull();
   });
 
   it('returns null without a period or without margins', () => {

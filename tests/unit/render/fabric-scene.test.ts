@@ -1,0 +1,328 @@
+/**
+ * FabricScene builds its three.js scene graph in Node (no WebGL needed): plain meshes for
+ * yarns drawn once, one InstancedMesh per replicated tile patch, shared materials whose
+ * shaders keep three's instancing chunks, and disposal of what a new fabric replaces.
+ */
+import { describe, expect, it } from 'vitest';
+import { InstancedMesh, Matrix4, Mesh, MeshBasicMaterial, ShaderChunk, ShaderLib, Vector3 } from 'three';
+import type { Material, WebGLProgramParametersWithUniforms } from 'three';
+import { parseSpec } from '../../../src/fabric/spec';
+import type { BuiltFabric, BuiltYarn, YarnInstances } from '../../../src/fabric/built-fabric';
+import type { FabricSpec, YarnSpec } from '../../../src/fabric/spec-types';
+import type { YarnAppearance, RgbaImage } from '../../../src/yarn/appearance';
+import type { MeshData } from '../../../src/yarn/mesh-data';
+import { FabricScene, instanceMatrices } from '../../../src/render/fabric-scene';
+import { framingBounds, fitView } from '../../../src/render/views';
+import { createYarnMaterial } from '../../../src/render/yarn-material';
+import { createYarnTextures } from '../../../src/render/textures';
+
+function image(): RgbaImage {
+  return { width: 2, height: 2, data: new Uint8ClampedArray(16).fill(200) };
+}
+
+function appearance(id: string): YarnAppearance {
+  return {
+    id,
+    label: id,
+    maps: { albedo: image(), opacity: image(), roughness: image(), metalness: image(), height: image(), normal: image(), ao: image() },
+    coreRatio: 0.6,
+    aspect: 2,
+    meanColor: [0.5, 0.5, 0.5],
+  };
+}
+
+const resolve = (id: string): YarnAppearance => appearance(id);
+
+/** Two triangles (a quad in the z = 0 plane, 1 mm square) at x0. */
+function quad(x0: number): MeshData {
+  return {
+    positions: new Float32Array([x0, 0, 0, x0 + 1, 0, 0, x0 + 1, 1, 0, x0, 1, 0]),
+    normals: new Float32Array([0, 0, 1, 0, 0, 1, 0, 0, 1, 0, 0, 1]),
+    uvs: new Float32Array([0, 0, 1, 0, 1, 1, 0, 1]),
+    indices: new Uint32Array([0, 1, 2, 0, 2, 3]),
+  };
+}
+
+function instances(offsets: number[][]): YarnInstances {
+  return {
+    count: offsets.length,
+    steps: new Int32Array(offsets.flatMap((_, i) => [0, i])),
+    offsets: new Float32Array(offsets.flat()),
+  };
+}
+
+function builtYarn(yarn: YarnSpec, mesh: MeshData, inst: YarnInstances | null, centerline = [0, 0.5, 0, 1, 0.5, 0]): BuiltYarn {
+  const line = new Float64Array(centerline);
+  return {
+    yarn,
+    role: 'course',
+    mesh,
+    centerlines: [line],
+    pieces: [{ course: 0, firstSample: 0, sampleCount: line.length / 3, firstVertex: 0, centerline: line }],
+    instances: inst,
+    radius: yarn.coreDiameter / 2,
+  };
+}
+
+function spec(): FabricSpec {
+  return parseSpec({
+    version: 1,
+    wales: 3,
+    courses: 1,
+    yarns: [
+      { id: 'a', model: 'tube', coreDiameter: 0.5, fuzzWidth: 0 },
+      { id: 'b', model: 'ribbon', coreDiameter: 0.5, fuzzWidth: 0.25, color: '#ff0000' },
+    ],
+  });
+}
+
+function fabricOf(s: FabricSpec, yarns: BuiltYarn[], bounds: BuiltFabric['bounds']): BuiltFabric {
+  return {
+    spec: s,
+    yarns,
+    bounds,
+    stats: {
+      kind: 'weft-knit',
+      loops: 3,
+      yarns: yarns.length,
+      controlPoints: 0,
+      vertices: 0,
+      triangles: 0,
+      replicated: yarns.some((y) => y.instances !== null),
+      tile: null,
+      buildMs: 0,
+      period: { wales: 1, courses: 1 },
+      instances: 0,
+      storedVertices: 0,
+      geometryBytes: 0,
+    },
+    storage: [],
+  };
+}
+
+const OFFSETS = [
+  [0, 0, 0],
+  [4, 0, 0],
+  [8, 3.3, 0.5],
+];
+
+/** [instanced tile of yarn a, empty yarn b, plain yarn b]: the empty one is skipped when drawn. */
+function mixedFabric(): BuiltFabric {
+  const s = spec();
+  const [a, b] = s.yarns;
+  const empty: MeshData = { positions: new Float32Array(0), normals: new Float32Array(0), uvs: new Float32Array(0), indices: new Uint32Array(0) };
+  return fabricOf(
+    s,
+    [builtYarn(a, quad(0), instances(OFFSETS)), builtYarn(b, empty, null, []), builtYarn(b, quad(20), null, [20, 0.5, 0, 21, 0.5, 0])],
+    { min: [0, 0, 0], max: [21, 4.3, 0.5] },
+  );
+}
+
+describe('FabricScene', () => {
+  it('draws a yarn with instances as one InstancedMesh with a translation per instance', () => {
+    const scene = new FabricScene(resolve);
+    const fabric = mixedFabric();
+    scene.setFabric(fabric, false);
+    const meshes = scene.meshes;
+    expect(meshes).toHaveLength(2);
+    expect(scene.group.children).toEqual(meshes);
+
+    const im = meshes[0] as InstancedMesh;
+    expect(im).toBeInstanceOf(InstancedMesh);
+    expect(im.count).toBe(3);
+    expect(im.instanceMatrix.count).toBe(3);
+    const m = new Matrix4();
+    for (let i = 0; i < 3; i++) {
+      im.getMatrixAt(i, m);
+      expect(m.elements).toEqual(new Matrix4().makeTranslation(new Vector3(...OFFSETS[i].map(Math.fround))).elements);
+    }
+    // the tile geometry wraps the MeshData arrays without copying.
+    expect(im.geometry.getAttribute('position').array).toBe(fabric.yarns[0].mesh.positions);
+    expect(im.geometry.index!.array).toBe(fabric.yarns[0].mesh.indices);
+    expect(im.castShadow).toBe(true);
+    expect(im.receiveShadow).toBe(true);
+    expect(im.customDepthMaterial).toBeDefined();
+    expect(im.customDistanceMaterial).toBeDefined();
+    // culled as a whole: its bounds are the fabric's, not the tile's.
+    expect(im.boundingBox!.min.toArray()).toEqual([0, 0, 0]);
+    expect(im.boundingBox!.max.toArray()).toEqual([21, 4.3, 0.5]);
+    expect(im.boundingSphere!.containsPoint(new Vector3(21, 4.3, 0.5))).toBe(true);
+    // the tile's own bounds (per-copy raycasts) are the quad's.
+    expect(im.geometry.boundingBox!.max.toArray()).toEqual([1, 1, 0]);
+
+    const plain = meshes[1];
+    expect(plain).toBeInstanceOf(Mesh);
+    expect(plain).not.toBeInstanceOf(InstancedMesh);
+    expect(plain.name).toBe('yarn:b');
+    expect(plain.castShadow && plain.receiveShadow).toBe(true);
+    expect(plain.material).not.toBe(im.material);
+    scene.dispose();
+  });
+
+  it('reports geometry counts and bytes, sharing a MeshData used by two built yarns', () => {
+    const scene = new FabricScene(resolve);
+    const fabric = mixedFabric();
+    scene.setFabric(fabric, false);
+    const quadBytes = 4 * 12 + 4 * 12 + 4 * 8 + 4 * 6;
+    expect(scene.geometryInfo()).toEqual({
+      meshes: 1,
+      instancedMeshes: 1,
+      instances: 3,
+      geometries: 2,
+      vertexBytes: 2 * (4 * 12 + 4 * 12 + 4 * 8),
+      indexBytes: 2 * 4 * 6,
+      instanceBytes: 3 * 16 * 4,
+      bytes: 2 * quadBytes + 3 * 64,
+    });
+
+    // an edge strip and a corner that reuse one stored mesh upload it once.
+    const s = spec();
+    const shared = quad(0);
+    scene.setFabric(fabricOf(s, [builtYarn(s.yarns[0], shared, instances(OFFSETS)), builtYarn(s.yarns[0], shared, instances([[0, 10, 0]]))], { min: [0, 0, 0], max: [9, 11, 0.5] }), false);
+    const info = scene.geometryInfo();
+    expect(info.geometries).toBe(1);
+    expect(info.instancedMeshes).toBe(2);
+    expect(info.instances).toBe(4);
+    expect(info.bytes).toBe(quadBytes + 4 * 64);
+    expect(scene.meshes[0].geometry).toBe(scene.meshes[1].geometry);
+    scene.dispose();
+  });
+
+  it('draws a yarn without instances as a plain Mesh', () => {
+    const scene = new FabricScene(resolve);
+    const s = spec();
+    scene.setFabric(fabricOf(s, [builtYarn(s.yarns[0], quad(0), null)], { min: [0, 0, 0], max: [1, 1, 0] }), false);
+    expect(scene.meshes).toHaveLength(1);
+    expect(scene.meshes[0]).not.toBeInstanceOf(InstancedMesh);
+    expect(scene.geometryInfo().instancedMeshes).toBe(0);
+    scene.dispose();
+  });
+
+  it('disposes the geometries and instance buffers a new fabric replaces', () => {
+    const scene = new FabricScene(resolve);
+    scene.setFabric(mixedFabric(), false);
+    const old = scene.meshes.slice();
+    const disposed: string[] = [];
+    old.forEach((m, i) => {
+      m.geometry.addEventListener('dispose', () => disposed.push(`geometry${i}`));
+      m.addEventListener('dispose', () => disposed.push(`mesh${i}`));
+    });
+    // (an InstancedMesh's 'dispose' event is what makes three free its instance-matrix buffer)
+    scene.setFabric(mixedFabric(), false);
+    expect(disposed.sort()).toEqual(['geometry0', 'geometry1', 'mesh0', 'mesh1']);
+    for (const m of old) expect(scene.group.children).not.toContain(m);
+    expect(scene.meshes).toHaveLength(2);
+    scene.dispose();
+    expect(scene.group.children).toHaveLength(0);
+  });
+
+  it('swaps lit and unlit materials per drawn yarn, skipping empty ones', () => {
+    const scene = new FabricScene(resolve);
+    scene.setFabric(mixedFabric(), false);
+    const lit = scene.meshes.map((m) => m.material as Material);
+    scene.setUnlit(true);
+    const [im, plain] = scene.meshes;
+    for (const m of [im, plain]) expect(m.material).toBeInstanceOf(MeshBasicMaterial);
+    // each mesh got its own yarn's material: a's is white, b's red.
+    expect((im.material as MeshBasicMaterial).color.getHexString()).toBe('ffffff');
+    expect((plain.material as MeshBasicMaterial).color.getHexString()).toBe('ff0000');
+    expect(im.customDepthMaterial).not.toBe(plain.customDepthMaterial);
+    scene.setUnlit(false);
+    expect(scene.meshes.map((m) => m.material)).toEqual(lit);
+    scene.dispose();
+  });
+});
+
+describe('instanceMatrices', () => {
+  it('writes column-major translations (elements 12–14)', () => {
+    const m = instanceMatrices(instances([[1, 2, 3], [-4, 5, 0]]));
+    expect(Array.from(m.subarray(0, 16))).toEqual([1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 1, 2, 3, 1]);
+    expect(Array.from(m.subarray(16, 32))).toEqual([1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, -4, 5, 0, 1]);
+  });
+});
+
+/** `#include <name>` resolved against ShaderChunk, recursively (as WebGLProgram does). */
+function resolveIncludes(source: string): string {
+  return source.replace(/^[ \t]*#include +<([\w\d./]+)>/gm, (_, name: string) => {
+    const chunk = (ShaderChunk as Record<string, string>)[name];
+    if (chunk === undefined) throw new Error(`no chunk ${name}`);
+    return resolveIncludes(chunk);
+  });
+}
+
+const SHADER_OF: Record<string, keyof typeof ShaderLib> = {
+  MeshPhysicalMaterial: 'physical',
+  MeshBasicMaterial: 'basic',
+  MeshDepthMaterial: 'depth',
+  MeshDistanceMaterial: 'distance',
+};
+
+/** The vertex and fragment source three would compile for `material`, after our onBeforeCompile patches. */
+function patchedShaders(material: Material): { vertex: string; fragment: string } {
+  const lib = ShaderLib[SHADER_OF[material.type]];
+  const shader = { vertexShader: lib.vertexShader, fragmentShader: lib.fragmentShader, uniforms: { ...lib.uniforms } } as unknown as WebGLProgramParametersWithUniforms;
+  material.onBeforeCompile(shader, undefined as never);
+  return { vertex: resolveIncludes(shader.vertexShader), fragment: resolveIncludes(shader.fragmentShader) };
+}
+
+describe('yarn materials under instancing', () => {
+  it.each([
+    ['lit grooved ribbon', 'grooved-ribbon', false],
+    ['lit tube', 'tube', false],
+    ['unlit ribbon', 'ribbon', true],
+  ] as const)('%s: drawing, depth and distance shaders apply instanceMatrix to positions (and normals)', (_, model, unlit) => {
+    const set = createYarnMaterial({ textures: createYarnTextures(appearance('builtin:test')), model, color: '#ffffff', meanColor: [0.5, 0.5, 0.5], coreRatio: 0.6, unlit });
+    for (const material of [set.material, set.depth, set.distance]) {
+      const { vertex, fragment } = patchedShaders(material);
+      // project_vertex: the clip-space position goes through the instance matrix.
+      expect(vertex, material.type).toMatch(/#ifdef USE_INSTANCING\s+mvPosition = instanceMatrix \* mvPosition;/);
+      if (material.type !== 'MeshDepthMaterial') {
+        // worldpos_vertex: world positions (shadow lookups, distance) too.
+        expect(vertex, material.type).toMatch(/#ifdef USE_INSTANCING\s+worldPosition = instanceMatrix \* worldPosition;/);
+      }
+      if (material.type === 'MeshPhysicalMaterial') expect(vertex).toMatch(/USE_INSTANCING[\s\S]*instanceMatrix[\s\S]*transformedNormal/);
+      // our fragment patches took (the cut-outs of the drawing and shadow passes).
+      expect(fragment).toMatch(material === set.material ? /coverageGain/ : /shadowAlphaCut/);
+    }
+  });
+});
+
+describe('framingBounds with instances', () => {
+  it('frames the whole replicated fabric, not just the stored tile', () => {
+    const s = spec();
+    const a = s.yarns[0];
+    // tile centerline x ∈ [0, 1], y = 0.5; copies at x + 0, 4, 8 and y + 0, 0, 3.3.
+    const fabric = fabricOf(s, [builtYarn(a, quad(0), instances(OFFSETS))], { min: [0, 0, 0], max: [9, 4.3, 0.5] });
+    const b = framingBounds(fabric);
+    const grow = a.coreDiameter / 2 + a.fuzzWidth;
+    expect(b.min[0]).toBeCloseTo(0 - grow, 6);
+    expect(b.max[0]).toBeCloseTo(9 + grow, 6);
+    expect(b.min[1]).toBeCloseTo(0.5 - grow, 6);
+    expect(b.max[1]).toBeCloseTo(0.5 + 3.3 + grow, 6);
+    expect(b.min[2]).toBeCloseTo(0 - grow, 6);
+    expect(b.max[2]).toBeCloseTo(0.5 + grow, 6);
+
+    // every view fits the same box: its centre is the target, for front, back, side and iso.
+    for (const view of ['front', 'back', 'side', 'iso'] as const) {
+      const fitted = fitView(b, view, 4 / 3);
+      expect(fitted.target.x).toBeCloseTo(4.5, 6);
+      const loopByLoop = fitView(framingBounds(fabricOf(s, [builtYarn(a, quad(0), null)], fabric.bounds)), view, 4 / 3);
+      expect(fitted.position.distanceTo(fitted.target)).toBeGreaterThan(loopByLoop.position.distanceTo(loopByLoop.target));
+    }
+  });
+
+  it('matches the framing of the same centerlines stored loop by loop', () => {
+    const s = spec();
+    const a = s.yarns[0];
+    const tile = [0, 0.5, 0, 1, 0.5, 0.2];
+    const replicated = fabricOf(s, [builtYarn(a, quad(0), instances(OFFSETS), tile)], { min: [0, 0, 0], max: [9, 4.3, 0.7] });
+    const expanded = OFFSETS.map((o) => builtYarn(a, quad(0), null, tile.map((v, i) => v + o[i % 3])));
+    const plain = fabricOf(s, expanded, replicated.bounds);
+    const r = framingBounds(replicated);
+    const p = framingBounds(plain);
+    for (let k = 0; k < 3; k++) {
+      expect(r.min[k]).toBeCloseTo(p.min[k], 5);
+      expect(r.max[k]).toBeCloseTo(p.max[k], 5);
+    }
+  });
+});
