@@ -9,11 +9,9 @@
  *   Fig. 9 — one fabric under the four lighting presets: none, ambient, + directional, + VSM.
  */
 import { expect, test } from '@playwright/test';
-import type { Page, TestInfo } from '@playwright/test';
-import { COMPARE_DEFAULTS, compareWithExistingGolden, compareWithGolden, describeDiff, diffImages } from './golden';
-import { canvasShot, currentSpec, loadSpec, openPage, pixelStats } from './page-helpers';
-
-type Spec = Record<string, unknown> & { loop?: { width: number; height: number; depth: number } };
+import { checkGolden, checkNegative, type Spec } from './figure-checks';
+import { diffImages } from './golden';
+import { canvasShot, openPage } from './page-helpers';
 
 const loopSpec = (model: string, view: string, extra: Partial<Spec> = {}): Spec => ({
   version: 1,
@@ -44,37 +42,6 @@ const fig9Fabric = (lighting: string): Spec => ({
   mesh: { samplesPerLoop: 32, radialSegments: 8 },
   render: { view: 'front', lighting },
 });
-
-async function render(page: Page, spec: Spec): Promise<Buffer> {
-  const { error } = await loadSpec(page, spec);
-  expect(error, 'the figure spec is valid').toBeNull();
-  return canvasShot(page);
-}
-
-async function checkGolden(page: Page, info: TestInfo, name: string, spec: Spec): Promise<void> {
-  const shot = await render(page, spec);
-  // a golden of an empty frame would prove nothing.
-  expect(pixelStats(shot).foreground, `${name} shows yarn`).toBeGreaterThan(0.01);
-  const r = compareWithGolden(name, shot);
-  info.annotations.push({ type: 'golden', description: r.status === 'created' ? `${name}: golden written` : describeDiff(name, r) });
-  if (!r.match) {
-    await info.attach(`${name}-actual.png`, { body: shot, contentType: 'image/png' });
-    if (r.diffPng) await info.attach(`${name}-diff.png`, { body: r.diffPng, contentType: 'image/png' });
-  }
-  expect(r.match, describeDiff(name, r)).toBe(true);
-}
-
-/** Same scene, loop height +10 %: the comparator must call it a mismatch. */
-async function checkNegative(page: Page, info: TestInfo, name: string, spec: Spec): Promise<void> {
-  await loadSpec(page, spec);
-  const normalized = (await currentSpec(page)) as Spec;
-  const taller: Spec = { ...spec, loop: { ...normalized.loop!, height: normalized.loop!.height * 1.1 } };
-  const shot = await render(page, taller);
-  const r = compareWithExistingGolden(name, shot);
-  info.annotations.push({ type: 'negative', description: `loop height +10 % vs ${describeDiff(name, r)}` });
-  expect(r.match, `loop height +10 % must not pass as ${describeDiff(name, r)}`).toBe(false);
-  expect(r.fraction).toBeGreaterThan(COMPARE_DEFAULTS.maxDiffFraction * 2);
-}
 
 test.describe.configure({ mode: 'serial' });
 
