@@ -231,8 +231,13 @@ test.describe('size and replication', () => {
     await expect(replicate.locator('option')).toHaveCount(3);
     await expect(replicate).toHaveValue('never');
     await replicate.selectOption('always');
+    // 64 × 6 is too short for a tile between its border strips: one sentence, the fabric stays
+    await expect(page.locator('#message')).toContainText('replicate "always" cannot tile a 64 × 6 fabric');
+    expect((await stats(page))?.loops).toBe(64 * 6);
+    await page.locator('#courses-number').fill('12');
     await expect.poll(async () => (await spec(page))?.replicate).toBe('always');
     await waitForState(page, 'ready');
     expect((await stats(page))?.replicated).toBe(true);
+    expect((await stats(page))?.loops).toBe(64 * 12);
   });
 });
