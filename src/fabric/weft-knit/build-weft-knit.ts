@@ -164,6 +164,11 @@ export function buildWeftKnit(spec: FabricSpec, plan: KnitPlan, appearanceOf: (y
       const myTurns: CarryTurn[] = [];
       for (let c = ry.from; c < ry.to; c++) for (const t of turns[c] ?? []) if (t.from > rx.from && t.from <= rx.to) myTurns.push(t);
       const instances = instancesOf(ry.steps, rx.steps, loop.width, loop.height);
+      // progress within a patch (loop by loop the whole fabric is one patch): by runs swept
+      let swept = 0;
+      const sweptRun = (): void => {
+        if (onProgress && ++swept % 64 === 0) onProgress(0.25 + (0.75 * (coursesDone + ((ry.to - ry.from) * swept) / (runs.length + 1))) / totalCourses);
+      };
       yarnInfo.forEach((info, yi) => {
         const mine = runs.filter((r) => r.yarn === yi);
         const carried = myTurns.filter((t) => t.yarn === yi);
@@ -191,6 +196,7 @@ export function buildWeftKnit(spec: FabricSpec, plan: KnitPlan, appearanceOf: (y
           pieces.push({ course: c, firstSample: first, sampleCount: count, firstVertex: v, centerline: positions.subarray(first * 3, (first + count) * 3) });
           v += sweepVertexCount(count, info.section);
           i += sweepIndexCount(count, info.section);
+          sweptRun();
         }
         for (const t of carried) {
           const line = turnLines.subarray(3 * TURN_SAMPLES * turnCount, 3 * TURN_SAMPLES * ++turnCount);
