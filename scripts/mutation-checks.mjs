@@ -69,6 +69,13 @@ const MUTATIONS = [
     also: { find: "if (typeof s === 'string' && FORBIDDEN.has(s)) throw", replace: 'if (false) throw' },
     check: 'npx vitest run tests/unit/fuzz/spec-fuzz.test.ts tests/unit/cli/bad-input-regressions.test.ts',
   },
+  {
+    name: 'warp knit: no contact relaxation',
+    file: 'src/fabric/contact-relaxation.ts',
+    find: 'iterations: 60,',
+    replace: 'iterations: 0,',
+    check: 'npx vitest run tests/unit/fabric/warp-knit/warp-clearance.test.ts',
+  },
 ];
 
 const filter = process.argv.slice(2).filter((a) => a !== '--').join(' ');

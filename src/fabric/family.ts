@@ -43,11 +43,11 @@ export interface Strand {
   offset: number;
   count: number;
   /**
-   * How the strand is framed: loop-frames.ts span by span (a loop each, so a tile's frames are
-   * the whole fabric's), or the warp-knit paper's recursive rotation frame over the whole strand
-   * with its yarn's twist (Eq. 8–14, Fig. 13).
+   * How the strand is framed, span by span so that a tile's frames are the whole fabric's:
+   * loop-frames.ts a loop each (`span` samples), or the warp-knit paper's recursive rotation frame
+   * with its yarn's twist (Eq. 8–14, Fig. 13) between the samples `starts` lists (a course each).
    */
-  frames: { kind: LoopFrameKind; span: number } | { kind: 'recursive'; twistPerMm: number };
+  frames: { kind: LoopFrameKind; span: number } | { kind: 'recursive'; twistPerMm: number; starts: Uint32Array };
   /** texture u: repeats along the strand, and where it starts (in repeats). */
   repeatLength: number;
   uStart: number;
@@ -58,18 +58,25 @@ export interface Strand {
   carry?: boolean;
 }
 
+/** Where one copy of a patch is drawn: its translation (mm) and how its pieces' dump order moves. */
+export interface PatchInstance {
+  /** added to each piece's row (Strand.row) and first sample (Strand.firstSample) in the dump. */
+  row: number;
+  sample: number;
+  x: number;
+  y: number;
+}
+
 /** A piece of the fabric built once and drawn at each instance (or once, where it is). */
 export interface Patch {
   strands: Strand[];
-  /** per instance: [row step, column step] of the structure grid; null: drawn once where it is. */
-  instances: Array<[number, number]> | null;
+  /** null: drawn once where it is. */
+  instances: PatchInstance[] | null;
 }
 
 export interface FamilyGeometry {
   role: YarnRole;
   patches: Patch[];
-  /** mm per column and per row of the structure grid, and centerline samples per column (instance offsets). */
-  pitch: { x: number; y: number; samplesPerColumn: number };
   /** pooled arrays the strands' centerlines view: kept alive with the fabric. */
   storage: ArrayBufferView[];
   /** pooled arrays needed only while sweeping (tangents, arc lengths). */

@@ -1,6 +1,5 @@
 import { FRAME_STRIDE } from '../loops/frames';
-import { loopFrames } from '../loops/loop-frames';
-import { recursiveRotationFrames } from '../loops/recursive-rotation-frame';
+import { loopFrames, recursiveSpanFrames } from '../loops/loop-frames';
 import { repeatLengthMm } from '../yarn/appearance';
 import { mapCoreBandToCore } from '../yarn/core-band-mapping';
 import type { CrossSection } from '../yarn/cross-section';
@@ -27,15 +26,15 @@ export function baseRepeatLength(yarn: YarnSpec, appearance: AppearanceInfo): nu
 }
 
 /** A patch's instances: GPU offsets (Float32), the same in double for dumps, and steps in rows and samples. */
-function instancesOf(steps: Array<[number, number]> | null, pitch: FamilyGeometry['pitch']): YarnInstances | null {
-  if (steps === null) return null;
-  const count = steps.length;
+function instancesOf(list: Patch['instances']): YarnInstances | null {
+  if (list === null) return null;
+  const count = list.length;
   const out: YarnInstances = { count, steps: new Int32Array(2 * count), offsets: new Float32Array(3 * count), offsetsMm: new Float64Array(3 * count) };
-  steps.forEach(([row, column], i) => {
-    out.steps[2 * i] = row;
-    out.steps[2 * i + 1] = column * pitch.samplesPerColumn;
-    out.offsetsMm[3 * i] = column * pitch.x;
-    out.offsetsMm[3 * i + 1] = row * pitch.y;
+  list.forEach((inst, i) => {
+    out.steps[2 * i] = inst.row;
+    out.steps[2 * i + 1] = inst.sample;
+    out.offsetsMm[3 * i] = inst.x;
+    out.offsetsMm[3 * i + 1] = inst.y;
     out.offsets[3 * i] = out.offsetsMm[3 * i];
     out.offsets[3 * i + 1] = out.offsetsMm[3 * i + 1];
   });
@@ -63,7 +62,7 @@ export function sweepStrands(spec: FabricSpec, geometry: FamilyGeometry, appeara
     if (onProgress && (force || swept % 64 === 0)) onProgress(0.25 + (0.75 * swept) / Math.max(1, total));
   };
   for (const patch of geometry.patches) {
-    const instances = instancesOf(patch.instances, geometry.pitch);
+    const instances = instancesOf(patch.instances);
     spec.yarns.forEach((yarn, yi) => {
       const mine = patch.strands.filter((s) => s.yarn === yi);
       if (mine.length > 0) yarns.push(sweepYarn(mine, yarn, sections[yi], instances, geometry.role, frames, () => (++swept, report(false))));
@@ -87,7 +86,7 @@ function sweepYarn(strands: Patch['strands'], yarn: YarnSpec, section: CrossSect
   let v = 0;
   let i = 0;
   for (const s of strands) {
-    if (s.frames.kind === 'recursive') recursiveRotationFrames(s.positions, s.tangents, s.count, frames, { offset: s.offset, twistPerMm: s.frames.twistPerMm });
+    if (s.frames.kind === 'recursive') recursiveSpanFrames(s.positions, s.tangents, s.count, frames, s.frames.starts, s.frames.twistPerMm, s.offset);
     else loopFrames(s.positions, s.tangents, s.count, frames, s.frames.span, s.frames.kind, s.offset);
     sweepInto(target, v, i, s.positions, frames, s.count, section, { repeatLength: s.repeatLength, uStart: s.uStart }, s.offset);
     const piece: YarnPiece = { course: s.row, firstSample: s.firstSample, sampleCount: s.count, firstVertex: v, centerline: s.positions.subarray(s.offset * 3, (s.offset + s.count) * 3) };

@@ -1,4 +1,5 @@
 import { FRAME_STRIDE, fabricAlignedFrames, rotationMinimizingFrames, turnAboutTangent } from './frames';
+import { recursiveRotationFrames } from './recursive-rotation-frame';
 
 /**
  * Frames loop by loop, so that a loop's frames depend on that loop's samples alone — the
@@ -24,24 +25,49 @@ export function loopFrames(positions: Float64Array, tangents: Float64Array, coun
       continue;
     }
     rotationMinimizingFrames(positions, tangents, n, out, { offset: off });
-    if (n < 2) continue;
-    const e = FRAME_STRIDE * (off + n - 1);
-    const nx = out[e + 3], ny = out[e + 4], nz = out[e + 5];
-    const bx = out[e + 6], by = out[e + 7], bz = out[e + 8];
-    // The canonical frame at the end sample (the next loop starts on it).
-    rotationMinimizingFrames(positions, tangents, 1, out, { offset: off + n - 1 });
-    const cx = out[e + 3], cy = out[e + 4], cz = out[e + 5];
-    const phi = Math.atan2(cx * bx + cy * by + cz * bz, cx * nx + cy * ny + cz * nz);
-    if (phi === 0) continue;
-    let total = 0;
-    for (let i = 1; i < n; i++) total += distance(positions, off + i - 1, off + i);
-    if (!(total > 0)) continue;
-    let arc = 0;
-    for (let i = 1; i < n - 1; i++) {
-      arc += distance(positions, off + i - 1, off + i);
-      const theta = (phi * arc) / total;
-      turnAboutTangent(out, FRAME_STRIDE * (off + i), Math.cos(theta), Math.sin(theta));
-    }
+    closeSpan(positions, tangents, out, off, n);
+  }
+}
+
+/**
+ * The recursive rotation frame with twist (warp-knit paper Eq. 8–14, Fig. 13) span by span, for
+ * the same reason as loopFrames: `starts` lists the sample (from `offset`) where each span after
+ * the first begins, ascending. Each span starts on the canonical frame of its first sample, is
+ * carried along with its twist ω and ends turned onto the canonical frame of its last one, the
+ * mismatch (at most half a turn) taken out linearly in arc length: the twist of a span is ω × its
+ * length to within π.
+ */
+export function recursiveSpanFrames(positions: Float64Array, tangents: Float64Array, count: number, out: Float64Array, starts: ArrayLike<number>, twistPerMm: number, offset = 0): void {
+  let s0 = 0;
+  for (let k = 0; k <= starts.length; k++) {
+    const s1 = k < starts.length ? Math.min(starts[k], count - 1) : count - 1;
+    if (s1 <= s0 && k < starts.length) continue;
+    const n = s1 - s0 + 1;
+    recursiveRotationFrames(positions, tangents, n, out, { offset: offset + s0, twistPerMm });
+    closeSpan(positions, tangents, out, offset + s0, n);
+    s0 = s1;
+  }
+}
+
+/** Turn the frames of a span (n samples from off) so that it ends on the canonical frame of its last sample. */
+function closeSpan(positions: Float64Array, tangents: Float64Array, out: Float64Array, off: number, n: number): void {
+  if (n < 2) return;
+  const e = FRAME_STRIDE * (off + n - 1);
+  const nx = out[e + 3], ny = out[e + 4], nz = out[e + 5];
+  const bx = out[e + 6], by = out[e + 7], bz = out[e + 8];
+  // The canonical frame at the end sample (the next span starts on it).
+  rotationMinimizingFrames(positions, tangents, 1, out, { offset: off + n - 1 });
+  const cx = out[e + 3], cy = out[e + 4], cz = out[e + 5];
+  const phi = Math.atan2(cx * bx + cy * by + cz * bz, cx * nx + cy * ny + cz * nz);
+  if (phi === 0) return;
+  let total = 0;
+  for (let i = 1; i < n; i++) total += distance(positions, off + i - 1, off + i);
+  if (!(total > 0)) return;
+  let arc = 0;
+  for (let i = 1; i < n - 1; i++) {
+    arc += distance(positions, off + i - 1, off + i);
+    const theta = (phi * arc) / total;
+    turnAboutTangent(out, FRAME_STRIDE * (off + i), Math.cos(theta), Math.sin(theta));
   }
 }
 

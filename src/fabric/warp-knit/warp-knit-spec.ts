@@ -7,6 +7,7 @@ import { barError, barRef } from './bar-ref';
 import { formatChain } from './chain-notation';
 import { readGuideBar } from './guide-bar';
 import { analyseLapping } from './lapping';
+import { loopPitch } from './warp-control-points';
 import { formatThreading } from './threading';
 
 /** The warp-knit keys of a spec, beside the common ones. */
@@ -45,17 +46,19 @@ export function readWarpKnitSection(top: JsonObject, common: CommonSpec): WarpKn
     bars.push({ name, chain: formatChain(bar.movements), threading: formatThreading(bar.threading), yarn, twist });
     return bar;
   });
-  analyseLapping(guideBars); // no stitching bar, an inlay in front of every stitching bar, repeats too long
-  const loop = readLoop(top, Math.max(...common.yarns.map((y) => y.coreDiameter)));
+  const lapping = analyseLapping(guideBars); // no stitching bar, an inlay in front of every stitching bar, repeats too long
+  const diameters = bars.map((b) => common.yarns.find((y) => y.id === b.yarn)!.coreDiameter);
+  const stitched = diameters.reduce((sum, d, k) => sum + (lapping.bars[k].role === 'stitching' ? d : 0), 0);
+  const loop = readLoop(top, loopPitch(stitched, Math.max(...diameters)), 4 * Math.max(...diameters));
   const spec: WarpKnitSpec = { ...common, kind: 'warp-knit', bars, loop };
   checkSize(spec);
   return spec;
 }
 
-function readLoop(top: JsonObject, coreDiameter: number): WarpKnitSpec['loop'] {
-  // a needle pitch of 4 and a course of 3 core diameters: the loops' legs, the arms of the other
-  // bars and the underlaps fit between needles without touching (Table I spacing)
-  const defaults = { width: 4 * coreDiameter, height: 3 * coreDiameter };
+function readLoop(top: JsonObject, pitch: number, courseHeight: number): WarpKnitSpec['loop'] {
+  // by default the needle pitch the loops of all bars need side by side (Table I spacing) and a
+  // course of 4 of the thickest yarn's diameters (room for the necks of Table I: inlets 2.5·dmax below a loop's centre)
+  const defaults = { width: pitch, height: courseHeight };
   if (top.loop === undefined) return defaults;
   const o = readObject(top.loop, 'loop', LOOP_KEYS);
   const { min, max } = SPEC_LIMITS.loopSize;

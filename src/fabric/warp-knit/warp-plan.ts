@@ -3,6 +3,11 @@ import type { WarpKnitSpec } from '../spec-types';
 import { readGuideBar, type GuideBar } from './guide-bar';
 import { analyseLapping, type LappingAnalysis } from './lapping';
 import { isThreaded } from './threading';
+import { lcm } from '../period/minimal-period';
+import { planTiles } from '../period/tile-plan';
+
+/** Above this many loops `replicate: "auto"` replicates, as the weft knit does (fuzzy-yarn paper §5.3). */
+export const AUTO_REPLICATE_LOOPS = 500;
 
 /** The warp-knit plan: the bars as parsed, their lapping analysis, and the whole fabric's figures. */
 export interface WarpPlan extends FamilyPlan {
@@ -31,6 +36,11 @@ export function warpPlan(spec: WarpKnitSpec): WarpPlan {
       controlPoints += stitched * STITCHED_POINTS + (spec.courses - stitched) * INLAY_POINTS;
     }
   });
-  // no replication yet: every guide's yarn is built whole (a lapping period tile plan is to come)
-  return { bars, lapping, period: null, tiles: null, replicated: false, loops, controlPoints, yarnPieces: strands, grid: { wales: spec.wales, courses: spec.courses } };
+  // The structure repeats every lapping repeat of courses and every lcm of the threadings of
+  // guides. Each guide's yarn is built by itself, so the guides need no border strip; the first
+  // and the last course do (no underlap comes into the first, none leaves the last).
+  const period = { wales: bars.reduce((r, b) => lcm(r, b.threading.pattern.length), 1), courses: lapping.courses };
+  const tiles = planTiles(spec.wales, spec.courses, period, { wales: 0, courses: 1 });
+  const wanted = spec.replicate === 'always' || (spec.replicate === 'auto' && loops > AUTO_REPLICATE_LOOPS);
+  return { bars, lapping, period, tiles, replicated: wanted && tiles !== null, loops, controlPoints, yarnPieces: strands, grid: { wales: spec.wales, courses: spec.courses } };
 }

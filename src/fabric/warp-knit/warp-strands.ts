@@ -1,131 +1,114 @@
-import { cardinalSampleCount, insertUnderlapPoints, sampleCardinal } from '../../loops/cardinal';
+import { cardinalSampleCount, sampleCardinal } from '../../loops/cardinal';
 import { takeFloat64 } from '../../yarn/typed-array-pool';
-import type { AppearanceInfo, FamilyGeometry, Strand } from '../family';
+import type { AppearanceInfo, FamilyGeometry, Patch, PatchInstance, Strand } from '../family';
+import type { AxisSplit } from '../period/tile-plan';
 import type { WarpKnitSpec, YarnSpec } from '../spec-types';
 import { baseRepeatLength } from '../sweep-strands';
-import type { BarLayers } from './lapping-layers';
-import { needleSpaceX, overlappedNeedles } from './needle-space';
-import { isThreaded } from './threading';
+import { warpLayout } from './warp-control-points';
+import { warpPolygons } from './warp-polygons';
 import type { WarpPlan } from './warp-plan';
+
+/** Apart in the dump's sample order: guide g's samples are numbered from g × this. */
+const GUIDE_SAMPLES = 1_000_000;
 
 /**
  * A warp knit's strands (the warp-knit paper): every threaded guide of every bar carries one yarn
- * the length of the fabric. Per course its control points are Table I's eight for a stitched loop
- * — roots p1p2 and p7p8, arms p2p3p4 and p7p6p5, overlap p4p5 — or Table II's three for an inlay,
- * each at the depth of its layer (Eq. 1–3, layer 1 on the technical back, −z); the underlap joins
- * p8 to the next course's p1, with Eq. 5's points on a long one. A Cardinal spline (Eq. 4) through
- * them, tension 1 on the roots and 0 elsewhere, is sampled and framed by the recursive rotation
- * frame with the bar's twist (Eq. 8–14).
+ * the length of the fabric, a Cardinal spline (Eq. 4) through its control polygon
+ * (warp-polygons.ts), tension 1 on the roots and 0 elsewhere, framed course by course by the
+ * recursive rotation frame with the bar's twist (Eq. 8–14).
  *
- * Placement: needle space n at x = needleSpaceX(n)·pitch (numbers grow to the left, Spencer),
- * shifted so the fabric starts near x = 0; course k's loops centred at y = k·course height.
+ * Replicated (plan.replicated): the structure repeats every period.wales guides and
+ * period.courses courses, each guide's yarn is built by itself and contacts are relaxed
+ * periodically, so the yarns of one tile of guides, over the first course, one tile of courses
+ * and the last courses, are built once; the tile is drawn at every repeat of guides and courses
+ * and the first and last courses at every repeat of guides. Pieces meet on a shared sample, so the
+ * dump joins them into each guide's yarn as the whole build gives it.
  */
 export function warpStrands(spec: WarpKnitSpec, plan: WarpPlan, appearanceOf: (yarn: YarnSpec) => AppearanceInfo, onProgress?: (fraction: number) => void): FamilyGeometry {
-  const P = spec.loop.width;
-  const H = spec.loop.height;
   const S = Math.max(2, Math.round(spec.mesh.samplesPerLoop / 8));
   const yarnIndex = spec.bars.map((b) => spec.yarns.findIndex((y) => y.id === b.yarn));
-  const diameters = yarnIndex.map((yi) => spec.yarns[yi].coreDiameter);
-  const dmax = Math.max(...diameters);
-  const depthOf = layerDepths(plan.lapping.bars.map((b) => b.layers), diameters);
-  let maxSpace = 0;
-  for (const bar of plan.bars) for (const [a, b] of bar.movements) maxSpace = Math.max(maxSpace, a, b);
-  // x of needle space n of guide g: the fabric's first needle near x = 0
-  const xOf = (space: number): number => (needleSpaceX(space) + spec.wales + maxSpace) * P;
-
-  const strands: Strand[] = [];
+  const repeats = spec.bars.map((_, k) => baseRepeatLength(spec.yarns[yarnIndex[k]], appearanceOf(spec.yarns[yarnIndex[k]])));
+  const tiles = plan.replicated ? plan.tiles : null;
+  const guides = tiles ? Math.min(spec.wales, tiles.wales.tile) : spec.wales;
+  const courses = tiles ? tiles.courses.low + tiles.courses.tile + tiles.courses.high : spec.courses;
+  const layout = warpLayout(spec, plan);
+  const polygons = warpPolygons(spec, plan, layout, { guides, courses });
   const storage: Float64Array[] = [];
   const scratch: Float64Array[] = [];
-  plan.bars.forEach((bar, k) => {
-    const lap = plan.lapping.bars[k];
-    const d = diameters[k];
-    // Table I: legs c·Σ_{t ≤ i} d_t from the loop's centre, the overlap w wide around them
-    let legs = 0;
-    for (let t = 0; t <= k; t++) legs += diameters[t];
-    const w = 2 * legs + d;
-    const repeat = baseRepeatLength(spec.yarns[yarnIndex[k]], appearanceOf(spec.yarns[yarnIndex[k]]));
-    for (let g = 0; g < spec.wales; g++) {
-      if (!isThreaded(bar.threading, g)) continue;
-      const points: number[] = [];
-      const tensions: number[] = [];
-      const underlaps: number[] = [];
-      for (let c = 0; c < spec.courses; c++) {
-        const course = lap.courses[c % lap.courses.length];
-        const [a, b] = course.overlap;
-        const Y = c * H;
-        if (points.length > 0) {
-          underlaps.push(tensions.length);
-          tensions.push(0); // the underlap from the last course
-        }
-        const zu = depthOf(course.layers.underlap, d);
-        if (course.stitched && course.layers.overlap !== null && course.layers.arm !== null && course.c !== null) {
-          const needles = overlappedNeedles([a, b], g);
-          const X = needles.reduce((sum, n) => sum + xOf(n - 0.5), 0) / needles.length;
-          const cw = course.c;
-          const zo = depthOf(course.layers.overlap, d);
-          const za = depthOf(course.layers.arm, d);
-          const h = H;
-          points.push(
-            X + cw * legs, Y - 2.5 * dmax, zu, // p1 underlap inlet
-            X + cw * legs, Y - 2.5 * dmax, zo, // p2 root
-            X + cw * legs, Y, za, // p3 arm
-            X + (cw * w) / 2, Y + h, zo, // p4 overlap
-            X - (cw * w) / 2, Y + h, zo, // p5
-            X - cw * legs, Y, za, // p6 arm
-            X - cw * legs, Y - 1.5 * dmax, zo, // p7 root
-            X - cw * legs, Y - 1.5 * dmax, zu, // p8 underlap outlet
-          );
-          tensions.push(1, 0, 0, 0, 0, 0, 1); // Fig. 8: straight roots, smooth elsewhere
-        } else {
-          // Table II: the inlay arc bulges away from where the yarn comes from and goes to (c')
-          const here = xOf(a + g);
-          const next = xOf(lap.courses[(c + 1) % lap.courses.length].overlap[0] + g);
-          const prev = xOf(lap.courses[(c - 1 + lap.courses.length) % lap.courses.length].overlap[1] + g);
-          const away = Math.sign(here - next) || Math.sign(here - prev);
-          const X = here + (away * P) / 2;
-          points.push(X + (away * w) / 5, Y - 0.4 * H, zu, X + (away * w) / 2, Y, zu, X + (away * w) / 5, Y + 0.4 * H, zu);
-          tensions.push(0, 0);
+  const sampled = polygons.map((poly, i) => {
+    const count = cardinalSampleCount(poly.points.length / 3, S);
+    const positions = takeFloat64(3 * count);
+    const tangents = takeFloat64(3 * count);
+    sampleCardinal(poly.points, poly.tensions, S, positions, tangents);
+    storage.push(positions);
+    scratch.push(tangents);
+    if ((i & 63) === 63) onProgress?.((0.25 * (i + 1)) / polygons.length);
+    return { poly, positions, tangents, count };
+  });
+  // the piece of a guide's yarn over courses [from, to): samples S·courseStarts[from] to S·courseStarts[to] (shared with the next piece)
+  const piece = (s: (typeof sampled)[number], from: number, to: number): Strand => {
+    const starts = s.poly.courseStarts;
+    const first = S * starts[from];
+    const last = to < starts.length ? S * starts[to] : s.count - 1;
+    const spans = new Uint32Array(Math.max(0, to - from - 1));
+    for (let c = from + 1; c < to; c++) spans[c - from - 1] = S * starts[c] - first;
+    const k = s.poly.bar;
+    return {
+      yarn: yarnIndex[k],
+      positions: s.positions,
+      tangents: s.tangents,
+      offset: first,
+      count: last - first + 1,
+      frames: { kind: 'recursive', twistPerMm: spec.bars[k].twist, starts: spans },
+      repeatLength: repeats[k],
+      uStart: 0,
+      row: k,
+      firstSample: s.poly.guide * GUIDE_SAMPLES + first, // the dump's order: by bar, then by guide, then along it
+    };
+  };
+  const patches: Patch[] = [];
+  if (!tiles) {
+    patches.push({ strands: sampled.map((s) => piece(s, 0, courses)), instances: null });
+  } else {
+    const { low, tile } = tiles.courses;
+    // samples a tile of courses spans along a yarn (the same for every guide of a bar: the structure repeats)
+    const tileSamples = (s: (typeof sampled)[number]): number => S * (s.poly.courseStarts[low + tile] - s.poly.courseStarts[low]);
+    const bands: Array<{ from: number; to: number; courseSteps: number[] }> = [
+      { from: 0, to: low, courseSteps: [0] },
+      { from: low, to: low + tile, courseSteps: Array.from({ length: tiles.courses.repeats }, (_, j) => j * tile) },
+      { from: low + tile, to: courses, courseSteps: [(tiles.courses.repeats - 1) * tile] },
+    ];
+    for (const band of bands) {
+      if (band.to <= band.from) continue;
+      for (const group of guideGroups(tiles.wales)) {
+        const mine = sampled.filter((s) => s.poly.guide < group.guides);
+        if (mine.length === 0) continue;
+        // every bar's yarn of a tile moves by the same number of samples per tile of courses only if its courses do: one patch per bar
+        for (const bar of new Set(mine.map((s) => s.poly.bar))) {
+          const strands = mine.filter((s) => s.poly.bar === bar);
+          const perTile = tileSamples(strands[0]);
+          const instances: PatchInstance[] = [];
+          for (const dg of group.guideSteps) {
+            for (const dc of band.courseSteps) {
+              instances.push({ row: 0, sample: dg * GUIDE_SAMPLES + (dc / tile) * perTile, x: -dg * layout.pitch, y: dc * layout.courseHeight });
+            }
+          }
+          patches.push({ strands: strands.map((s) => piece(s, band.from, band.to)), instances });
         }
       }
-      // Eq. 5 on the long underlaps (Fig. 9): extra points so the far end does not bend the near one
-      const spread = insertUnderlapPoints(Float64Array.from(points), H, { tensions: Float64Array.from(tensions), segments: underlaps });
-      const count = cardinalSampleCount(spread.points.length / 3, S);
-      const positions = takeFloat64(3 * count);
-      const tangents = takeFloat64(3 * count);
-      sampleCardinal(spread.points, spread.tensions, S, positions, tangents);
-      storage.push(positions);
-      scratch.push(tangents);
-      strands.push({
-        yarn: yarnIndex[k],
-        positions,
-        tangents,
-        offset: 0,
-        count,
-        frames: { kind: 'recursive', twistPerMm: spec.bars[k].twist },
-        repeatLength: repeat,
-        uStart: 0,
-        row: k,
-        firstSample: g * 1_000_000, // the dump's order: by bar, then by guide
-      });
     }
-    onProgress?.((0.25 * (k + 1)) / plan.bars.length);
-  });
-  return { role: 'bar', patches: [{ strands, instances: null }], pitch: { x: P, y: H, samplesPerColumn: 0 }, storage, scratch };
+  }
+  return { role: 'bar', patches, storage, scratch };
 }
 
 /**
- * z of each layer's yarn centre: layers stack from the technical back (layer 1, −z) to the face
- * (+z), each as thick as the yarn of the bar that lies on it (Table I: z = d_i/2 + Σ_{l < L} d_t(l),
- * measured from the back), centred on z = 0.
+ * The guides of a replicated build in groups drawn alike: the tile's guides at every whole repeat,
+ * and the first `high` of them once more after the last repeat (guide g + tile·repeats is guide g
+ * moved; needle numbers grow leftward, so one guide on is one pitch to the left).
  */
-function layerDepths(layers: readonly BarLayers[], diameters: readonly number[]): (layer: number, d: number) => number {
-  const thickness = new Map<number, number>();
-  layers.forEach((l, k) => {
-    for (const layer of [l.underlap, l.overlap, l.arm]) if (layer !== null) thickness.set(layer, diameters[k]);
-  });
-  const count = Math.max(...thickness.keys());
-  const below = new Float64Array(count + 2);
-  for (let l = 1; l <= count; l++) below[l + 1] = below[l] + (thickness.get(l) ?? 0);
-  const total = below[count + 1];
-  return (layer, d) => below[layer] + d / 2 - total / 2;
+function guideGroups(w: AxisSplit): Array<{ guides: number; guideSteps: number[] }> {
+  const groups = [{ guides: w.tile, guideSteps: Array.from({ length: w.repeats }, (_, i) => i * w.tile) }];
+  if (w.high > 0) groups.push({ guides: w.high, guideSteps: [w.repeats * w.tile] });
+  return groups;
 }
+

@@ -1,5 +1,5 @@
 import { takeFloat64 } from '../../yarn/typed-array-pool';
-import type { AppearanceInfo, FamilyGeometry, Patch, Strand } from '../family';
+import type { AppearanceInfo, FamilyGeometry, Patch, PatchInstance, Strand } from '../family';
 import { proxySize, type AxisSplit } from '../period/tile-plan';
 import type { WeftKnitSpec, YarnSpec } from '../spec-types';
 import { baseRepeatLength } from '../sweep-strands';
@@ -155,23 +155,23 @@ export function knitStrands(spec: WeftKnitSpec, plan: KnitPlan, appearanceOf: (y
           strands.push({ yarn: t.yarn, positions: line, tangents, offset: 0, count: TURN_SAMPLES, frames: { kind: yarnInfo[t.yarn].frames, span: TURN_SAMPLES - 1 }, repeatLength: yarnInfo[t.yarn].repeat, uStart: 0, row: t.course, firstSample: t.from * S, carry: true });
         }
       }
-      patches.push({ strands, instances: instanceSteps(ry.steps, rx.steps) });
+      patches.push({ strands, instances: instancesOf(ry.steps, rx.steps, loop, S) });
     }
   }
   // Centerline samples stay alive in the pieces; the rest is scratch for the sweep.
   return {
     role: 'course',
     patches,
-    pitch: { x: loop.width, y: loop.height, samplesPerColumn: S },
     storage: [lines.positions, turnLines],
     scratch: [lines.controlPoints, lines.tangents, arcs, turnTangents],
   };
 }
 
 /** Instance steps of a patch: every course step × every wale step (null for a patch drawn once where it is). */
-function instanceSteps(courseSteps: number[], waleSteps: number[]): Array<[number, number]> | null {
+/** A patch's copies, `courseSteps` × `waleSteps` loops away: a course step is a row of the dump, a wale S samples along it. */
+function instancesOf(courseSteps: number[], waleSteps: number[], loop: { width: number; height: number }, S: number): PatchInstance[] | null {
   if (courseSteps.length === 1 && waleSteps.length === 1 && courseSteps[0] === 0 && waleSteps[0] === 0) return null;
-  const steps: Array<[number, number]> = [];
-  for (const dc of courseSteps) for (const dw of waleSteps) steps.push([dc, dw]);
-  return steps;
+  const out: PatchInstance[] = [];
+  for (const dc of courseSteps) for (const dw of waleSteps) out.push({ row: dc, sample: dw * S, x: dw * loop.width, y: dc * loop.height });
+  return out;
 }

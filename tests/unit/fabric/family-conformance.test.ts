@@ -28,7 +28,8 @@ const PRESETS: Array<[string, Record<string, unknown>]> = [
   ...CHART_PRESET_NAMES.map((name): [string, Record<string, unknown>] => [`weft-knit ${name}`, { version: 1, kind: 'weft-knit', wales: name === 'honeycomb' ? 32 : 30, courses: 30, chart: { preset: name }, yarns: yarns.slice(0, 2), mesh }]),
   ...Object.entries(WARP_KNIT_PRESETS).map(([name, p]): [string, Record<string, unknown>] => [
     `warp-knit ${name}`,
-    { version: 1, kind: 'warp-knit', wales: 12, courses: 8, yarns, bars: p.bars.map((b, i) => ({ ...b, yarn: yarns[i % yarns.length].id })), mesh },
+    // 15 guides: whole tiles of guides and a remainder; 20 courses: several tiles of courses
+    { version: 1, kind: 'warp-knit', wales: 15, courses: 20, yarns, bars: p.bars.map((b, i) => ({ ...b, yarn: yarns[i % yarns.length].id, twist: i === 1 ? 1.5 : 0 })), mesh },
   ]),
 ];
 
@@ -67,8 +68,9 @@ describe.each(PRESETS)('%s', (_name, doc) => {
 
   it('dumps the same centerlines replicated or loop by loop', () => {
     const never = buildFabric(parseSpec({ ...doc, replicate: 'never' }, REGISTERED_APPEARANCES));
-    const auto = buildFabric(parseSpec({ ...doc, replicate: 'auto' }, REGISTERED_APPEARANCES));
-    if (spec.kind === 'weft-knit') expect(auto.stats.replicated, 'a 30 × 30 weft knit replicates').toBe(true);
+    const auto = buildFabric(parseSpec({ ...doc, replicate: 'always' }, REGISTERED_APPEARANCES));
+    expect(auto.stats.replicated, 'the preset replicates').toBe(true);
+    expect(auto.stats.instances, 'more than one tile is drawn').toBeGreaterThan(1);
     const a = dumpCenterlines(auto, (id) => appearanceById(id).meanColor).yarns;
     const b = dumpCenterlines(never, (id) => appearanceById(id).meanColor).yarns;
     expect(a.map((y) => [y.id, y.role, y.color, y.radius, y.points.length])).toEqual(b.map((y) => [y.id, y.role, y.color, y.radius, y.points.length]));

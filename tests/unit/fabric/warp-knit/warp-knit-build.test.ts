@@ -1,14 +1,17 @@
 /**
  * The warp-knit family on the shared seam (issue 9): a spec with guide bars parses (errors name
  * the bar), builds into one swept yarn per threaded guide with role "bar", and each yarn visits
- * exactly the needles its chain notation laps — read back from the built centerlines.
+ * exactly the needles its chain notation laps — in Table I's points and, within a quarter pitch,
+ * after the contacts are relaxed.
  */
 import { describe, expect, it } from 'vitest';
 import { buildFabric } from '../../../../src/fabric/build';
 import { SpecError, parseSpec } from '../../../../src/fabric/spec';
 import type { WarpKnitSpec } from '../../../../src/fabric/spec-types';
-import { readGuideBar } from '../../../../src/fabric/warp-knit/guide-bar';
-import { needleSpaceX, overlappedNeedles } from '../../../../src/fabric/warp-knit/needle-space';
+import { overlappedNeedles } from '../../../../src/fabric/warp-knit/needle-space';
+import { guideControlPoints, warpLayout } from '../../../../src/fabric/warp-knit/warp-control-points';
+import { warpPlan } from '../../../../src/fabric/warp-knit/warp-plan';
+import { warpPolygons } from '../../../../src/fabric/warp-knit/warp-polygons';
 import { isThreaded } from '../../../../src/fabric/warp-knit/threading';
 import { REGISTERED_APPEARANCES } from '../../../../src/image/appearance-registry';
 
@@ -65,27 +68,23 @@ describe('warp-knit build', () => {
     }
   });
 
-  it('visits exactly the needles the chain notation laps, course by course (read from the centerlines)', () => {
-    const P = spec.loop.width;
-    const H = spec.loop.height;
-    spec.bars.forEach((b, k) => {
-      const bar = readGuideBar(k, b.name, b.chain, b.threading);
-      const maxSpace = Math.max(...bar.movements.flat(), ...spec.bars.flatMap((o, j) => readGuideBar(j, o.name, o.chain, o.threading).movements.flat()));
-      const pieces = fabric.yarns.filter((y) => y.yarn.id === b.yarn).flatMap((y) => y.pieces);
-      let guideIndex = 0;
+  it('visits exactly the needles the chain notation laps, course by course (Table I points and the relaxed yarn)', () => {
+    const plan = warpPlan(spec);
+    const layout = warpLayout(spec, plan);
+    const relaxed = warpPolygons(spec, plan, layout);
+    const P = layout.pitch;
+    plan.bars.forEach((bar, k) => {
       for (let g = 0; g < spec.wales; g++) {
         if (!isThreaded(bar.threading, g)) continue;
-        const line = pieces[guideIndex++].centerline;
+        const cp = guideControlPoints(layout, plan.lapping.bars[k], k, g, spec.courses);
+        const poly = relaxed.find((p) => p.bar === k && p.guide === g)!;
         for (let c = 0; c < spec.courses; c++) {
-          // the overlap's two points p4, p5 lie at the head height y = cH + h, symmetric about the
-          // loop (Table I); the next course's arm points p3, p6 lie at that height too, later along the yarn
-          const xs: number[] = [];
-          for (let i = 0; i < line.length; i += 3) if (Math.abs(line[i + 1] - (c * H + H)) < 1e-9) xs.push(line[i]);
-          expect(xs.length, `bar ${b.name} guide ${g} course ${c + 1}`).toBe(c + 1 < spec.courses ? 4 : 2);
-          const X = (xs[0] + xs[1]) / 2 / P - spec.wales - maxSpace;
+          // the overlap p4 p5 is symmetric about the loop's needle (Table I); relaxed, it stays within a quarter pitch of it
+          const at = (points: ArrayLike<number>, i: number): number => (points[3 * (i + 3)] + points[3 * (i + 4)]) / 2;
           const needles = overlappedNeedles(bar.movements[c % bar.movements.length], g);
-          const expected = needles.reduce((s, n) => s + needleSpaceX(n - 0.5), 0) / needles.length;
-          expect(X, `bar ${b.name} guide ${g} course ${c + 1}`).toBeCloseTo(expected, 9);
+          const expected = needles.reduce((s, n) => s + layout.xOf(n - 0.5), 0) / needles.length;
+          expect(at(cp.points, cp.courseStarts[c]), `bar ${bar.name} guide ${g} course ${c + 1}`).toBeCloseTo(expected, 9);
+          expect(Math.abs(at(poly.points, poly.courseStarts[c]) - expected), `relaxed: bar ${bar.name} guide ${g} course ${c + 1}`).toBeLessThan(P / 4);
         }
       }
     });

@@ -1,0 +1,29 @@
+/**
+ * Issue 9 item 10: no interpenetration of yarns beyond 10 % of a diameter. Every preset is built
+ * whole (edges included) with two yarn sizes, and the clearance of every pair of centerline
+ * samples of different yarns — or of one yarn more than 3 mm apart along it — must be at least
+ * 0.9 × (r1 + r2). Without the contact relaxation (CONTACT_DEFAULTS.iterations = 0) powernet
+ * measures 0.55, sharkskin and queenscord 0.72, tricot 0.77 (tests/README.md's mutation table).
+ */
+import { describe, expect, it } from 'vitest';
+import { buildFabric, releaseFabric } from '../../../../src/fabric/build';
+import { parseSpec } from '../../../../src/fabric/spec';
+import { WARP_KNIT_PRESETS } from '../../../../src/fabric/warp-knit/presets';
+import { REGISTERED_APPEARANCES } from '../../../../src/image/appearance-registry';
+import { minClearance } from '../yarn-clearance';
+
+const yarns = [
+  { id: 'a', model: 'tube', coreDiameter: 1, appearance: 'builtin:smooth' },
+  { id: 'b', model: 'tube', coreDiameter: 0.6, appearance: 'builtin:smooth' },
+];
+
+describe.each(Object.entries(WARP_KNIT_PRESETS))('warp-knit %s', (_name, preset) => {
+  it('keeps every two yarns at least 0.9 × (r1 + r2) apart', () => {
+    const spec = parseSpec({ version: 1, kind: 'warp-knit', wales: 10, courses: 8, yarns, bars: preset.bars.map((b, i) => ({ ...b, yarn: i >= 2 ? 'b' : 'a' })), mesh: { samplesPerLoop: 32, radialSegments: 6 } }, REGISTERED_APPEARANCES);
+    const fabric = buildFabric(spec);
+    const lines = fabric.yarns.flatMap((y) => y.pieces.map((p) => ({ points: p.centerline, radius: y.radius, name: `bar ${p.course + 1} guide ${Math.floor(p.firstSample / 1e6)}` })));
+    const worst = minClearance(lines, 3);
+    expect(worst.ratio, worst.where).toBeGreaterThanOrEqual(0.9);
+    releaseFabric(fabric);
+  });
+});

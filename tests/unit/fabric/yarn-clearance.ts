@@ -1,0 +1,61 @@
+/**
+ * The smallest clearance between yarns of a built fabric: over every pair of centerline samples
+ * of different yarn pieces — or of one piece, more than `alongMm` apart along it — the distance
+ * over the sum of the two radii (1: touching, below 1: the yarns interpenetrate). A uniform grid
+ * keeps it linear in the samples. Reports where the worst pair is, for the failure message.
+ */
+export interface ClearanceLine {
+  points: Float64Array;
+  radius: number;
+  name: string;
+}
+
+export interface Clearance {
+  ratio: number;
+  where: string;
+}
+
+export function minClearance(lines: readonly ClearanceLine[], alongMm: number): Clearance {
+  let rmax = 0;
+  for (const l of lines) rmax = Math.max(rmax, l.radius);
+  const cell = 2 * rmax;
+  const grid = new Map<string, Array<[number, number]>>();
+  const arcs = lines.map((l) => {
+    const arc = new Float64Array(l.points.length / 3);
+    for (let i = 1; i < arc.length; i++) arc[i] = arc[i - 1] + Math.hypot(l.points[3 * i] - l.points[3 * i - 3], l.points[3 * i + 1] - l.points[3 * i - 2], l.points[3 * i + 2] - l.points[3 * i - 1]);
+    return arc;
+  });
+  const key = (x: number, y: number, z: number): string => `${Math.floor(x / cell)},${Math.floor(y / cell)},${Math.floor(z / cell)}`;
+  lines.forEach((l, li) => {
+    for (let i = 0; i < l.points.length / 3; i++) {
+      const k = key(l.points[3 * i], l.points[3 * i + 1], l.points[3 * i + 2]);
+      let bucket = grid.get(k);
+      if (!bucket) grid.set(k, (bucket = []));
+      bucket.push([li, i]);
+    }
+  });
+  let best: Clearance = { ratio: Infinity, where: 'no two yarns within a diameter' };
+  lines.forEach((l, li) => {
+    for (let i = 0; i < l.points.length / 3; i++) {
+      const x = l.points[3 * i];
+      const y = l.points[3 * i + 1];
+      const z = l.points[3 * i + 2];
+      const cx = Math.floor(x / cell);
+      const cy = Math.floor(y / cell);
+      const cz = Math.floor(z / cell);
+      for (let a = -1; a <= 1; a++) {
+        for (let b = -1; b <= 1; b++) {
+          for (let c = -1; c <= 1; c++) {
+            for (const [lj, j] of grid.get(`${cx + a},${cy + b},${cz + c}`) ?? []) {
+              if (lj < li || (lj === li && (j <= i || arcs[li][j] - arcs[li][i] <= alongMm))) continue;
+              const o = lines[lj].points;
+              const d = Math.hypot(x - o[3 * j], y - o[3 * j + 1], z - o[3 * j + 2]) / (l.radius + lines[lj].radius);
+              if (d < best.ratio) best = { ratio: d, where: `${l.name} at (${x.toFixed(2)}, ${y.toFixed(2)}, ${z.toFixed(2)}) and ${lines[lj].name}` };
+            }
+          }
+        }
+      }
+    }
+  });
+  return best;
+}
