@@ -2,7 +2,7 @@ import type { FamilyPlan } from '../family';
 import type { WarpKnitSpec } from '../spec-types';
 import { readGuideBar, type GuideBar } from './guide-bar';
 import { analyseLapping, type LappingAnalysis } from './lapping';
-import { isThreaded } from './threading';
+import { builtGuides, guideReach } from './built-guides';
 import { lcm } from '../period/minimal-period';
 import { planTiles } from '../period/tile-plan';
 
@@ -25,22 +25,24 @@ export function warpPlan(spec: WarpKnitSpec): WarpPlan {
   let loops = 0;
   let controlPoints = 0;
   let strands = 0;
-  bars.forEach((bar, k) => {
+  const built = builtGuides(bars, lapping, spec.wales);
+  bars.forEach((_, k) => {
     const courses = lapping.bars[k].courses;
     let stitched = 0;
     for (let c = 0; c < spec.courses; c++) if (courses[c % courses.length].stitched) stitched++;
     for (let g = 0; g < spec.wales; g++) {
-      if (!isThreaded(bar.threading, g)) continue;
+      if (!built(k, g)) continue;
       strands++;
       loops += stitched;
       controlPoints += stitched * STITCHED_POINTS + (spec.courses - stitched) * INLAY_POINTS;
     }
   });
   // The structure repeats every lapping repeat of courses and every lcm of the threadings of
-  // guides. Each guide's yarn is built by itself, so the guides need no border strip; the first
-  // and the last course do (no underlap comes into the first, none leaves the last).
+  // guides. The first and the last course need a border strip (no underlap comes into the first,
+  // none leaves the last), and so do the guides as far as a yarn reaches sideways (an edge inlay
+  // is left out: built-guides.ts).
   const period = { wales: bars.reduce((r, b) => lcm(r, b.threading.pattern.length), 1), courses: lapping.courses };
-  const tiles = planTiles(spec.wales, spec.courses, period, { wales: 0, courses: 1 });
+  const tiles = planTiles(spec.wales, spec.courses, period, { wales: guideReach(lapping), courses: 1 });
   const wanted = spec.replicate === 'always' || (spec.replicate === 'auto' && loops > AUTO_REPLICATE_LOOPS);
   return { bars, lapping, period, tiles, replicated: wanted && tiles !== null, loops, controlPoints, yarnPieces: strands, grid: { wales: spec.wales, courses: spec.courses } };
 }

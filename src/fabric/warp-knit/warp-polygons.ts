@@ -2,7 +2,7 @@ import { insertUnderlapPoints } from '../../loops/cardinal';
 import { lcm } from '../period/minimal-period';
 import { CONTACT_DEFAULTS, relaxContacts, type ContactStrand } from '../contact-relaxation';
 import type { WarpKnitSpec } from '../spec-types';
-import { isThreaded } from './threading';
+import { builtGuides, guideReach } from './built-guides';
 import { guideControlPoints, type WarpLayout } from './warp-control-points';
 import type { WarpPlan } from './warp-plan';
 
@@ -35,13 +35,7 @@ const COURSE_MARGIN = 1;
 export function warpPolygons(spec: WarpKnitSpec, plan: WarpPlan, layout: WarpLayout, size: { guides: number; courses: number } = { guides: spec.wales, courses: spec.courses }, withLabels = false): GuidePolygon[] {
   const courseRepeat = plan.lapping.courses;
   const guideRepeat = plan.bars.reduce((r, b) => lcm(r, b.threading.pattern.length), 1);
-  // a yarn reaches as many guides sideways as its longest shog, overlap or underlap
-  let guideMargin = 1;
-  // and an inlay arc half a pitch beyond that: one guide more
-  for (const bar of plan.lapping.bars) {
-    for (const c of bar.courses) guideMargin = Math.max(guideMargin, Math.abs(c.overlap[0] - c.overlap[1]), Math.abs(c.underlap[0] - c.underlap[1]));
-  }
-  guideMargin++;
+  const guideMargin = guideReach(plan.lapping);
   const cellGuides = guideRepeat + 2 * guideMargin;
   const cellCourses = courseRepeat + 2 * COURSE_MARGIN;
   const fabric = polygons(spec, plan, layout, size.guides, size.courses, withLabels);
@@ -91,9 +85,10 @@ function relax(polys: GuidePolygon[], layout: WarpLayout, tied?: Int32Array): vo
 
 function polygons(_spec: WarpKnitSpec, plan: WarpPlan, layout: WarpLayout, guides: number, courses: number, withLabels: boolean): GuidePolygon[] {
   const out: GuidePolygon[] = [];
-  plan.bars.forEach((bar, k) => {
+  const built = builtGuides(plan.bars, plan.lapping, guides);
+  plan.bars.forEach((_, k) => {
     for (let g = 0; g < guides; g++) {
-      if (!isThreaded(bar.threading, g)) continue;
+      if (!built(k, g)) continue;
       const cp = guideControlPoints(layout, plan.lapping.bars[k], k, g, courses, withLabels);
       // Eq. 5 on the long underlaps (Fig. 9): extra points so the far end does not bend the near one
       const spread = insertUnderlapPoints(Float64Array.from(cp.points), layout.courseHeight, { tensions: Float64Array.from(cp.tensions), segments: cp.underlaps });

@@ -18,18 +18,17 @@ const GUIDE_SAMPLES = 1_000_000;
  * recursive rotation frame with the bar's twist (Eq. 8–14).
  *
  * Replicated (plan.replicated): the structure repeats every period.wales guides and
- * period.courses courses, each guide's yarn is built by itself and contacts are relaxed
- * periodically, so the yarns of one tile of guides, over the first course, one tile of courses
- * and the last courses, are built once; the tile is drawn at every repeat of guides and courses
- * and the first and last courses at every repeat of guides. Pieces meet on a shared sample, so the
- * dump joins them into each guide's yarn as the whole build gives it.
+ * period.courses courses and contacts are relaxed periodically, so a proxy fabric — border, one
+ * tile and border on each axis, as the weft knit's (period/tile-plan.ts) — holds every piece: its
+ * nine parts are drawn at the tile's repeats and the borders where they lie. Pieces meet on a
+ * shared sample, so the dump joins them into each guide's yarn as the whole build gives it.
  */
 export function warpStrands(spec: WarpKnitSpec, plan: WarpPlan, appearanceOf: (yarn: YarnSpec) => AppearanceInfo, onProgress?: (fraction: number) => void): FamilyGeometry {
   const S = Math.max(2, Math.round(spec.mesh.samplesPerLoop / 8));
   const yarnIndex = spec.bars.map((b) => spec.yarns.findIndex((y) => y.id === b.yarn));
   const repeats = spec.bars.map((_, k) => baseRepeatLength(spec.yarns[yarnIndex[k]], appearanceOf(spec.yarns[yarnIndex[k]])));
   const tiles = plan.replicated ? plan.tiles : null;
-  const guides = tiles ? Math.min(spec.wales, tiles.wales.tile) : spec.wales;
+  const guides = tiles ? tiles.wales.low + tiles.wales.tile + tiles.wales.high : spec.wales;
   const courses = tiles ? tiles.courses.low + tiles.courses.tile + tiles.courses.high : spec.courses;
   const layout = warpLayout(spec, plan);
   const polygons = warpPolygons(spec, plan, layout, { guides, courses });
@@ -73,27 +72,19 @@ export function warpStrands(spec: WarpKnitSpec, plan: WarpPlan, appearanceOf: (y
     const { low, tile } = tiles.courses;
     // samples a tile of courses spans along a yarn (the same for every guide of a bar: the structure repeats)
     const tileSamples = (s: (typeof sampled)[number]): number => S * (s.poly.courseStarts[low + tile] - s.poly.courseStarts[low]);
-    const bands: Array<{ from: number; to: number; courseSteps: number[] }> = [
-      { from: 0, to: low, courseSteps: [0] },
-      { from: low, to: low + tile, courseSteps: Array.from({ length: tiles.courses.repeats }, (_, j) => j * tile) },
-      { from: low + tile, to: courses, courseSteps: [(tiles.courses.repeats - 1) * tile] },
-    ];
-    for (const band of bands) {
-      if (band.to <= band.from) continue;
-      for (const group of guideGroups(tiles.wales)) {
-        const mine = sampled.filter((s) => s.poly.guide < group.guides);
-        if (mine.length === 0) continue;
-        // every bar's yarn of a tile moves by the same number of samples per tile of courses only if its courses do: one patch per bar
+    for (const cb of bands(tiles.courses)) {
+      for (const gb of bands(tiles.wales)) {
+        const mine = sampled.filter((s) => s.poly.guide >= gb.from && s.poly.guide < gb.to);
+        // a tile of courses moves each bar's yarn by its own number of samples: a patch per bar
         for (const bar of new Set(mine.map((s) => s.poly.bar))) {
           const strands = mine.filter((s) => s.poly.bar === bar);
           const perTile = tileSamples(strands[0]);
           const instances: PatchInstance[] = [];
-          for (const dg of group.guideSteps) {
-            for (const dc of band.courseSteps) {
-              instances.push({ row: 0, sample: dg * GUIDE_SAMPLES + (dc / tile) * perTile, x: -dg * layout.pitch, y: dc * layout.courseHeight });
-            }
+          for (const dg of gb.steps) {
+            // guide g + dg is guide g moved: needle numbers grow leftward, one guide on is one pitch to the left
+            for (const dc of cb.steps) instances.push({ row: 0, sample: dg * GUIDE_SAMPLES + (dc / tile) * perTile, x: -dg * layout.pitch, y: dc * layout.courseHeight });
           }
-          patches.push({ strands: strands.map((s) => piece(s, band.from, band.to)), instances });
+          patches.push({ strands: strands.map((s) => piece(s, cb.from, cb.to)), instances });
         }
       }
     }
@@ -102,13 +93,14 @@ export function warpStrands(spec: WarpKnitSpec, plan: WarpPlan, appearanceOf: (y
 }
 
 /**
- * The guides of a replicated build in groups drawn alike: the tile's guides at every whole repeat,
- * and the first `high` of them once more after the last repeat (guide g + tile·repeats is guide g
- * moved; needle numbers grow leftward, so one guide on is one pitch to the left).
+ * An axis of a replicated build in three bands of the proxy: the low border drawn once, the tile
+ * drawn at every repeat, the high border drawn once after the last repeat (steps in grid units).
  */
-function guideGroups(w: AxisSplit): Array<{ guides: number; guideSteps: number[] }> {
-  const groups = [{ guides: w.tile, guideSteps: Array.from({ length: w.repeats }, (_, i) => i * w.tile) }];
-  if (w.high > 0) groups.push({ guides: w.high, guideSteps: [w.repeats * w.tile] });
-  return groups;
+function bands(axis: AxisSplit): Array<{ from: number; to: number; steps: number[] }> {
+  const tileEnd = axis.low + axis.tile;
+  return [
+    { from: 0, to: axis.low, steps: [0] },
+    { from: axis.low, to: tileEnd, steps: Array.from({ length: axis.repeats }, (_, j) => j * axis.tile) },
+    { from: tileEnd, to: tileEnd + axis.high, steps: [(axis.repeats - 1) * axis.tile] },
+  ].filter((b) => b.to > b.from);
 }
-
