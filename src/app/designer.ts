@@ -6,11 +6,11 @@
  * fabrics are built in the build worker; #build-progress shows while one runs.
  */
 import { BUILTIN_YARNS } from '../image/procedural-yarn';
-import type { FabricSpec, FabricStats } from '../fabric/spec-types';
+import type { FabricStats } from '../fabric/spec-types';
 import { boot } from './boot';
 import { BuildProgress } from './build-progress';
 import { Panel } from './panel';
-import type { AppearanceGroup } from './panel';
+import type { AppearanceGroup, PanelSpec } from './panel';
 import { installPhotoDrop } from './photo-drop';
 import { PhotoPanel } from './photo-panel';
 import type { PhotoProgress } from './photo-controller';
@@ -66,7 +66,7 @@ const { controller, viewer, photos } = boot(
   },
 );
 
-let pending: FabricSpec | null = null;
+let pending: PanelSpec | null = null;
 let scheduled = 0;
 const builtins = Object.entries(BUILTIN_YARNS).map(([id, y]) => ({ id, label: y.label }));
 const panel = new Panel(panelRoot, builtins, (spec) => {

@@ -30,6 +30,8 @@ export function stripeTokens(text: string): string[] {
 }
 
 export class YarnLayoutEditor {
+  /** all of the editor's rows (the panel hides them for a warp knit). */
+  readonly element = document.createElement('div');
   private readonly select: HTMLSelectElement;
   private readonly hint: HTMLElement;
   private readonly stripesRow: HTMLElement;
@@ -68,7 +70,9 @@ export class YarnLayoutEditor {
     this.hint = document.createElement('p');
     this.hint.className = 'hint';
     this.hint.id = 'yarn-layout-hint';
-    parent.append(row, this.stripesRow, this.blocksBox, this.hint);
+    this.element.className = 'yarn-layout';
+    this.element.append(row, this.stripesRow, this.blocksBox, this.hint);
+    parent.append(this.element);
 
     this.stripes = new TextDraft(stripesInput, (t) => stripeTokens(t).join(' '));
     this.blocks = new TextDraft(blocksArea, (t) => chartRows(t).join('\n'));

@@ -10,7 +10,10 @@
  * stripes show at once) and the "auto" fuzz width of its appearance. Its core diameter follows
  * the first yarn's slider while the two are equal.
  */
-import type { WeftKnitSpec, YarnModel, YarnSpec } from '../fabric/spec-types';
+import type { CommonSpec, YarnModel, YarnSpec } from '../fabric/spec-types';
+
+/** What the list reads and writes of a spec (any family). */
+type WithYarns = Pick<CommonSpec, 'yarns'>;
 
 /** Yarn names by position: the letter of yarn i (up to the spec's 16 yarns). */
 export const YARN_LETTERS = 'abcdefghijklmnop';
@@ -103,7 +106,7 @@ export class YarnListEditor {
     this.extras.forEach((_, i) => fillAppearanceOptions(this.control<HTMLSelectElement>(i, 'appearance'), groups));
   }
 
-  reflect(spec: WeftKnitSpec): void {
+  reflect(spec: WithYarns): void {
     const first = spec.yarns[0];
     this.extras = spec.yarns.slice(1).map((y) => ({
       model: y.model,
@@ -131,7 +134,7 @@ export class YarnListEditor {
   }
 
   /** Puts yarns 2… into `spec` (after its first yarn is read) and names the yarns a, b, c, … */
-  write(spec: WeftKnitSpec): void {
+  write(spec: WithYarns): void {
     const first = spec.yarns[0];
     const extras: YarnSpec[] = this.extras.map((e, i) => {
       const coreDiameter = e.linked ? first.coreDiameter : e.coreDiameter;

@@ -107,6 +107,11 @@ export interface WarpBarSpec {
   yarn: string;
   /** twist of the bar's yarns, rad per mm of yarn (Fig. 13: the recursive frame turned about T); 0 untwisted. */
   twist: number;
+  /**
+   * Elastane draw: the bar's underlaps act as springs whose rest length is (1 − draw) × their
+   * laid length, pulling the loops into shape (warp-knit paper, loop deformation, Fig. 6); 0 none.
+   */
+  draw: number;
 }
 
 /** A warp knit: guide bars lapping over `wales` needles for `courses` courses (the warp-knit paper). */

@@ -3,6 +3,7 @@ import type { BarLayers } from './lapping-layers';
 import { needleSpaceX, overlappedNeedles } from './needle-space';
 import type { WarpKnitSpec } from '../spec-types';
 import type { WarpPlan } from './warp-plan';
+import { deformPoint, elastaneDeformation, type Deformation } from './elastane';
 
 /**
  * The control points of one guide's yarn (warp-knit paper, Table I and Table II), course by
@@ -28,8 +29,14 @@ export interface WarpLayout {
   outlets: readonly number[];
   /** z of a yarn of diameter d on a layer (Table I's z column). */
   depthOf: (layer: number, d: number) => number;
-  /** x of needle space n, mm. */
+  /** x of needle space n, mm, and the (fractional) needle at x: needle n lies at xOf(n − 0.5). */
   xOf: (space: number) => number;
+  needleAt: (x: number) => number;
+  /** the elastane's deformation of the loops (elastane.ts), null when no bar draws. */
+  deform: Deformation | null;
+  /** how far one needle and one course are apart once deformed (replication steps). */
+  stepX: number;
+  stepY: number;
 }
 
 export interface GuideControlPoints {
@@ -40,6 +47,8 @@ export interface GuideControlPoints {
   underlaps: number[];
   /** index of each course's first point. */
   courseStarts: number[];
+  /** x of each course's loop (Table I) or inlay arc (Table II) centre, before any deformation. */
+  centres: number[];
   /** per point, what it is ("c3 p4", "c3 inlay p2"), when asked for: for diagnostics and tests. */
   labels: string[];
 }
@@ -83,7 +92,8 @@ export function warpLayout(spec: WarpKnitSpec, plan: WarpPlan): WarpLayout {
   let rank = 0;
   const outlets = plan.lapping.bars.map((bar) => (bar.role === 'stitching' ? (1.5 - (S > 1 ? rank++ / (S - 1) : 0)) * dmax : 1.5 * dmax));
   for (let k = 0; k < roots.length; k++) roots[k] *= fit;
-  return {
+  const x0 = spec.wales + maxSpace;
+  const layout: WarpLayout = {
     pitch: P,
     courseHeight: spec.loop.height,
     loopHeight: spec.loop.height,
@@ -95,8 +105,20 @@ export function warpLayout(spec: WarpKnitSpec, plan: WarpPlan): WarpLayout {
     widths,
     depthOf: layerDepths(plan.lapping.bars.map((b) => b.layers), diameters),
     // x of needle space n: the fabric's first needle near x = 0
-    xOf: (space) => (needleSpaceX(space) + spec.wales + maxSpace) * P,
+    xOf: (space) => (needleSpaceX(space) + x0) * P,
+    needleAt: (x) => needleSpaceX(x / P - x0) + 0.5,
+    deform: null,
+    stepX: P,
+    stepY: spec.loop.height,
   };
+  // the elastane's pull (Fig. 6), from where each drawing guide's loops lie undeformed
+  const anchors = (k: number, g: number, courses: number): number[] => guideControlPoints(layout, plan.lapping.bars[k], k, g, courses).centres.map(layout.needleAt);
+  layout.deform = elastaneDeformation(spec, plan, P, spec.loop.height, anchors);
+  if (layout.deform) {
+    layout.stepX = layout.deform.sx * P;
+    layout.stepY = layout.deform.sy * spec.loop.height;
+  }
+  return layout;
 }
 
 /** Control points of guide `g` of bar `k` over `courses` courses. */
@@ -107,7 +129,7 @@ export function guideControlPoints(layout: WarpLayout, lap: BarLapping, k: numbe
   const outlet = layout.outlets[k];
   const arm = layout.arms;
   const w = layout.widths[k];
-  const out: GuideControlPoints = { points: [], tensions: [], underlaps: [], courseStarts: [], labels: [] };
+  const out: GuideControlPoints = { points: [], tensions: [], underlaps: [], courseStarts: [], centres: [], labels: [] };
   const { points, tensions, labels } = out;
   const n = lap.courses.length;
   for (let c = 0; c < courses; c++) {
@@ -124,6 +146,7 @@ export function guideControlPoints(layout: WarpLayout, lap: BarLapping, k: numbe
       const needles = overlappedNeedles(course.overlap, g);
       const X = needles.reduce((sum, needle) => sum + layout.xOf(needle - 0.5), 0) / needles.length;
       const cw = course.c;
+      out.centres.push(X);
       const zo = layout.depthOf(course.layers.overlap, d);
       const za = layout.depthOf(course.layers.arm, d);
       points.push(
@@ -145,12 +168,25 @@ export function guideControlPoints(layout: WarpLayout, lap: BarLapping, k: numbe
       const prev = layout.xOf(lap.courses[(c - 1 + n) % n].overlap[1] + g);
       const away = Math.sign(here - next) || Math.sign(here - prev);
       const X = here + (away * layout.pitch) / 2;
+      out.centres.push(X);
       points.push(X + (away * w) / 5, Y - 0.4 * H, zu, X + (away * w) / 2, Y, zu, X + (away * w) / 5, Y + 0.4 * H, zu);
       tensions.push(0, 0);
       if (withLabels) for (let p = 1; p <= 3; p++) labels.push(`c${c + 1} inlay p${p}`);
     }
   }
+  if (layout.deform) deformPoints(layout, out.points);
   return out;
+}
+
+/** Move every point (xyz) by the elastane's deformation, taken at its place in the undeformed fabric. */
+function deformPoints(layout: WarpLayout, points: number[]): void {
+  const d = layout.deform!;
+  const xy = new Float64Array(2);
+  for (let i = 0; i < points.length; i += 3) {
+    deformPoint(d, layout.needleAt(points[i]), points[i + 1] / layout.courseHeight, points[i], points[i + 1], xy, 0);
+    points[i] = xy[0];
+    points[i + 1] = xy[1];
+  }
 }
 
 /**

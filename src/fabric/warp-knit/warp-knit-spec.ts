@@ -12,7 +12,9 @@ import { formatThreading } from './threading';
 
 /** The warp-knit keys of a spec, beside the common ones. */
 export const WARP_KNIT_KEYS = ['bars', 'loop'] as const;
-const BAR_KEYS = ['name', 'chain', 'threading', 'yarn', 'twist'] as const;
+const BAR_KEYS = ['name', 'chain', 'threading', 'yarn', 'twist', 'draw'] as const;
+/** The largest elastane draw: a fraction of the laid underlap (powernet elastane is drawn ~2–3× in knitting, but past this the ground buckles: its courses fold together). */
+export const MAX_DRAW = 0.4;
 const LOOP_KEYS = ['width', 'height'] as const;
 /** Guide bars a warp knit may have (the paper's structures use two to four). */
 export const MAX_BARS = 8;
@@ -43,7 +45,8 @@ export function readWarpKnitSection(top: JsonObject, common: CommonSpec): WarpKn
       throw barError(barRef(i, name), 'yarn', null, `${describeValue(yarn)} is not a yarn id; the spec's yarns are ${ids.map((id) => `"${id}"`).join(', ')}.`);
     }
     const twist = readNumber(o, 'twist', path, -MAX_TWIST, MAX_TWIST, 0);
-    bars.push({ name, chain: formatChain(bar.movements), threading: formatThreading(bar.threading), yarn, twist });
+    const draw = readNumber(o, 'draw', path, 0, MAX_DRAW, 0);
+    bars.push({ name, chain: formatChain(bar.movements), threading: formatThreading(bar.threading), yarn, twist, draw });
     return bar;
   });
   const lapping = analyseLapping(guideBars); // no stitching bar, an inlay in front of every stitching bar, repeats too long

@@ -4,6 +4,7 @@ import type { AppearanceInfo, FamilyGeometry, Patch, PatchInstance, Strand } fro
 import type { AxisSplit } from '../period/tile-plan';
 import type { WarpKnitSpec, YarnSpec } from '../spec-types';
 import { baseRepeatLength } from '../sweep-strands';
+import { needleSpaceX } from './needle-space';
 import { warpLayout } from './warp-control-points';
 import { warpPolygons } from './warp-polygons';
 import type { WarpPlan } from './warp-plan';
@@ -81,8 +82,8 @@ export function warpStrands(spec: WarpKnitSpec, plan: WarpPlan, appearanceOf: (y
           const perTile = tileSamples(strands[0]);
           const instances: PatchInstance[] = [];
           for (const dg of gb.steps) {
-            // guide g + dg is guide g moved: needle numbers grow leftward, one guide on is one pitch to the left
-            for (const dc of cb.steps) instances.push({ row: 0, sample: dg * GUIDE_SAMPLES + (dc / tile) * perTile, x: -dg * layout.pitch, y: dc * layout.courseHeight });
+            // guide g + dg is guide g moved dg needles on (needle-space.ts), drawn in by the elastane alike
+            for (const dc of cb.steps) instances.push({ row: 0, sample: dg * GUIDE_SAMPLES + (dc / tile) * perTile, x: needleSpaceX(dg) * layout.stepX, y: dc * layout.stepY });
           }
           patches.push({ strands: strands.map((s) => piece(s, cb.from, cb.to)), instances });
         }
