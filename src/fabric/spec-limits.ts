@@ -1,3 +1,5 @@
+import { pliedPointCount } from '../yarn/plied';
+
 /** Limits a user can rely on (README "Spec format"). */
 export const SPEC_LIMITS = {
   size: { min: 1, max: 2000 },
@@ -12,8 +14,9 @@ export const SPEC_LIMITS = {
 } as const;
 
 /** Points across one swept section, the most any yarn model uses (for the size limits). */
-export function sectionPoints(model: 'tube' | 'ribbon' | 'grooved-ribbon', radialSegments: number): number {
+export function sectionPoints(model: 'tube' | 'ribbon' | 'grooved-ribbon' | 'plied', radialSegments: number, plies = 8): number {
   if (model === 'tube') return radialSegments + 1;
+  if (model === 'plied') return pliedPointCount(plies, radialSegments);
   if (model === 'ribbon') return 2;
   return 8;
 }

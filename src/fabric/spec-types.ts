@@ -6,7 +6,7 @@
  */
 
 export type FabricKind = 'weft-knit' | 'warp-knit' | 'woven';
-export type YarnModel = 'tube' | 'ribbon' | 'grooved-ribbon';
+export type YarnModel = 'tube' | 'ribbon' | 'grooved-ribbon' | 'plied';
 export type ReplicateMode = 'auto' | 'never' | 'always';
 export type ViewName = 'front' | 'back' | 'side' | 'iso';
 export type LightingPreset = 'none' | 'ambient' | 'directional' | 'vsm';
@@ -26,6 +26,8 @@ export interface YarnSpec {
   appearance: string;
   /** sRGB hex tint multiplied into the albedo ("#ffffff" keeps the photo's colour). */
   color: string;
+  /** model "plied" only: how many plies (circles around the axis, warp-knit paper Eq. 15), 2–8. */
+  plies?: number;
 }
 
 export interface LoopSpec {

@@ -13,10 +13,12 @@ export { SPEC_LIMITS } from './spec-limits';
 
 /** Keys every family's spec has; each family adds its own (FAMILY_SECTIONS). */
 const COMMON_KEYS = ['version', 'kind', 'wales', 'courses', 'yarns', 'mesh', 'replicate', 'seed', 'render'] as const;
-const YARN_KEYS = ['id', 'model', 'coreDiameter', 'fuzzWidth', 'appearance', 'color'] as const;
+const YARN_KEYS = ['id', 'model', 'coreDiameter', 'fuzzWidth', 'appearance', 'color', 'plies'] as const;
+/** Plies of a "plied" yarn: two to eight circles fit round an axis and still read as plies. */
+const PLIES = { min: 2, max: 8, fallback: 3 } as const;
 const MESH_KEYS = ['samplesPerLoop', 'radialSegments'] as const;
 const RENDER_KEYS = ['view', 'lighting', 'background'] as const;
-const MODELS: readonly YarnModel[] = ['tube', 'ribbon', 'grooved-ribbon'];
+const MODELS: readonly YarnModel[] = ['tube', 'ribbon', 'grooved-ribbon', 'plied'];
 const VIEWS: readonly ViewName[] = ['front', 'back', 'side', 'iso'];
 const LIGHTINGS: readonly LightingPreset[] = ['none', 'ambient', 'directional', 'vsm'];
 const REPLICATE: readonly ReplicateMode[] = ['auto', 'never', 'always'];
@@ -91,7 +93,13 @@ function readYarns(top: JsonObject, appearances: AppearanceCatalogue): YarnSpec[
         ? autoFuzzWidth(coreDiameter, ratio)
         : readNumber(o, 'fuzzWidth', path, SPEC_LIMITS.fuzzWidth.min, SPEC_LIMITS.fuzzWidth.max);
     const color = readString(o, 'color', path, HEX_COLOR, 'a hex colour like "#ffffff"', '#ffffff');
-    return { id, model, coreDiameter, fuzzWidth, appearance, color };
+    if (model !== 'plied') {
+      if (o.plies !== undefined) throw new SpecError(join(path, 'plies'), `${join(path, 'plies')} is for "model": "plied" only; this yarn's model is "${model}".`);
+      return { id, model, coreDiameter, fuzzWidth, appearance, color };
+    }
+    const plies = readNumber(o, 'plies', path, PLIES.min, PLIES.max, PLIES.fallback);
+    if (!Number.isInteger(plies)) throw new SpecError(join(path, 'plies'), `${join(path, 'plies')} must be a whole number of plies ${PLIES.min}–${PLIES.max}, got ${plies}.`);
+    return { id, model, coreDiameter, fuzzWidth, appearance, color, plies };
   });
 }
 

@@ -68,7 +68,7 @@ export interface YarnMaterialSet {
 }
 
 export function sideForModel(model: YarnModel): Side {
-  return model === 'tube' ? FrontSide : DoubleSide;
+  return model === 'tube' || model === 'plied' ? FrontSide : DoubleSide; // closed sections: one side
 }
 
 export interface YarnMaterialInput {
@@ -114,7 +114,7 @@ export function createYarnMaterial(input: YarnMaterialInput, options: YarnMateri
     });
     addRoughnessFloor(m, options.minRoughness);
     // the tube shows only the core (Fig. 7a/d): no fuzz band to light differently.
-    if (model !== 'tube') applyFuzzShading(m, input.coreRatio);
+    if (model !== 'tube' && model !== 'plied') applyFuzzShading(m, input.coreRatio);
     material = m;
   }
   if (options.alphaMode === 'coverage') addCoverageAlpha(material, options.coverageGain);

@@ -1,11 +1,14 @@
 import type { CrossSection } from './cross-section';
 import { requirePositive } from './cross-section';
 import { groovedRibbonSection } from './grooved-ribbon';
+import { pliedSection } from './plied';
 import { ribbonSection } from './ribbon';
 import { tubeSection } from './tube';
 
 export interface SectionParams {
-  model: 'tube' | 'ribbon' | 'grooved-ribbon';
+  model: 'tube' | 'ribbon' | 'grooved-ribbon' | 'plied';
+  /** plied only: circles around the axis (default 3). */
+  plies?: number;
   /** core diameter 2r, mm. */
   coreDiameter: number;
   /** fuzz width on each side of the core, mm. */
@@ -31,7 +34,9 @@ export function sectionForModel(p: SectionParams): CrossSection {
       return ribbonSection(H);
     case 'grooved-ribbon':
       return groovedRibbonSection(r, H);
+    case 'plied':
+      return pliedSection(r, p.plies ?? 3, p.radialSegments, p.coreRatio);
     default:
-      throw new RangeError(`Unknown yarn model "${String(p.model as unknown)}" (expected tube, ribbon or grooved-ribbon).`);
+      throw new RangeError(`Unknown yarn model "${String(p.model as unknown)}" (expected tube, ribbon, grooved-ribbon or plied).`);
   }
 }

@@ -70,7 +70,7 @@ function readLoop(top: JsonObject, pitch: number, courseHeight: number): WarpKni
 
 /** Every threaded guide's yarn is one strand over all courses: it must fit a browser tab. */
 function checkSize(spec: WarpKnitSpec): void {
-  const ring = Math.max(...spec.yarns.map((y) => sectionPoints(y.model, spec.mesh.radialSegments)));
+  const ring = Math.max(...spec.yarns.map((y) => sectionPoints(y.model, spec.mesh.radialSegments, y.plies)));
   // at most: every bar fully threaded, 8 segments a course plus the underlap's extra points
   const perCourse = 8 * Math.max(1, Math.ceil(spec.mesh.samplesPerLoop / 8)) * 2;
   const vertices = spec.bars.length * spec.wales * spec.courses * perCourse * ring;

@@ -93,7 +93,7 @@ export function knitStrands(spec: WeftKnitSpec, plan: KnitPlan, appearanceOf: (y
       arcs[c * n + i] = a;
     }
   }
-  const yarnInfo = spec.yarns.map((yarn) => ({ yarn, repeat: baseRepeatLength(yarn, appearanceOf(yarn)), frames: yarn.model === 'tube' ? ('rmf' as const) : ('fabric' as const) }));
+  const yarnInfo = spec.yarns.map((yarn) => ({ yarn, repeat: baseRepeatLength(yarn, appearanceOf(yarn)), frames: yarn.model === 'tube' || yarn.model === 'plied' ? ('rmf' as const) : ('fabric' as const) }));
   const repeatIn = (yi: number, c: number): number => {
     const base = yarnInfo[yi].repeat;
     if (!tiles) return base;

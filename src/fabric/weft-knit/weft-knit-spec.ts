@@ -54,7 +54,7 @@ function checkSize(spec: WeftKnitSpec, plan: KnitPlan): void {
         : ': the stitch chart × yarn layout has no period (a column never knits, or the repeat is larger than any fabric)';
     throw new SpecError('replicate', `replicate "always" cannot tile a ${spec.wales} × ${spec.courses} fabric${why}; make it larger or use "auto".`);
   }
-  const ring = Math.max(...spec.yarns.map((y) => sectionPoints(y.model, spec.mesh.radialSegments)));
+  const ring = Math.max(...spec.yarns.map((y) => sectionPoints(y.model, spec.mesh.radialSegments, y.plies)));
   const built = plan.replicated && plan.tiles ? proxySize(plan.tiles) : { wales: spec.wales, courses: spec.courses };
   const vertices = built.courses * (built.wales * spec.mesh.samplesPerLoop + 1) * ring;
   if (vertices > SPEC_LIMITS.maxVertices) {

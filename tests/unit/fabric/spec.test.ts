@@ -59,7 +59,7 @@ describe('FabricSpec v1', () => {
     [{ ...MINIMAL, courses: 2.5 }, 'courses must be an integer 1–2000, got 2.5.'],
     [{ ...MINIMAL, version: 2 }, 'version must be 1, got 2.'],
     [{ ...MINIMAL, colour: 'red' }, 'colour is not a known key'],
-    [{ ...MINIMAL, yarns: [{ id: 'a', model: 'rope', coreDiameter: 1 }] }, 'yarns[0].model must be one of "tube", "ribbon", "grooved-ribbon", got "rope".'],
+    [{ ...MINIMAL, yarns: [{ id: 'a', model: 'rope', coreDiameter: 1 }] }, 'yarns[0].model must be one of "tube", "ribbon", "grooved-ribbon", "plied", got "rope".'],
     [{ ...MINIMAL, yarns: [{ id: 'a', coreDiameter: 0 }] }, 'yarns[0].coreDiameter must be a number 0.05–20, got 0.'],
     [{ ...MINIMAL, yarns: [{ id: 'a' }, { id: 'a' }] }, 'yarns[1].id "a" is used by an earlier yarn'],
     [{ ...MINIMAL, yarns: [{ id: 'a', colr: 1 }] }, 'yarns[0].colr is not a known key'],
