@@ -11,6 +11,7 @@
 import { barRef } from '../fabric/warp-knit/bar-ref';
 import { formatChain, parseChain } from '../fabric/warp-knit/chain-notation';
 import { formatThreading, parseThreading } from '../fabric/warp-knit/threading';
+import { MAX_DRAW } from '../fabric/warp-knit/warp-knit-spec';
 import { TextDraft } from './text-draft-editor';
 import { YARN_LETTERS } from './yarn-list-editor';
 
@@ -18,8 +19,8 @@ import { YARN_LETTERS } from './yarn-list-editor';
 export const PANEL_MAX_BARS = 8;
 /** The twist field's range, rad/mm (the parser's MAX_TWIST). */
 export const TWIST_LIMIT = 20;
-/** The elastane draw field's range: 0 (relaxed) to 0.6 (drawn 60 % longer). */
-export const DRAW_MAX = 0.6;
+/** The elastane draw field's range: the parser's (0 relaxed to MAX_DRAW). */
+export const DRAW_MAX = MAX_DRAW;
 
 /** One bar as the panel edits it; `yarn` is the yarn's place in the yarn list (0 = yarn a). */
 export interface BarValues {
@@ -124,7 +125,7 @@ class BarRow {
     this.twist = new NumberField(-TWIST_LIMIT, TWIST_LIMIT, 0.1, values.twist, onChange);
     this.draw = new NumberField(0, DRAW_MAX, 0.05, values.draw, onChange);
     this.twist.input.title = 'Twist of the bar\u2019s yarn, radians per mm of yarn (Fig. 13); 0 untwisted.';
-    this.draw.input.title = 'Elastane draw: how far the bar\u2019s yarn is stretched when laid in (0 relaxed, 0.6 = 60 % longer).';
+    this.draw.input.title = `Elastane draw: the bar\u2019s underlaps pull like springs whose rest length is (1 \u2212 draw) \u00d7 their laid length (0 none, up to ${MAX_DRAW}).`;
 
     const row = (label: string, what: string, control: HTMLElement, unit = '') => {
       const r = document.createElement('div');

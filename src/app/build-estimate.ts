@@ -30,6 +30,7 @@
 import { proxySize } from '../fabric/period/tile-plan';
 import type { FabricSpec, YarnModel } from '../fabric/spec-types';
 import { familyOf } from '../fabric/families';
+import { pliedPointCount } from '../yarn/plied';
 
 /** Estimated work units above which a build runs in the worker (see the file comment). */
 export const WORKER_BUILD_THRESHOLD = 1_500_000;
@@ -38,8 +39,9 @@ export const WORKER_BUILD_THRESHOLD = 1_500_000;
 const SAMPLE_OVERHEAD = 4;
 
 /** Vertices a swept section has per centerline sample (the builder's current sections). */
-export function sectionPointsOf(model: YarnModel, radialSegments: number): number {
+export function sectionPointsOf(model: YarnModel, radialSegments: number, plies = 3): number {
   if (model === 'tube') return radialSegments + 1;
+  if (model === 'plied') return pliedPointCount(plies, radialSegments);
   if (model === 'ribbon') return 2;
   return 4; // grooved ribbon: the hexagon's core edges and the two fuzz tips
 }
@@ -55,7 +57,7 @@ export function estimateBuildWork(spec: FabricSpec): number {
   const { wales, courses } = builtLoops(spec);
   const samples = courses * (wales * spec.mesh.samplesPerLoop + 1);
   let points = 0;
-  for (const y of spec.yarns) points += sectionPointsOf(y.model, spec.mesh.radialSegments);
+  for (const y of spec.yarns) points += sectionPointsOf(y.model, spec.mesh.radialSegments, y.plies);
   const meanPoints = points / Math.max(1, spec.yarns.length);
   return samples * (meanPoints + SAMPLE_OVERHEAD);
 }

@@ -129,8 +129,8 @@ export class WarpDesigner {
     bedsRow.className = 'row';
     bedsRow.innerHTML = '<label for="beds">Beds</label>';
     Object.assign(this.beds, { id: 'beds', name: 'beds' });
-    this.beds.add(new Option('1 (single bed)', '1'));
-    this.beds.add(new Option('2 (double bed, spacer)', '2'));
+    this.beds.add(new Option('1', '1'));
+    this.beds.add(new Option('2 (spacer fabric)', '2'));
     bedsRow.append(this.beds);
     this.spacerRow.className = 'row number-row';
     this.spacerRow.innerHTML = '<label for="spacer">Spacer</label>';

@@ -24,6 +24,7 @@ export const MODEL_OPTIONS: readonly { value: YarnModel; label: string }[] = [
   { value: 'grooved-ribbon', label: 'Grooved ribbon' },
   { value: 'ribbon', label: 'Smooth ribbon' },
   { value: 'tube', label: 'Tube (core only)' },
+  { value: 'plied', label: 'Plied (3 plies)' },
 ];
 
 /** tints of added yarns b, c, d, … */

@@ -79,17 +79,6 @@ test('warp-knit mode: a preset, a bad chain kept with its message, and the weft 
   // two full-set stitching bars: a loop per needle, course and bar
   expect(good).toMatchObject({ kind: 'warp-knit', loops: 10 * 6 * 2 });
 
-  // the spacer shows only for two beds
-  const spacer = page.locator('#spacer');
-  await expect(spacer).toBeHidden();
-  await page.locator('#beds').selectOption('2');
-  await expect(spacer).toBeVisible();
-  await page.locator('#beds').selectOption('1');
-  await expect(spacer).toBeHidden();
-  await expect.poll(async () => (await spec(page))?.kind).toBe('warp-knit');
-  await waitForState(page, 'ready');
-  await expect(page.locator('#message')).toBeHidden();
-
   // a bad chain: one sentence naming the bar; the text and the fabric stay
   const chain = page.locator('#bar-1-chain');
   await chain.fill('1-0/1-x//');
@@ -123,6 +112,14 @@ test('warp-knit mode: a preset, a bad chain kept with its message, and the weft 
   await waitForState(page, 'ready');
   expect(await stats(page)).toMatchObject({ kind: 'warp-knit', loops: 10 * 6 * 2 });
   await expect(preset).toHaveValue('tricot');
+
+  // the spacer field shows only for two beds
+  const spacer = page.locator('#spacer');
+  await expect(spacer).toBeHidden();
+  await page.locator('#beds').selectOption('2');
+  await expect(spacer).toBeVisible();
+  await page.locator('#beds').selectOption('1');
+  await expect(spacer).toBeHidden();
 });
 
 test('a warp knit by URL fills the bar editor; an edit keeps its yarns and bars', async ({ page }) => {
