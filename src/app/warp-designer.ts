@@ -12,7 +12,7 @@
  */
 import { parseSpec } from '../fabric/spec';
 import type { CommonSpec, WarpKnitSpec } from '../fabric/spec-types';
-import { WARP_KNIT_PRESETS, WARP_KNIT_PRESET_NAMES, type WarpKnitPreset, type WarpPresetBar } from '../fabric/warp-knit/presets';
+import { WARP_KNIT_PRESETS, WARP_KNIT_PRESET_NAMES, type WarpKnitPreset, type WarpPreset, type WarpPresetBar } from '../fabric/warp-knit/presets';
 import { REGISTERED_APPEARANCES } from '../image/appearance-registry';
 import { BarEditor, canonicalChain, canonicalThreading, type BarValues } from './bar-editor';
 import { YARN_LETTERS } from './yarn-list-editor';
@@ -35,7 +35,7 @@ export interface WarpBarDocument {
 }
 
 /** A warp-knit spec document as the panel writes it: `loop` only when it is not the default. */
-export interface WarpKnitDocument extends Omit<WarpKnitSpec, 'bars' | 'loop'> {
+export interface WarpKnitDocument extends Omit<WarpKnitSpec, 'bars' | 'loop' | 'beds'> {
   bars: WarpBarDocument[];
   loop?: WarpKnitSpec['loop'];
   beds?: number;
@@ -165,6 +165,9 @@ export class WarpDesigner {
   fillPreset(name: WarpKnitPreset): void {
     this.bars.show(presetValues(name, this.hooks.yarnCount()), true);
     this.preset.value = name;
+    const p: WarpPreset = WARP_KNIT_PRESETS[name];
+    this.beds.value = String(p.beds ?? 1); // a double-bed preset's chains need two beds
+    this.showBeds();
     this.showNote();
   }
 

@@ -127,7 +127,7 @@ async function buildCommand(args: string[]): Promise<number> {
     }
   }
   if (dump === 'centerlines') await streamCenterlines(fabric);
-  if (dump === 'laps' && spec.kind === 'warp-knit') process.stdout.write(JSON.stringify(lapsDump(spec.bars.map((b, i) => ({ name: b.name, movements: readGuideBar(i, b.name, b.chain, b.threading).movements })))) + '\n');
+  if (dump === 'laps' && spec.kind === 'warp-knit') process.stdout.write(JSON.stringify(lapsDump(spec.bars.map((b, i) => ({ name: b.name, movements: readGuideBar(i, b.name, b.chain, b.threading, 'bars', { cycles: spec.beds }).movements })), 'bars', spec.beds)) + '\n');
   if (values.stats || (dump === undefined && out === undefined)) {
     process.stdout.write(JSON.stringify(fabric.stats) + '\n');
   }

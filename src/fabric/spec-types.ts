@@ -122,6 +122,10 @@ export interface WarpKnitSpec extends CommonSpec {
   bars: WarpBarSpec[];
   /** needle pitch (width) and course height, mm. */
   loop: { width: number; height: number };
+  /** needle beds: 1, or 2 (a double-bed fabric: chains a-b-c-d, front then back bed; Fig. 14). */
+  beds: 1 | 2;
+  /** beds 2 only: the gap between the two beds' fabrics, mm (the spacer's pile spans it). */
+  spacer?: number;
 }
 
 /** FabricSpec v1: one family's spec, discriminated by `kind`. */

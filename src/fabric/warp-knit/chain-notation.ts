@@ -18,6 +18,11 @@ import { barError, characterNumber, describeCharAt, type BarRef } from './bar-re
  *   error (a course is missing). Whitespace (spaces, tabs, newlines) may stand anywhere between
  *   tokens. The dash may also be typed as ‐ – — or − (pasted from a document).
  * - At most MAX_CHAIN_COURSES courses.
+ * - Double needle bed (`cycles: 2`, a spec with "beds": 2): each course is a front-bed and a
+ *   back-bed knitting cycle, written with four numbers `a-b-c-d` — the guide overlaps a-b on the
+ *   front bed, then c-d on the back bed (c = d: it does not lap the back bed that course), as
+ *   double-needle-bar raschel notation lists them. parseChain returns one movement per cycle:
+ *   [a, b], [c, d], …
  *
  * Errors are SpecErrors at `bars[i].chain`, one sentence naming the bar and the 1-based
  * character position (issue 9 item 13).
@@ -35,6 +40,8 @@ export const MAX_CHAIN_COURSES = 256;
 export interface ChainOptions {
   /** A tighter upper bound on needle numbers for this bar (the pattern range of its machine); default MAX_NEEDLE. */
   maxNeedle?: number;
+  /** Knitting cycles per course: 1 (one needle bed, "a-b") or 2 (front and back bed, "a-b-c-d"). */
+  cycles?: 1 | 2;
 }
 
 const DASHES = new Set(['-', '\u2010', '\u2013', '\u2014', '\u2212']);
@@ -46,6 +53,7 @@ const SEPARATOR_NAME: Record<Separator, string> = { '/': '"/"', ',': '","', ' ':
 
 /** Parse a bar's chain notation into its movements, one per course of the bar's repeat. */
 export function parseChain(text: string, bar: BarRef, options: ChainOptions = {}): Movement[] {
+  const cycles = options.cycles ?? 1;
   const limit = options.maxNeedle;
   const maxNeedle = limit !== undefined && Number.isInteger(limit) && limit >= 0 ? Math.min(MAX_NEEDLE, limit) : MAX_NEEDLE;
   let i = 0;
@@ -84,8 +92,26 @@ export function parseChain(text: string, bar: BarRef, options: ChainOptions = {}
     i++;
     skipSpaces();
     const b = needle(' after "-"');
-    if (movements.length === MAX_CHAIN_COURSES) fail(start, `a chain may list at most ${MAX_CHAIN_COURSES} courses.`);
+    if (movements.length === MAX_CHAIN_COURSES * cycles) fail(start, `a chain may list at most ${MAX_CHAIN_COURSES} courses.`);
     movements.push([a, b]);
+    const afterFront = i;
+    skipSpaces();
+    if (cycles === 2) {
+      if (i >= text.length || !DASHES.has(text[i])) fail(i, `expected "-" and the back bed's lapping after ${quoteUserText(text.slice(start, afterFront), 12)} (on two needle beds a course is written a-b-c-d: front bed a-b, back bed c-d), got ${got(i)}.`);
+      i++;
+      skipSpaces();
+      const c = needle(' for the back bed');
+      skipSpaces();
+      if (i >= text.length || !DASHES.has(text[i])) fail(i, `expected "-" after needle ${c}, got ${got(i)}.`);
+      i++;
+      skipSpaces();
+      movements.push([c, needle(' after "-"')]);
+    } else {
+      if (i < text.length && DASHES.has(text[i])) {
+        fail(i, `expected "/", "," or the end after ${quoteUserText(text.slice(start, afterFront), 12)}, got "-" (a course written a-b-c-d laps a back needle bed, and this fabric has one: set "beds": 2 for a double-bed fabric).`);
+      }
+      i = afterFront;
+    }
 
     const moveEnd = i;
     const spaced = skipSpaces();
@@ -112,7 +138,9 @@ export function parseChain(text: string, bar: BarRef, options: ChainOptions = {}
   }
 }
 
-/** Movements back to notation in the canonical form `a-b/a-b//` (parseChain reads it back unchanged). */
-export function formatChain(movements: readonly Movement[]): string {
-  return movements.map(([a, b]) => `${a}-${b}`).join('/') + '//';
+/** Movements back to notation in the canonical form `a-b/a-b//` (`a-b-c-d/…//` for two cycles; parseChain reads it back unchanged). */
+export function formatChain(movements: readonly Movement[], cycles: 1 | 2 = 1): string {
+  const links: string[] = [];
+  for (let i = 0; i < movements.length; i += cycles) links.push(movements.slice(i, i + cycles).map(([a, b]) => `${a}-${b}`).join('-'));
+  return links.join('/') + '//';
 }

@@ -51,7 +51,7 @@ interface Spring {
 export function elastaneDeformation(spec: WarpKnitSpec, plan: WarpPlan, pitch: number, courseHeight: number, anchors: Anchors): Deformation | null {
   if (!spec.bars.some((b) => b.draw > 0)) return null;
   const needles = plan.period?.wales ?? 1;
-  const courses = plan.lapping.courses;
+  const courses = plan.lapping.courses; // one needle bed: a cycle is a course
   const P = pitch;
   const H = courseHeight;
   const springs: Spring[] = [];

@@ -23,6 +23,13 @@ import { combinedRepeat } from './repeat';
  * - At least one bar must stitch, and every inlay bar must lie behind (have a larger i than) some
  *   stitching bar: Eq. 1 puts bar i's underlap on layer i, so an inlay in front of every stitching
  *   bar would lie outside all their underlaps and nothing would trap it.
+ * - Two needle beds (cycles = 2, chain-notation.ts): a course is a front-bed and a back-bed
+ *   knitting cycle, and the movements list one per cycle. Each bed is a single-bed fabric of its
+ *   own: Eq. 1–3 count the bars present on that bed — those that overlap on it, and on the front
+ *   bed the inlay bars — from the bar nearest it (GB1 for the front bed, the last bar for the
+ *   back bed: the guides swing between the beds), and a cycle on a bed where the bar never overlaps is idle (the guide
+ *   only swings past; no loop, no inlay). A bar that overlaps on both beds joins them (the pile
+ *   of a spacer fabric, Fig. 14). The back bed needs at least one overlap.
  */
 
 /** What the analysis needs of a bar: its name and chain movements, bars listed front (GB1) to back. */
@@ -32,8 +39,12 @@ export interface LappedBar {
 }
 
 export interface CourseLap {
-  /** 1-based course of the fabric's lapping repeat. */
+  /** 1-based knitting cycle of the fabric's lapping repeat (the course, on one needle bed). */
   course: number;
+  /** the needle bed of this cycle: 0 front, 1 back. */
+  bed: 0 | 1;
+  /** on a bed where the bar never overlaps: nothing is formed (layers are then meaningless). */
+  idle: boolean;
   /** 1-based course of the bar's own chain that this course uses. */
   chainCourse: number;
   overlap: Movement;
@@ -52,17 +63,23 @@ export interface BarLapping {
   /** i of Eq. 1–3: 1 for the front bar. */
   barNumber: number;
   role: 'stitching' | 'inlay';
-  /** The bar's layers (Eq. 1–3); overlap and arm null for an inlay bar. */
+  /** The bar's layers (Eq. 1–3) on the first bed it is present on; overlap and arm null for an inlay bar. */
   layers: BarLayers;
+  /** Per needle bed, the bar's layers there, null where it is not present. */
+  layersByBed: Array<BarLayers | null>;
   /** One per course of the fabric's lapping repeat. */
   courses: CourseLap[];
 }
 
 export interface LappingAnalysis {
-  /** The fabric's lapping repeat in courses: lcm of the chain lengths. */
+  /** The fabric's lapping repeat in knitting cycles (courses × cycles): lcm of the chain lengths. */
   courses: number;
-  /** T + 2S. */
+  /** knitting cycles per course: 1, or 2 on two needle beds. */
+  cycles: 1 | 2;
+  /** T + 2S (of the front bed). */
   layerCount: number;
+  /** per bed, T + 2S of the bars present there. */
+  layerCounts: number[];
   stitchingBars: number;
   bars: BarLapping[];
 }
@@ -85,12 +102,13 @@ export function lappingRepeat(bars: readonly LappedBar[], base = 'bars'): number
   return combinedRepeat(bars.map((b) => b.movements.length), MAX_LAPPING_REPEAT, base, "the bars' chains", 'courses');
 }
 
-/** Analyse the lapping of bars listed front (GB1) to back. `base` is their JSON path, for errors. */
-export function analyseLapping(bars: readonly LappedBar[], base = 'bars'): LappingAnalysis {
+/** Analyse the lapping of bars listed front (GB1) to back. `base` is their JSON path, for errors; `cycles` 2 on two needle beds. */
+export function analyseLapping(bars: readonly LappedBar[], base = 'bars', cycles: 1 | 2 = 1): LappingAnalysis {
   if (bars.length === 0) throw new SpecError(base, `${base} lists no guide bar; give at least one, e.g. { "name": "GB1", "chain": "1-0/1-2//" }.`);
   bars.forEach((bar, k) => {
     if (bar.movements.length === 0) throw barError(barRef(k, bar.name, base), 'chain', null, 'the chain has no course.');
   });
+  const onBed = (bar: LappedBar, bed: number): boolean => bar.movements.some((m, i) => i % cycles === bed && isOverlap(m));
   const stitching = bars.map((bar) => !isInlayChain(bar.movements));
   const front = stitching.indexOf(true);
   if (front < 0) {
@@ -99,23 +117,47 @@ export function analyseLapping(bars: readonly LappedBar[], base = 'bars'): Lappi
   if (front > 0) {
     throw barError(barRef(0, bars[0].name, base), 'chain', null, 'this inlay bar (no course overlaps) lies in front of every stitching bar, so nothing traps its yarn; move it behind a stitching bar or give it an overlap.');
   }
+  if (cycles === 2 && !bars.some((bar) => onBed(bar, 1))) {
+    throw new SpecError(base, `${base}: no bar overlaps on the back needle bed (every course's c-d has c = d), so the fabric has one bed; set "beds": 1, or give a bar a back-bed overlap such as "1-0-0-1".`);
+  }
   const repeat = lappingRepeat(bars, base);
-  const plan = layerPlan(stitching);
+  // each bed's layers (Eq. 1–3) over the bars present on it, counted from the bar nearest that
+  // bed: GB1 on the front bed, the last bar on the back bed (the machine's guides lie between the beds)
+  const layersByBed: Array<Array<BarLayers | null>> = [];
+  const layerCounts: number[] = [];
+  let plan = layerPlan(stitching);
+  for (let bed = 0; bed < cycles; bed++) {
+    const order = bars.map((_, k) => k);
+    if (bed === 1) order.reverse();
+    const present = order.filter((k) => cycles === 1 || onBed(bars[k], bed) || (!stitching[k] && bed === 0));
+    const bedPlan = layerPlan(present.map((k) => (cycles === 1 ? stitching[k] : onBed(bars[k], bed))));
+    if (bed === 0) plan = bedPlan;
+    const mine: Array<BarLayers | null> = bars.map(() => null);
+    present.forEach((k, j) => (mine[k] = bedPlan.layers[j]));
+    layersByBed.push(mine);
+    layerCounts.push(bedPlan.layerCount);
+  }
   return {
     courses: repeat,
+    cycles,
     layerCount: plan.layerCount,
+    layerCounts,
     stitchingBars: plan.stitchingBars,
-    bars: bars.map((bar, k) => ({
-      name: bar.name,
-      barNumber: k + 1,
-      role: stitching[k] ? 'stitching' : 'inlay',
-      layers: plan.layers[k],
-      courses: coursesOf(bar.movements, repeat, plan.layers[k]),
-    })),
+    bars: bars.map((bar, k) => {
+      const mine = layersByBed.map((l) => l[k]);
+      return {
+        name: bar.name,
+        barNumber: k + 1,
+        role: stitching[k] ? 'stitching' : 'inlay',
+        layers: (mine.find((l) => l !== null) ?? null)!,
+        layersByBed: mine,
+        courses: coursesOf(bar.movements, repeat, mine, cycles),
+      };
+    }),
   };
 }
 
-function coursesOf(movements: readonly Movement[], repeat: number, layers: BarLayers): CourseLap[] {
+function coursesOf(movements: readonly Movement[], repeat: number, layersByBed: ReadonlyArray<BarLayers | null>, cycles: 1 | 2): CourseLap[] {
   const n = movements.length;
   const out: CourseLap[] = [];
   for (let k = 0; k < repeat; k++) {
@@ -123,15 +165,19 @@ function coursesOf(movements: readonly Movement[], repeat: number, layers: BarLa
     const [a, b] = overlap;
     const nextA = movements[(k + 1) % n][0];
     const stitched = isOverlap(overlap);
+    const bed = (k % cycles) as 0 | 1;
+    const layers = layersByBed[bed];
     out.push({
       course: k + 1,
+      bed,
+      idle: layers === null,
       chainCourse: (k % n) + 1,
       overlap,
       underlap: [b, nextA],
       stitched,
       c: lappingMode(overlap),
       lap: stitched ? lapKind(b - a, nextA - b) : null,
-      layers: stitched ? { ...layers } : { underlap: layers.underlap, overlap: null, arm: null },
+      layers: layers === null ? { underlap: 0, overlap: null, arm: null } : stitched ? { ...layers } : { underlap: layers.underlap, overlap: null, arm: null },
     });
   }
   return out;
@@ -142,33 +188,46 @@ function lapKind(overlapShift: number, underlapShift: number): 'open' | 'closed'
   return Math.sign(underlapShift) === -Math.sign(overlapShift) ? 'closed' : 'open';
 }
 
-/** `yarnlab build --dump laps` (DESIGN.md): exactly these keys, needle numbers as written. */
+/** One knitting cycle of a bar in the laps dump. */
+interface LapsEntry {
+  overlap: [number, number];
+  underlap: [number, number];
+  stitched: boolean;
+  layers: { underlap: number | null; overlap: number | null; arm: number | null };
+}
+
+/**
+ * `yarnlab build --dump laps` (DESIGN.md): exactly these keys, needle numbers as written. On two
+ * needle beds each course's entry is its front-bed cycle, with `back` the back-bed cycle (an
+ * extension); an idle cycle (the bar never overlaps on that bed) has all layers null.
+ */
 export interface LapsDump {
   bars: {
     name: string;
-    courses: {
-      course: number;
-      overlap: [number, number];
-      underlap: [number, number];
-      stitched: boolean;
-      layers: { underlap: number; overlap: number | null; arm: number | null };
-    }[];
+    courses: Array<{ course: number } & LapsEntry & { back?: LapsEntry }>;
   }[];
 }
 
-/** The laps dump of bars listed front (GB1) to back: one entry per course of the fabric's lapping repeat. */
-export function lapsDump(bars: readonly LappedBar[], base = 'bars'): LapsDump {
-  const analysis = analyseLapping(bars, base);
+function lapsEntry(c: CourseLap): LapsEntry {
   return {
-    bars: analysis.bars.map((bar) => ({
-      name: bar.name,
-      courses: bar.courses.map((c) => ({
-        course: c.course,
-        overlap: [c.overlap[0], c.overlap[1]],
-        underlap: [c.underlap[0], c.underlap[1]],
-        stitched: c.stitched,
-        layers: { underlap: c.layers.underlap, overlap: c.layers.overlap, arm: c.layers.arm },
-      })),
-    })),
+    overlap: [c.overlap[0], c.overlap[1]],
+    underlap: [c.underlap[0], c.underlap[1]],
+    stitched: c.stitched,
+    layers: c.idle ? { underlap: null, overlap: null, arm: null } : { underlap: c.layers.underlap, overlap: c.layers.overlap, arm: c.layers.arm },
+  };
+}
+
+/** The laps dump of bars listed front (GB1) to back: one entry per course of the fabric's lapping repeat. */
+export function lapsDump(bars: readonly LappedBar[], base = 'bars', cycles: 1 | 2 = 1): LapsDump {
+  const analysis = analyseLapping(bars, base, cycles);
+  return {
+    bars: analysis.bars.map((bar) => {
+      const courses: LapsDump['bars'][number]['courses'] = [];
+      for (let k = 0; k < bar.courses.length; k += cycles) {
+        const entry = { course: k / cycles + 1, ...lapsEntry(bar.courses[k]) };
+        courses.push(cycles === 2 ? { ...entry, back: lapsEntry(bar.courses[k + 1]) } : entry);
+      }
+      return { name: bar.name, courses };
+    }),
   };
 }

@@ -20,6 +20,8 @@ export interface WarpPresetBar {
 
 export interface WarpPreset {
   bars: readonly WarpPresetBar[];
+  /** needle beds (a spec's "beds"); 1 when absent. */
+  beds?: 1 | 2;
   source: 'textbook' | 'reconstructed';
   note: string;
 }
@@ -100,6 +102,21 @@ export const WARP_KNIT_PRESETS = {
       { name: 'GB2', chain: '2-3/2-1/1-0/1-2//', threading: '.|' },
       { name: 'GB3', chain: '0-0/1-1//', threading: '1 in 1 out' },
       { name: 'GB4', chain: '1-1/0-0//', threading: '.|' },
+    ],
+  },
+  // Spacer fabric on two needle beds (the paper's Fig. 14): a ground bar on each bed and a pile bar
+  // lapping both, joining them across the gap. Chains a-b-c-d (front bed, then back bed). The
+  // set-up — ground on each bed, pile between — is the textbook one (Spencer ch. 27, double
+  // needle bar raschel); the links are ours: both grounds 1×1 tricot, the pile a pillar that
+  // overlaps the same wale on each bed every course.
+  spacer: {
+    source: 'reconstructed',
+    note: 'double-bed spacer: tricot ground on each bed, pile bar lapping both (reconstructed links)',
+    beds: 2,
+    bars: [
+      { name: 'GB1', chain: '1-0-0-0/1-2-2-2//', threading: 'full' },
+      { name: 'GB2', chain: '1-0-0-1//', threading: 'full' },
+      { name: 'GB3', chain: '1-1-1-0/1-1-1-2//', threading: 'full' },
     ],
   },
 } as const satisfies Record<string, WarpPreset>;

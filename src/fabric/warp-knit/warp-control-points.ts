@@ -28,7 +28,9 @@ export interface WarpLayout {
   /** per bar: how far below the loop's centre the underlap leaves it (p7, p8). */
   outlets: readonly number[];
   /** z of a yarn of diameter d on a layer (Table I's z column). */
-  depthOf: (layer: number, d: number) => number;
+  depthOf: (layer: number, d: number, bed: 0 | 1) => number;
+  /** knitting cycles per course: 1, or 2 on two needle beds (front, then back). */
+  cycles: 1 | 2;
   /** x of needle space n, mm, and the (fractional) needle at x: needle n lies at xOf(n − 0.5). */
   xOf: (space: number) => number;
   needleAt: (x: number) => number;
@@ -103,7 +105,8 @@ export function warpLayout(spec: WarpKnitSpec, plan: WarpPlan): WarpLayout {
     arms,
     outlets,
     widths,
-    depthOf: layerDepths(plan.lapping.bars.map((b) => b.layers), diameters),
+    depthOf: bedDepths(spec, plan, diameters),
+    cycles: plan.lapping.cycles,
     // x of needle space n: the fabric's first needle near x = 0
     xOf: (space) => (needleSpaceX(space) + x0) * P,
     needleAt: (x) => needleSpaceX(x / P - x0) + 0.5,
@@ -132,23 +135,28 @@ export function guideControlPoints(layout: WarpLayout, lap: BarLapping, k: numbe
   const out: GuideControlPoints = { points: [], tensions: [], underlaps: [], courseStarts: [], centres: [], labels: [] };
   const { points, tensions, labels } = out;
   const n = lap.courses.length;
-  for (let c = 0; c < courses; c++) {
-    const course = lap.courses[c % n];
+  const cycles = layout.cycles;
+  // a knitting cycle at a time: a course, or on two needle beds its front and its back cycle
+  for (let cycle = 0; cycle < courses * cycles; cycle++) {
+    const c = Math.floor(cycle / cycles);
+    if (cycle % cycles === 0) out.courseStarts.push(points.length / 3);
+    const course = lap.courses[cycle % n];
+    if (course.idle) continue; // the guide only swings past this bed
     const [a] = course.overlap;
     const Y = c * H;
     if (points.length > 0) {
       out.underlaps.push(tensions.length);
-      tensions.push(0); // the underlap from the last course
+      tensions.push(0); // the underlap from the last cycle
     }
-    out.courseStarts.push(points.length / 3);
-    const zu = layout.depthOf(course.layers.underlap, d);
+    const depthOf = (layer: number, dd: number): number => layout.depthOf(layer, dd, course.bed);
+    const zu = depthOf(course.layers.underlap, d);
     if (course.stitched && course.layers.overlap !== null && course.layers.arm !== null && course.c !== null) {
       const needles = overlappedNeedles(course.overlap, g);
       const X = needles.reduce((sum, needle) => sum + layout.xOf(needle - 0.5), 0) / needles.length;
       const cw = course.c;
       out.centres.push(X);
-      const zo = layout.depthOf(course.layers.overlap, d);
-      const za = layout.depthOf(course.layers.arm, d);
+      const zo = depthOf(course.layers.overlap, d);
+      const za = depthOf(course.layers.arm, d);
       points.push(
         X + cw * root, Y - 2.5 * dmax, zu, // p1 underlap inlet
         X + cw * root, Y - 2.5 * dmax, zo, // p2 root
@@ -164,8 +172,8 @@ export function guideControlPoints(layout: WarpLayout, lap: BarLapping, k: numbe
     } else {
       // Table II: the inlay arc bulges away from where the yarn comes from and goes to (c')
       const here = layout.xOf(a + g);
-      const next = layout.xOf(lap.courses[(c + 1) % n].overlap[0] + g);
-      const prev = layout.xOf(lap.courses[(c - 1 + n) % n].overlap[1] + g);
+      const next = layout.xOf(lap.courses[(cycle + 1) % n].overlap[0] + g);
+      const prev = layout.xOf(lap.courses[(cycle - 1 + n) % n].overlap[1] + g);
       const away = Math.sign(here - next) || Math.sign(here - prev);
       const X = here + (away * layout.pitch) / 2;
       out.centres.push(X);
@@ -187,6 +195,39 @@ function deformPoints(layout: WarpLayout, points: number[]): void {
     points[i] = xy[0];
     points[i + 1] = xy[1];
   }
+}
+
+/**
+ * z of a layer's yarn centre on each needle bed. One bed: layerDepths. Two beds (Fig. 14): each
+ * bed's own stack, the front bed's technical back and the back bed's technical back facing each
+ * other across the spacer gap — the back bed is the front bed mirrored through z = 0.
+ */
+function bedDepths(spec: WarpKnitSpec, plan: WarpPlan, diameters: readonly number[]): WarpLayout['depthOf'] {
+  const beds = plan.lapping.cycles;
+  const stacks = Array.from({ length: beds }, (_, bed) => {
+    const present = plan.lapping.bars.map((b) => b.layersByBed[bed]);
+    const layers = present.filter((l): l is BarLayers => l !== null);
+    const ds = diameters.filter((_, k) => present[k] !== null);
+    return { depth: layerDepths(layers, ds), thickness: stackThickness(layers, ds) };
+  });
+  if (beds === 1) return (layer, d) => stacks[0].depth(layer, d);
+  const gap = spec.spacer ?? 0;
+  return (layer, d, bed) => {
+    const s = stacks[bed];
+    const z = s.depth(layer, d) + gap / 2 + s.thickness / 2;
+    return bed === 0 ? z : -z;
+  };
+}
+
+/** The thickness of a bed's layer stack (Table I: each layer as thick as its bar's yarn). */
+function stackThickness(layers: readonly BarLayers[], diameters: readonly number[]): number {
+  const thickness = new Map<number, number>();
+  layers.forEach((l, k) => {
+    for (const layer of [l.underlap, l.overlap, l.arm]) if (layer !== null) thickness.set(layer, diameters[k]);
+  });
+  let sum = 0;
+  for (const t of thickness.values()) sum += t;
+  return sum;
 }
 
 /**

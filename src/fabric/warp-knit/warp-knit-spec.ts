@@ -11,7 +11,7 @@ import { loopPitch } from './warp-control-points';
 import { formatThreading } from './threading';
 
 /** The warp-knit keys of a spec, beside the common ones. */
-export const WARP_KNIT_KEYS = ['bars', 'loop'] as const;
+export const WARP_KNIT_KEYS = ['bars', 'loop', 'beds', 'spacer'] as const;
 const BAR_KEYS = ['name', 'chain', 'threading', 'yarn', 'twist', 'draw'] as const;
 /** The largest elastane draw: a fraction of the laid underlap (powernet elastane is drawn ~2–3× in knitting, but past this the ground buckles: its courses fold together). */
 export const MAX_DRAW = 0.4;
@@ -27,6 +27,7 @@ export function readWarpKnitSection(top: JsonObject, common: CommonSpec): WarpKn
   if (!Array.isArray(raw) || raw.length === 0 || raw.length > MAX_BARS) {
     throw new SpecError('bars', `bars must be an array of 1–${MAX_BARS} guide bars (front bar first), e.g. [{ "name": "GB1", "chain": "1-0/1-2//" }], got ${describeValue(raw)}${Array.isArray(raw) ? ` of ${raw.length}` : ''}.`);
   }
+  const beds = readBeds(top);
   const ids = common.yarns.map((y) => y.id);
   const names = new Set<string>();
   const bars: WarpBarSpec[] = [];
@@ -39,23 +40,32 @@ export function readWarpKnitSection(top: JsonObject, common: CommonSpec): WarpKn
     }
     if (names.has(name)) throw new SpecError(join(path, 'name'), `${join(path, 'name')} ${quoteUserText(name)} is used by an earlier bar; bar names must be unique.`);
     names.add(name);
-    const bar = readGuideBar(i, name, o.chain, o.threading);
+    const bar = readGuideBar(i, name, o.chain, o.threading, 'bars', { cycles: beds });
     const yarn = o.yarn === undefined ? ids[i % ids.length] : o.yarn;
     if (typeof yarn !== 'string' || !ids.includes(yarn)) {
       throw barError(barRef(i, name), 'yarn', null, `${describeValue(yarn)} is not a yarn id; the spec's yarns are ${ids.map((id) => `"${id}"`).join(', ')}.`);
     }
     const twist = readNumber(o, 'twist', path, -MAX_TWIST, MAX_TWIST, 0);
     const draw = readNumber(o, 'draw', path, 0, MAX_DRAW, 0);
-    bars.push({ name, chain: formatChain(bar.movements), threading: formatThreading(bar.threading), yarn, twist, draw });
+    if (draw > 0 && beds === 2) throw new SpecError(join(path, 'draw'), `${join(path, 'draw')}: an elastane draw is modelled on one needle bed only; set it to 0 on a double-bed fabric.`);
+    bars.push({ name, chain: formatChain(bar.movements, beds), threading: formatThreading(bar.threading), yarn, twist, draw });
     return bar;
   });
-  const lapping = analyseLapping(guideBars); // no stitching bar, an inlay in front of every stitching bar, repeats too long
+  const lapping = analyseLapping(guideBars, 'bars', beds); // no stitching bar, an inlay in front of every stitching bar, no back-bed overlap, repeats too long
   const diameters = bars.map((b) => common.yarns.find((y) => y.id === b.yarn)!.coreDiameter);
   const stitched = diameters.reduce((sum, d, k) => sum + (lapping.bars[k].role === 'stitching' ? d : 0), 0);
   const loop = readLoop(top, loopPitch(stitched, Math.max(...diameters)), 4 * Math.max(...diameters));
-  const spec: WarpKnitSpec = { ...common, kind: 'warp-knit', bars, loop };
+  const spec: WarpKnitSpec = { ...common, kind: 'warp-knit', bars, loop, beds };
+  if (beds === 2) spec.spacer = readNumber(top, 'spacer', '', SPEC_LIMITS.loopSize.min, SPEC_LIMITS.loopSize.max, 6 * Math.max(...diameters));
+  else if (top.spacer !== undefined) throw new SpecError('spacer', 'spacer is the gap between two needle beds; it needs "beds": 2.');
   checkSize(spec);
   return spec;
+}
+
+function readBeds(top: JsonObject): 1 | 2 {
+  if (top.beds === undefined) return 1;
+  if (top.beds !== 1 && top.beds !== 2) throw new SpecError('beds', `beds must be 1 or 2 (needle beds), got ${describeValue(top.beds)}.`);
+  return top.beds;
 }
 
 function readLoop(top: JsonObject, pitch: number, courseHeight: number): WarpKnitSpec['loop'] {

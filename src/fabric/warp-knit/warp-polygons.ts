@@ -33,7 +33,7 @@ const COURSE_MARGIN = 1;
  * than the cell takes the cell's moves, for that reason.
  */
 export function warpPolygons(spec: WarpKnitSpec, plan: WarpPlan, layout: WarpLayout, size: { guides: number; courses: number } = { guides: spec.wales, courses: spec.courses }, withLabels = false): GuidePolygon[] {
-  const courseRepeat = plan.lapping.courses;
+  const courseRepeat = plan.lapping.courses / plan.lapping.cycles;
   const guideRepeat = plan.bars.reduce((r, b) => lcm(r, b.threading.pattern.length), 1);
   const guideMargin = guideReach(plan.lapping);
   const cellGuides = guideRepeat + 2 * guideMargin;

@@ -29,7 +29,7 @@ const PRESETS: Array<[string, Record<string, unknown>]> = [
   ...Object.entries(WARP_KNIT_PRESETS).map(([name, p]): [string, Record<string, unknown>] => [
     `warp-knit ${name}`,
     // 15 guides: whole tiles of guides and a remainder; 20 courses: several tiles of courses
-    { version: 1, kind: 'warp-knit', wales: 15, courses: 20, yarns, bars: p.bars.map((b, i) => ({ ...b, yarn: yarns[i % yarns.length].id, twist: i === 1 ? 1.5 : 0 })), mesh },
+    { version: 1, kind: 'warp-knit', wales: 15, courses: 20, yarns, bars: p.bars.map((b, i) => ({ ...b, yarn: yarns[i % yarns.length].id, twist: i === 1 ? 1.5 : 0 })), beds: 'beds' in p ? p.beds : 1, mesh },
   ]),
   // the elastane's deformation moves every repeat alike (elastane.ts): still exact replication
   ['warp-knit powernet drawn 0.3', { version: 1, kind: 'warp-knit', wales: 15, courses: 20, yarns, bars: WARP_KNIT_PRESETS.powernet.bars.map((b, i) => ({ ...b, yarn: i >= 2 ? 'd' : 'a', draw: i >= 2 ? 0.3 : 0 })), mesh }],

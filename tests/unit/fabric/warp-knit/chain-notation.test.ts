@@ -78,7 +78,7 @@ describe('parseChain: errors name the bar and the character', () => {
     ['1-0/1-2///', 'bars[1].chain (GB2), character 10: nothing may follow the repeat end "//", got "/".'],
     ['1 - 0 ;1-2', 'bars[1].chain (GB2), character 7: expected "/", "," or the end after "1 - 0", got ";".'],
     ['1-0;1-2', 'bars[1].chain (GB2), character 4: expected "/", "," or the end after "1-0", got ";".'],
-    ['1-01-2', 'bars[1].chain (GB2), character 5: expected "/", "," or the end after "1-01", got "-".'],
+    ['1-01-2', 'bars[1].chain (GB2), character 5: expected "/", "," or the end after "1-01", got "-" (a course written a-b-c-d laps a back needle bed, and this fabric has one: set "beds": 2 for a double-bed fabric).'],
     ['1-0/1-2,2-3', 'bars[1].chain (GB2), character 8: "," separates courses here but "/" did before; use one separator.'],
     ['1-0 1-2/2-3', 'bars[1].chain (GB2), character 8: "/" separates courses here but spaces did before; use one separator.'],
     ['1-0/1-2 2-3', 'bars[1].chain (GB2), character 8: a space separates courses here but "/" did before; use one separator.'],
@@ -113,5 +113,22 @@ describe('parseChain: errors name the bar and the character', () => {
   it('quotes an odd bar name and cuts it', () => {
     const bar = barRef(3, 'front bar with a very long name\n');
     expect(errorOf('?', bar).message).toBe('bars[3].chain ("front bar with a ve…"), character 1: expected a needle number, got "?".');
+  });
+});
+
+describe('parseChain on two needle beds (a-b-c-d: front bed, then back bed)', () => {
+  it.each([
+    ['1-0-0-1//', [[1, 0], [0, 1]]],
+    ['1-0-0-0/1-2-2-2//', [[1, 0], [0, 0], [1, 2], [2, 2]]],
+    ['1 - 0 - 0 - 1 , 1-2-2-1', [[1, 0], [0, 1], [1, 2], [2, 1]]],
+  ])('%j is one movement per knitting cycle', (text, movements) => {
+    const parsed = parseChain(text, GB1, { cycles: 2 });
+    expect(parsed).toEqual(movements);
+    expect(parseChain(formatChain(parsed, 2), GB1, { cycles: 2 })).toEqual(parsed);
+  });
+
+  it('names the bar and the character when a course lacks its back-bed lapping, or one bed has a-b-c-d', () => {
+    expect(() => parseChain('1-0/1-2', GB1, { cycles: 2 })).toThrow('bars[0].chain (GB1), character 4: expected "-" and the back bed\'s lapping after "1-0" (on two needle beds a course is written a-b-c-d: front bed a-b, back bed c-d), got "/".');
+    expect(() => parseChain('1-0-0-1/1-2//', GB1)).toThrow('bars[0].chain (GB1), character 4: expected "/", "," or the end after "1-0", got "-" (a course written a-b-c-d laps a back needle bed, and this fabric has one: set "beds": 2 for a double-bed fabric).');
   });
 });

@@ -11,8 +11,9 @@ import { overlappedNeedles } from '../../../../src/fabric/warp-knit/needle-space
 import { WARP_KNIT_PRESETS, WARP_KNIT_PRESET_NAMES } from '../../../../src/fabric/warp-knit/presets';
 import { isThreaded, threadingRepeat } from '../../../../src/fabric/warp-knit/threading';
 
+const bedsOf = (name: keyof typeof WARP_KNIT_PRESETS): 1 | 2 => ('beds' in WARP_KNIT_PRESETS[name] ? (WARP_KNIT_PRESETS[name] as { beds: 1 | 2 }).beds : 1);
 const read = (name: keyof typeof WARP_KNIT_PRESETS): GuideBar[] =>
-  WARP_KNIT_PRESETS[name].bars.map((b, k) => readGuideBar(k, b.name, b.chain, b.threading));
+  WARP_KNIT_PRESETS[name].bars.map((b, k) => readGuideBar(k, b.name, b.chain, b.threading, 'bars', { cycles: bedsOf(name) }));
 
 const NEEDLES = { from: 10, to: 30 }; // a window well inside the guides laid out below
 const GUIDES = { from: -10, to: 50 };
@@ -52,7 +53,7 @@ function lapLoads(bars: GuideBar[]): { loads: number[][]; pieces: number } {
 describe('warp-knit presets', () => {
   it.each(WARP_KNIT_PRESET_NAMES)('%s reads, analyses, and lists bars front to back', (name) => {
     const bars = read(name);
-    const a = analyseLapping(bars);
+    const a = analyseLapping(bars, 'bars', bedsOf(name));
     expect(a.bars.map((b) => b.name)).toEqual(bars.map((b) => b.name));
     expect(a.courses).toBeGreaterThan(0);
     expect(threadingRepeat(bars.map((b) => b.threading))).toBeLessThanOrEqual(2);
@@ -82,6 +83,22 @@ describe('warp-knit presets', () => {
     const a = analyseLapping(read('powernet'));
     expect(a.bars.map((b) => b.role)).toEqual(['stitching', 'stitching', 'inlay', 'inlay']);
     expect(a.layerCount).toBe(8);
+  });
+
+  it('spacer: on each bed two yarns lap every needle every course (its ground and the pile), and the pile joins the beds', () => {
+    const bars = read('spacer');
+    const a = analyseLapping(bars, 'bars', 2);
+    for (const bed of [0, 1]) {
+      const cycles = bars.map((b) => ({ ...b, movements: b.movements.filter((_, i) => i % 2 === bed) }));
+      const { loads } = lapLoads(cycles.filter((b) => b.movements.some(([x, y]) => x !== y)));
+      expect(loads.flat().every((n) => n === 2), `bed ${bed}`).toBe(true);
+    }
+    // GB1 knits only on the front bed, GB3 only on the back, GB2 (the pile) on both
+    expect(a.bars.map((b) => b.layersByBed.map((l) => l !== null))).toEqual([[true, false], [true, true], [false, true]]);
+    // each bed counts its layers from the bar nearest it: GB1 on the front, GB3 on the back
+    expect(a.bars[0].layersByBed[0]).toEqual({ underlap: 1, overlap: 4, arm: 6 });
+    expect(a.bars[2].layersByBed[1]).toEqual({ underlap: 1, overlap: 4, arm: 6 });
+    expect(a.bars[1].layersByBed[1]).toEqual({ underlap: 2, overlap: 3, arm: 5 });
   });
 
   it('hexnet: each ground yarn stays on one wale for three courses, then moves one wale', () => {

@@ -17,15 +17,15 @@ const yarns = [
   { id: 'b', model: 'tube', coreDiameter: 0.6, appearance: 'builtin:smooth' },
 ];
 
-const CASES: Array<[string, { bars: readonly object[] }, number]> = [
-  ...Object.entries(WARP_KNIT_PRESETS).map(([name, p]): [string, { bars: readonly object[] }, number] => [name, p, 0]),
+const CASES: Array<[string, { bars: readonly object[]; beds?: number }, number]> = [
+  ...Object.entries(WARP_KNIT_PRESETS).map(([name, p]): [string, { bars: readonly object[]; beds?: number }, number] => [name, p, 0]),
   ['powernet, elastane drawn 0.4', WARP_KNIT_PRESETS.powernet, 0.4],
 ];
 
 describe.each(CASES)('warp-knit %s', (_name, preset, draw) => {
   it('keeps every two yarns at least 0.9 × (r1 + r2) apart', () => {
     const bars = preset.bars.map((b, i) => ({ ...b, yarn: i >= 2 ? 'b' : 'a', ...(draw > 0 && i >= 2 ? { draw } : {}) }));
-    const spec = parseSpec({ version: 1, kind: 'warp-knit', wales: 10, courses: 8, yarns, bars, mesh: { samplesPerLoop: 32, radialSegments: 6 } }, REGISTERED_APPEARANCES);
+    const spec = parseSpec({ version: 1, kind: 'warp-knit', wales: 10, courses: 8, yarns, bars, beds: preset.beds ?? 1, mesh: { samplesPerLoop: 32, radialSegments: 6 } }, REGISTERED_APPEARANCES);
     const fabric = buildFabric(spec);
     const lines = fabric.yarns.flatMap((y) => y.pieces.map((p) => ({ points: p.centerline, radius: y.radius, name: `bar ${p.course + 1} guide ${Math.floor(p.firstSample / 1e6)}` })));
     const worst = minClearance(lines, 3);

@@ -33,6 +33,20 @@ function specError(doc: unknown): string {
 }
 
 describe('warp-knit spec', () => {
+  it('reads two needle beds: chains a-b-c-d, a spacer gap; bad beds input is one sentence naming the bar or key', () => {
+    const spacer = { ...TRICOT, beds: 2, bars: [{ chain: '1-0-0-0/1-2-2-2//', yarn: 'a' }, { chain: '1-0-0-1', yarn: 'b' }, { chain: '1-1-1-0/1-1-1-2', yarn: 'a' }] };
+    const spec = parse(spacer);
+    expect([spec.beds, spec.spacer, spec.bars[1].chain]).toEqual([2, 6, '1-0-0-1//']);
+    expect(parse(JSON.parse(JSON.stringify(spec)))).toEqual(spec);
+    expect(parse(TRICOT).beds).toBe(1);
+    expect(specError({ ...TRICOT, bars: [{ chain: '1-0-0-1/1-2//', yarn: 'a' }] })).toMatch(/^bars\[0\]\.chain \(GB1\), character 4: .*set "beds": 2/);
+    expect(specError({ ...spacer, bars: [{ chain: '1-0/1-2//', yarn: 'a' }] })).toMatch(/^bars\[0\]\.chain \(GB1\), character 4: expected "-" and the back bed's lapping/);
+    expect(specError({ ...spacer, bars: [{ chain: '1-0-0-0/1-2-2-2//', yarn: 'a' }] })).toBe('bars: no bar overlaps on the back needle bed (every course\'s c-d has c = d), so the fabric has one bed; set "beds": 1, or give a bar a back-bed overlap such as "1-0-0-1".');
+    expect(specError({ ...TRICOT, beds: 3 })).toBe('beds must be 1 or 2 (needle beds), got 3.');
+    expect(specError({ ...TRICOT, spacer: 4 })).toBe('spacer is the gap between two needle beds; it needs "beds": 2.');
+    expect(specError({ ...spacer, bars: spacer.bars.map((b, i) => (i === 1 ? { ...b, draw: 0.2 } : b)) })).toMatch(/^bars\[1\]\.draw: an elastane draw is modelled on one needle bed only/);
+  });
+
   it('normalizes bars: names GB1…, full threading, the chain as the parser prints it', () => {
     const spec = parse({ ...TRICOT, bars: [{ chain: '1-0,1-2', yarn: 'a' }, { chain: '1-2 / 1-0 //', yarn: 'b', threading: '1 in 1 out' }] });
     expect(spec.bars.map((b) => [b.name, b.chain, b.yarn, b.twist])).toEqual([
@@ -45,7 +59,7 @@ describe('warp-knit spec', () => {
   it('names the bar and the position of a bad chain, an unknown yarn and an unknown key', () => {
     expect(specError({ ...TRICOT, bars: [{ chain: '1-0/1-x//', yarn: 'a' }] })).toMatch(/^bars\[0\]\.chain \(GB1\), character 7: /);
     expect(specError({ ...TRICOT, bars: [{ chain: '1-0/1-2//', yarn: 'zz' }] })).toMatch(/^bars\[0\]\.yarn \(GB1\)[^\n]*"zz" is not a yarn id/);
-    expect(specError({ ...TRICOT, chart: { preset: 'jersey' } })).toMatch(/^chart is not a known key \(known: version, kind, wales, courses, yarns, mesh, replicate, seed, render, bars, loop\)\.$/);
+    expect(specError({ ...TRICOT, chart: { preset: 'jersey' } })).toMatch(/^chart is not a known key \(known: version, kind, wales, courses, yarns, mesh, replicate, seed, render, bars, loop, beds, spacer\)\.$/);
     expect(specError({ ...TRICOT, bars: [] })).toMatch(/^bars must be an array of 1–8 guide bars/);
     expect(specError({ ...TRICOT, bars: [{ chain: '0-0/1-1//' }] })).toMatch(/no bar overlaps a needle/);
   });
