@@ -35,11 +35,12 @@ export interface WarpBarDocument {
 }
 
 /** A warp-knit spec document as the panel writes it: `loop` only when it is not the default. */
-export interface WarpKnitDocument extends Omit<WarpKnitSpec, 'bars' | 'loop' | 'beds'> {
+export interface WarpKnitDocument extends Omit<WarpKnitSpec, 'bars' | 'loop' | 'beds' | 'spline'> {
   bars: WarpBarDocument[];
   loop?: WarpKnitSpec['loop'];
   beds?: number;
   spacer?: number;
+  spline?: WarpKnitSpec['spline'];
 }
 
 /** Presets may come to name a bar's twist or draw (powernet's elastane); read them when they do. */

@@ -126,6 +126,12 @@ export interface WarpKnitSpec extends CommonSpec {
   beds: 1 | 2;
   /** beds 2 only: the gap between the two beds' fabrics, mm (the spacer's pile spans it). */
   spacer?: number;
+  /**
+   * The yarn path's Cardinal spline (Eq. 4–7): the tension of the loops' roots p1p2 and p7p8
+   * (the paper's 1, straight; 0 as smooth as elsewhere: Fig. 8), and whether long underlaps and
+   * inlays get Eq. 5's extra points (Fig. 9).
+   */
+  spline: { rootTension: number; underlapPoints: boolean };
 }
 
 /** FabricSpec v1: one family's spec, discriminated by `kind`. */

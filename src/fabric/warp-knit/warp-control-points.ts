@@ -12,6 +12,8 @@ import { deformPoint, elastaneDeformation, type Deformation } from './elastane';
  * layer 1 on the technical back, −z). The underlap joins p8 to the next course's p1.
  */
 export interface WarpLayout {
+  /** Table I's roots' Cardinal tension (spec.spline.rootTension: 1 straight, as the paper). */
+  rootTension: number;
   /** needle pitch and course height, mm. */
   pitch: number;
   courseHeight: number;
@@ -96,6 +98,7 @@ export function warpLayout(spec: WarpKnitSpec, plan: WarpPlan): WarpLayout {
   for (let k = 0; k < roots.length; k++) roots[k] *= fit;
   const x0 = spec.wales + maxSpace;
   const layout: WarpLayout = {
+    rootTension: spec.spline.rootTension,
     pitch: P,
     courseHeight: spec.loop.height,
     loopHeight: spec.loop.height,
@@ -167,7 +170,8 @@ export function guideControlPoints(layout: WarpLayout, lap: BarLapping, k: numbe
         X - cw * root, Y - outlet, zo, // p7 root
         X - cw * root, Y - outlet, zu, // p8 underlap outlet
       );
-      tensions.push(1, 0, 0, 0, 0, 0, 1); // Fig. 8: straight roots, smooth elsewhere
+      const t = layout.rootTension;
+      tensions.push(t, 0, 0, 0, 0, 0, t); // Fig. 8: straight roots (t = 1), smooth elsewhere
       if (withLabels) for (let p = 1; p <= 8; p++) labels.push(`c${c + 1} p${p}`);
     } else {
       // Table II: the inlay arc bulges away from where the yarn comes from and goes to (c')

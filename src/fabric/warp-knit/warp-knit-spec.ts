@@ -11,7 +11,8 @@ import { loopPitch } from './warp-control-points';
 import { formatThreading } from './threading';
 
 /** The warp-knit keys of a spec, beside the common ones. */
-export const WARP_KNIT_KEYS = ['bars', 'loop', 'beds', 'spacer'] as const;
+export const WARP_KNIT_KEYS = ['bars', 'loop', 'beds', 'spacer', 'spline'] as const;
+const SPLINE_KEYS = ['rootTension', 'underlapPoints'] as const;
 const BAR_KEYS = ['name', 'chain', 'threading', 'yarn', 'twist', 'draw'] as const;
 /** The largest elastane draw: a fraction of the laid underlap (powernet elastane is drawn ~2–3× in knitting, but past this the ground buckles: its courses fold together). */
 export const MAX_DRAW = 0.4;
@@ -55,11 +56,19 @@ export function readWarpKnitSection(top: JsonObject, common: CommonSpec): WarpKn
   const diameters = bars.map((b) => common.yarns.find((y) => y.id === b.yarn)!.coreDiameter);
   const stitched = diameters.reduce((sum, d, k) => sum + (lapping.bars[k].role === 'stitching' ? d : 0), 0);
   const loop = readLoop(top, loopPitch(stitched, Math.max(...diameters)), 4 * Math.max(...diameters));
-  const spec: WarpKnitSpec = { ...common, kind: 'warp-knit', bars, loop, beds };
+  const spec: WarpKnitSpec = { ...common, kind: 'warp-knit', bars, loop, beds, spline: readSpline(top) };
   if (beds === 2) spec.spacer = readNumber(top, 'spacer', '', SPEC_LIMITS.loopSize.min, SPEC_LIMITS.loopSize.max, 6 * Math.max(...diameters));
   else if (top.spacer !== undefined) throw new SpecError('spacer', 'spacer is the gap between two needle beds; it needs "beds": 2.');
   checkSize(spec);
   return spec;
+}
+
+function readSpline(top: JsonObject): WarpKnitSpec['spline'] {
+  if (top.spline === undefined) return { rootTension: 1, underlapPoints: true };
+  const o = readObject(top.spline, 'spline', SPLINE_KEYS);
+  const points = o.underlapPoints ?? true;
+  if (typeof points !== 'boolean') throw new SpecError('spline.underlapPoints', `spline.underlapPoints must be true or false, got ${describeValue(points)}.`);
+  return { rootTension: readNumber(o, 'rootTension', 'spline', 0, 1, 1), underlapPoints: points };
 }
 
 function readBeds(top: JsonObject): 1 | 2 {

@@ -83,15 +83,16 @@ function relax(polys: GuidePolygon[], layout: WarpLayout, tied?: Int32Array): vo
   relaxContacts(strands, CONTACT_DEFAULTS, tied);
 }
 
-function polygons(_spec: WarpKnitSpec, plan: WarpPlan, layout: WarpLayout, guides: number, courses: number, withLabels: boolean): GuidePolygon[] {
+function polygons(spec: WarpKnitSpec, plan: WarpPlan, layout: WarpLayout, guides: number, courses: number, withLabels: boolean): GuidePolygon[] {
   const out: GuidePolygon[] = [];
   const built = builtGuides(plan.bars, plan.lapping, guides);
+  const underlapPoints = spec.spline.underlapPoints;
   plan.bars.forEach((_, k) => {
     for (let g = 0; g < guides; g++) {
       if (!built(k, g)) continue;
       const cp = guideControlPoints(layout, plan.lapping.bars[k], k, g, courses, withLabels);
       // Eq. 5 on the long underlaps (Fig. 9): extra points so the far end does not bend the near one
-      const spread = insertUnderlapPoints(Float64Array.from(cp.points), layout.courseHeight, { tensions: Float64Array.from(cp.tensions), segments: cp.underlaps });
+      const spread = insertUnderlapPoints(Float64Array.from(cp.points), layout.courseHeight, { tensions: Float64Array.from(cp.tensions), segments: underlapPoints ? cp.underlaps : [] });
       const labels: string[] = [];
       if (withLabels) {
         let next = 0;
