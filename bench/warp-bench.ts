@@ -1,9 +1,11 @@
 /**
  * `npm run bench`, warp-knit part (issue 9 item 12): a 100 × 100 (needles × courses) 4-bar
- * powernet, full mesh (tube, 24 samples a loop, 8 radial segments), built loop by loop (warp
- * knits do not replicate yet). Reported: the first build in a fresh Node process (what a CLI
- * call meets: module load and JIT warm-up excluded, first-touch memory included) and the warm
- * rebuild with recycled storage (a slider), median of several runs. Target: warm ≤ 150 ms.
+ * powernet, full mesh (tube, 24 samples a loop, 8 radial segments), its elastane drawn 0.3,
+ * replicated by the minimal period (replicate "auto": lapping repeat × threading repeat) and,
+ * for comparison, built whole (replicate "never"). Reported for each: the first build in a fresh
+ * Node process (what a CLI call meets: module load and JIT warm-up excluded, first-touch memory
+ * included) and the warm rebuild with recycled storage (a slider), median of several runs.
+ * Target: warm ≤ 150 ms.
  */
 import { execFileSync } from 'node:child_process';
 import { join } from 'node:path';
@@ -17,6 +19,10 @@ export const WARP_BENCH_TARGET_MS = 150;
 
 export interface WarpBenchResult {
   fabric: string;
+  replicate: 'auto' | 'never';
+  replicated: boolean;
+  instances: number;
+  storedVertices: number;
   vertices: number;
   controlPoints: number;
   firstBuildMs: number;
@@ -25,7 +31,7 @@ export interface WarpBenchResult {
   targetMs: number;
 }
 
-export function powernetSpec() {
+export function powernetSpec(replicate: 'auto' | 'never' = 'auto') {
   return parseSpec(
     {
       version: 1,
@@ -36,42 +42,61 @@ export function powernetSpec() {
         { id: 'ground', model: 'tube', coreDiameter: 1, appearance: 'builtin:smooth' },
         { id: 'elastane', model: 'tube', coreDiameter: 0.7, appearance: 'builtin:red' },
       ],
-      bars: WARP_KNIT_PRESETS.powernet.bars.map((b, i) => ({ ...b, yarn: i < 2 ? 'ground' : 'elastane' })),
+      bars: WARP_KNIT_PRESETS.powernet.bars.map((b, i) => ({ ...b, yarn: i < 2 ? 'ground' : 'elastane', draw: i < 2 ? 0 : 0.3 })),
       mesh: { samplesPerLoop: 24, radialSegments: 8 },
-      replicate: 'auto',
+      replicate,
     },
     REGISTERED_APPEARANCES,
   );
 }
 
 /** The first build of this process, in ms (run as a child: `node bin/… --warp-first-build`). */
-export function firstBuildMs(): number {
-  const spec = powernetSpec();
+export function firstBuildMs(replicate: 'auto' | 'never'): number {
+  const spec = powernetSpec(replicate);
   buildFabric(parseSpec({ ...spec, wales: 2, courses: 2 }, REGISTERED_APPEARANCES)); // appearances generated, modules loaded
   const t0 = performance.now();
   buildFabric(spec);
   return performance.now() - t0;
 }
 
-export function runWarpBench(options: { runs?: number } = {}): WarpBenchResult {
-  const runs = options.runs ?? 5;
-  const script = "import('./bench/warp-bench.ts').then((m) => process.stdout.write(String(m.firstBuildMs())))";
+export function runWarpBench(options: { runs?: number } = {}): WarpBenchResult[] {
+  return (['auto', 'never'] as const).map((replicate) => runCase(replicate, options.runs ?? 5));
+}
+
+function runCase(replicate: 'auto' | 'never', runs: number): WarpBenchResult {
+  const script = `import('./bench/warp-bench.ts').then((m) => process.stdout.write(String(m.firstBuildMs('${replicate}'))))`;
   const root = join(import.meta.dirname, '..');
   const first = Number(execFileSync(process.execPath, ['--import', 'tsx', '-e', script], { cwd: root, encoding: 'utf8' }));
-  const spec = powernetSpec();
+  const spec = powernetSpec(replicate);
   let built = buildFabric(spec);
   const warmMs = medianMs(runs, () => {
     releaseFabric(built);
     built = buildFabric(spec);
   });
-  const result = { fabric: '100 × 100 4-bar powernet', vertices: built.stats.vertices, controlPoints: built.stats.controlPoints, firstBuildMs: Math.round(first), warmMs: Math.round(warmMs * 10) / 10, runs, targetMs: WARP_BENCH_TARGET_MS };
+  const s = built.stats;
+  const result: WarpBenchResult = {
+    fabric: '100 × 100 4-bar powernet, elastane drawn 0.3',
+    replicate,
+    replicated: s.replicated,
+    instances: s.instances,
+    storedVertices: s.storedVertices,
+    vertices: s.vertices,
+    controlPoints: s.controlPoints,
+    firstBuildMs: Math.round(first),
+    warmMs: Math.round(warmMs * 10) / 10,
+    runs,
+    targetMs: WARP_BENCH_TARGET_MS,
+  };
   releaseFabric(built);
   return result;
 }
 
-export function printWarpBench(r: WarpBenchResult): void {
-  process.stdout.write(
-    `\nWarp knit, ${r.fabric} (tube, 24 samples/loop, 8 radial segments, loop by loop): ${r.vertices.toLocaleString('en-US')} vertices, ${r.controlPoints.toLocaleString('en-US')} control points.\n` +
-      `first build in a fresh process ${r.firstBuildMs} ms; warm rebuild ${r.warmMs} ms (median of ${r.runs}; target ≤ ${r.targetMs} ms${r.warmMs <= r.targetMs ? ', met' : ', NOT met'}).\n`,
-  );
+export function printWarpBench(results: readonly WarpBenchResult[]): void {
+  const r0 = results[0];
+  process.stdout.write(`\nWarp knit, ${r0.fabric} (tube, 24 samples/loop, 8 radial segments): ${r0.vertices.toLocaleString('en-US')} vertices drawn, ${r0.controlPoints.toLocaleString('en-US')} control points.\n`);
+  for (const r of results) {
+    const how = r.replicated ? `replicated (${r.instances.toLocaleString('en-US')} instances, ${r.storedVertices.toLocaleString('en-US')} stored vertices)` : 'whole (loop by loop)';
+    const target = r.replicate === 'auto' ? `; target ≤ ${r.targetMs} ms${r.warmMs <= r.targetMs ? ', met' : ', NOT met'}` : '';
+    process.stdout.write(`  ${how}: first build in a fresh process ${r.firstBuildMs} ms; warm rebuild ${r.warmMs} ms (median of ${r.runs}${target}).\n`);
+  }
 }
