@@ -20,4 +20,24 @@ export default tseslint.config(
       'no-restricted-imports': ['error', { patterns: [{ group: ['three', 'three/*'], message: 'three is imported only in src/render and src/app.' }] }],
     },
   },
+  ...[
+    // Design rules (DESIGN.md "Fabric families"): fabric/ is pure — no registry (image/), page,
+    // renderer or CLI — and the families never import each other.
+    { files: ['src/fabric/**/*.ts'], also: [] },
+    { files: ['src/fabric/weft-knit/**/*.ts'], also: ['**/warp-knit/**'] },
+    { files: ['src/fabric/warp-knit/**/*.ts'], also: ['**/weft-knit/**'] },
+  ].map(({ files, also }) => ({
+    files,
+    rules: {
+      'no-restricted-imports': [
+        'error',
+        {
+          patterns: [
+            { group: ['three', 'three/*'], message: 'three is imported only in src/render and src/app.' },
+            { group: ['**/image/**', '**/render/**', '**/app/**', '**/cli/**', ...also], message: 'fabric/ imports no registry, page, renderer or CLI, and one family never imports another.' },
+          ],
+        },
+      ],
+    },
+  })),
 );

@@ -1,4 +1,4 @@
-import { buildFabric, releaseFabric } from '../src/fabric/build';
+import { buildFabric, releaseFabric } from '../src/image/registered-build';
 import { clearPool, setPoolLimit } from '../src/yarn/typed-array-pool';
 import { catmullRomTubeBaseline, nurbsTubeBaseline } from './baselines';
 import { medianMs } from './stats';

@@ -5,7 +5,7 @@
  * vertices and the GPU bytes of the geometry. Loop-by-loop times come from the jersey section
  * (same spec, same median); this file measures the replicated builds.
  */
-import { buildFabric, INSTANCE_MATRIX_BYTES, releaseFabric } from '../src/fabric/build';
+import { buildFabric, INSTANCE_MATRIX_BYTES, releaseFabric } from '../src/image/registered-build';
 import { parseSpec } from '../src/fabric/spec';
 import { SpecError } from '../src/fabric/spec-error';
 import type { WeftKnitSpec, FabricStats } from '../src/fabric/spec-types';

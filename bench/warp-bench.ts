@@ -9,7 +9,7 @@
  */
 import { execFileSync } from 'node:child_process';
 import { join } from 'node:path';
-import { buildFabric, releaseFabric } from '../src/fabric/build';
+import { buildFabric, releaseFabric } from '../src/image/registered-build';
 import { parseSpec } from '../src/fabric/spec';
 import { WARP_KNIT_PRESETS } from '../src/fabric/warp-knit/presets';
 import { REGISTERED_APPEARANCES } from '../src/image/appearance-registry';

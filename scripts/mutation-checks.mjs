@@ -72,7 +72,7 @@ const MUTATIONS = [
   {
     name: 'warp knit: no contact relaxation',
     file: 'src/fabric/contact-relaxation.ts',
-    find: 'iterations: 60,',
+    find: 'iterations: 100,',
     replace: 'iterations: 0,',
     check: 'npx vitest run tests/unit/fabric/warp-knit/warp-clearance.test.ts',
   },

@@ -6,7 +6,7 @@
  * transferred; retired fabrics come back (`recycle`) and their storage joins this worker's
  * typed-array pool, so repeated big builds reuse memory instead of faulting in fresh pages.
  */
-import { buildFabric } from '../fabric/build';
+import { buildFabric } from '../image/registered-build';
 import type { YarnSpec } from '../fabric/spec-types';
 import { adoptBuffers } from '../yarn/typed-array-pool';
 import { PROGRESS_STEP, fabricBuffers } from './fabric-build-protocol';

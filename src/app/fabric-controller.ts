@@ -20,7 +20,7 @@
  * build in flight (only `render` differs) takes that build over instead of restarting it. A
  * load() whose first frame was already drawn when it was superseded still resolves.
  */
-import { buildFabric } from '../fabric/build';
+import { buildFabric } from '../image/registered-build';
 import type { BuiltFabric } from '../fabric/built-fabric';
 import { appearanceById, isKnownAppearance, REGISTERED_APPEARANCES } from '../image/appearance-registry';
 import { parseSpec } from '../fabric/spec';

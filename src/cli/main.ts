@@ -1,7 +1,7 @@
 import { once } from 'node:events';
 import { open } from 'node:fs/promises';
 import { parseArgs, type ParseArgsConfig } from 'node:util';
-import { buildFabric } from '../fabric/build';
+import { buildFabric } from '../image/registered-build';
 import type { BuiltFabric } from '../fabric/built-fabric';
 import { MAX_DUMP_POINTS, centerlineDumpPoints, centerlineEntries } from '../fabric/centerline-dump';
 import { objChunks } from '../fabric/obj-export';

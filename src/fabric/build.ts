@@ -1,4 +1,3 @@
-import { appearanceById } from '../image/appearance-registry';
 import { giveBack } from '../yarn/typed-array-pool';
 import type { Bounds, BuiltFabric, BuiltYarn } from './built-fabric';
 import type { AppearanceInfo } from './family';
@@ -7,8 +6,11 @@ import type { FabricSpec, YarnSpec } from './spec-types';
 import { sweepStrands } from './sweep-strands';
 
 export interface BuildOptions {
-  /** resolves a yarn's appearance (aspect, core ratio); defaults to the built-in yarns. */
-  appearanceOf?: (yarn: YarnSpec) => AppearanceInfo;
+  /**
+   * resolves a yarn's appearance (aspect, core ratio). Required: fabric/ knows no registry
+   * (image/registered-build.ts binds the registered appearances for the page, the CLI and tests).
+   */
+  appearanceOf: (yarn: YarnSpec) => AppearanceInfo;
   /** called now and then during a long build with the share done (0..1), e.g. to post progress from a worker. */
   onProgress?: (fraction: number) => void;
 }
@@ -19,8 +21,8 @@ const now = (): number => (typeof performance !== 'undefined' ? performance.now(
 export const INSTANCE_MATRIX_BYTES = 64;
 
 /** Build the whole fabric of a (normalized) spec: the pure function between spec and render/. */
-export function buildFabric(spec: FabricSpec, options: BuildOptions = {}): BuiltFabric {
-  const resolve = options.appearanceOf ?? ((yarn: YarnSpec) => appearanceById(yarn.appearance));
+export function buildFabric(spec: FabricSpec, options: BuildOptions): BuiltFabric {
+  const resolve = options.appearanceOf;
   // Appearances are resolved (and built-in maps generated, once) before the clock starts:
   // buildMs is the geometry build.
   const appearances = new Map(spec.yarns.map((y) => [y, resolve(y)]));

@@ -31,11 +31,14 @@ export interface ContactOptions {
   clearance: number;
   /** each pass moves a point this many times its averaged push (over-relaxation above 1). */
   step: number;
-  /** samples of one yarn within this many segments of each other are neighbours along it, never a contact. */
-  neighbourSegments: number;
+  /**
+   * samples of one yarn closer than this along its control polygon, in (r1 + r2), are neighbours
+   * along it, never a contact (a yarn cannot fold back onto itself within a few diameters).
+   */
+  neighbourAlong: number;
 }
 
-export const CONTACT_DEFAULTS: ContactOptions = { iterations: 60, sampleSpacing: 0.4, step: 2, clearance: 1.06, neighbourSegments: 3 };
+export const CONTACT_DEFAULTS: ContactOptions = { iterations: 100, sampleSpacing: 0.4, step: 2, clearance: 1.06, neighbourAlong: 2.5 };
 
 /**
  * Relax the strands in place; returns the smallest distance / (r1 + r2) seen in the last pass
@@ -59,10 +62,13 @@ export function relaxContacts(strands: readonly ContactStrand[], options: Contac
   const hits = new Float64Array(totalPoints);
   let worst = Infinity;
   let pairs: Uint32Array = new Uint32Array(0);
+  let recheck = false;
   for (let it = 0; it < options.iterations; it++) {
     evaluate(strands, samples, pos);
     // candidate pairs within REACH·target, found again every REFRESH passes (moves per pass are small)
-    if (it % REFRESH === 0) pairs = nearPairs(samples, pos, hash, cell * REACH, options.neighbourSegments);
+    const fresh = it % REFRESH === 0 || recheck;
+    if (fresh) pairs = nearPairs(strands, samples, pos, hash, cell * REACH, options.neighbourAlong);
+    recheck = false;
     acc.fill(0);
     hits.fill(0);
     worst = Infinity;
@@ -83,7 +89,13 @@ export function relaxContacts(strands: readonly ContactStrand[], options: Contac
       spread(samples, i, offsets, push * dx, push * dy, push * dz, acc, hits);
       spread(samples, j, offsets, -push * dx, -push * dy, -push * dz, acc, hits);
     }
-    if (worst >= 1) break; // every contact cleared (the margin above 1 is only there to get here)
+    if (worst >= 1) {
+      // every listed contact cleared (the margin above 1 is only there to get here); done once a
+      // fresh search of pairs agrees — moves since the last one may have made new contacts
+      if (fresh) break;
+      recheck = true;
+      continue;
+    }
     if (tied) pool(tied, acc, hits);
     strands.forEach((s, k) => {
       const base = offsets[k];
@@ -102,7 +114,7 @@ const REFRESH = 16;
 const REACH = 1.5;
 
 /** Pairs of samples within `reach` of each other that may touch: of different yarns, or of one yarn far apart along it. */
-function nearPairs(samples: SampleTable, pos: Float64Array, hash: SpatialHash, reach: number, neighbourSegments: number): Uint32Array {
+function nearPairs(strands: readonly ContactStrand[], samples: SampleTable, pos: Float64Array, hash: SpatialHash, reach: number, neighbourAlong: number): Uint32Array {
   hash.build(pos, reach);
   const out: number[] = [];
   const r2 = reach * reach;
@@ -111,7 +123,8 @@ function nearPairs(samples: SampleTable, pos: Float64Array, hash: SpatialHash, r
   const { start, entries } = hash;
   for (let i = 0; i < n; i++) {
     const si = samples.strand[i];
-    const segi = samples.segment[i];
+    const alongI = samples.along[i];
+    const near = neighbourAlong * 2 * strands[si].radius;
     const x = pos[3 * i];
     const y = pos[3 * i + 1];
     const z = pos[3 * i + 2];
@@ -121,7 +134,7 @@ function nearPairs(samples: SampleTable, pos: Float64Array, hash: SpatialHash, r
       for (let e = start[k]; e < start[k + 1]; e++) {
         const j = entries[e];
         if (j <= i) continue;
-        if (si === samples.strand[j] && Math.abs(segi - samples.segment[j]) <= neighbourSegments) continue;
+        if (si === samples.strand[j] && Math.abs(alongI - samples.along[j]) <= near) continue;
         const dx = x - pos[3 * j];
         const dy = y - pos[3 * j + 1];
         const dz = z - pos[3 * j + 2];
@@ -150,10 +163,11 @@ function pool(tied: Int32Array, acc: Float64Array, hits: Float64Array): void {
   }
 }
 
-/** Per sample: its strand, segment, and the four (point, weight) pairs it is made of (end phantoms folded in). */
+/** Per sample: its strand, how far along it, and the four (point, weight) pairs it is made of (end phantoms folded in). */
 interface SampleTable {
   strand: Uint32Array;
-  segment: Uint32Array;
+  /** how far along its strand's control polygon the sample lies, mm. */
+  along: Float64Array;
   point: Int32Array;
   weight: Float64Array;
 }
@@ -169,12 +183,15 @@ function segmentSamples(s: ContactStrand, seg: number, spacing: number): number 
 function sampleTable(strands: readonly ContactStrand[], spacing: number): SampleTable {
   let n = 0;
   for (const s of strands) for (let seg = 0; seg < s.points.length / 3 - 1; seg++) n += segmentSamples(s, seg, spacing);
-  const table: SampleTable = { strand: new Uint32Array(n), segment: new Uint32Array(n), point: new Int32Array(4 * n), weight: new Float64Array(4 * n) };
+  const table: SampleTable = { strand: new Uint32Array(n), along: new Float64Array(n), point: new Int32Array(4 * n), weight: new Float64Array(4 * n) };
   const m = new Float64Array(16);
   let i = 0;
   strands.forEach((s, k) => {
     const count = s.points.length / 3;
+    let along = 0;
     for (let seg = 0; seg < count - 1; seg++) {
+      const p = s.points;
+      const chord = Math.hypot(p[3 * seg + 3] - p[3 * seg], p[3 * seg + 4] - p[3 * seg + 1], p[3 * seg + 5] - p[3 * seg + 2]);
       cardinalMatrix(s.tensions[seg], m);
       const perSegment = segmentSamples(s, seg, spacing);
       for (let q = 0; q < perSegment; q++) {
@@ -197,13 +214,14 @@ function sampleTable(strands: readonly ContactStrand[], spacing: number): Sample
           idx[3] = seg + 1;
         }
         table.strand[i] = k;
-        table.segment[i] = seg;
+        table.along[i] = along + u * chord;
         for (let c = 0; c < 4; c++) {
           table.point[4 * i + c] = idx[c];
           table.weight[4 * i + c] = w[c];
         }
         i++;
       }
+      along += chord;
     }
   });
   return table;

@@ -31,6 +31,16 @@ export function allocSection(pointCount: number, closed: boolean): CrossSection 
   };
 }
 
+/** The seam of a closed section: its last point an exact copy of the first (point, normal and v). */
+export function closeSeam(section: CrossSection): void {
+  const n = section.pointCount - 1;
+  section.points[2 * n] = section.points[0];
+  section.points[2 * n + 1] = section.points[1];
+  section.normals[2 * n] = section.normals[0];
+  section.normals[2 * n + 1] = section.normals[1];
+  section.v[n] = section.v[0];
+}
+
 /** Throw a one-sentence RangeError unless `value` is a finite number > 0. */
 export function requirePositive(name: string, value: number): void {
   if (!(Number.isFinite(value) && value > 0)) {

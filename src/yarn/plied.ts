@@ -1,5 +1,5 @@
 import type { CrossSection } from './cross-section';
-import { allocSection, requirePositive } from './cross-section';
+import { allocSection, closeSeam, requirePositive } from './cross-section';
 
 /**
  * Plied (or twisted multi-filament) yarn section, warp-knit paper Eq. 15: n circles around the
@@ -42,11 +42,7 @@ export function pliedSection(radius: number, plies: number, radialSegments: numb
       p++;
     }
   }
-  sec.points[2 * p] = sec.points[0];
-  sec.points[2 * p + 1] = sec.points[1];
-  sec.normals[2 * p] = sec.normals[0];
-  sec.normals[2 * p + 1] = sec.normals[1];
-  sec.v[p] = sec.v[0];
+  closeSeam(sec);
   return sec;
 }
 

@@ -1,5 +1,5 @@
 import type { CrossSection } from './cross-section';
-import { allocSection, requirePositive } from './cross-section';
+import { allocSection, closeSeam, requirePositive } from './cross-section';
 
 /**
  * Tubular yarn section (Fig. 7a/d of the fuzzy-yarn paper): a circle of `radialSegments` around the
@@ -40,11 +40,6 @@ export function tubeSection(radius: number, radialSegments: number, coreRatio: n
     // (s + r)/(2r) = (1 + cos φ)/2, clamped against rounding.
     sec.v[i] = c0 + dv * Math.min(1, Math.max(0, (1 + cs) / 2));
   }
-  // Seam: exact copy of point 0.
-  sec.points[2 * n] = sec.points[0];
-  sec.points[2 * n + 1] = sec.points[1];
-  sec.normals[2 * n] = sec.normals[0];
-  sec.normals[2 * n + 1] = sec.normals[1];
-  sec.v[n] = sec.v[0];
+  closeSeam(sec);
   return sec;
 }

@@ -127,6 +127,9 @@ export function warpLayout(spec: WarpKnitSpec, plan: WarpPlan): WarpLayout {
   return layout;
 }
 
+/** How far an outlet (p8) gives way toward its underlap (Fig. 5b), in its yarn's diameters. */
+const OUTLET_GIVE = 0.5;
+
 /** Control points of guide `g` of bar `k` over `courses` courses. */
 export function guideControlPoints(layout: WarpLayout, lap: BarLapping, k: number, g: number, courses: number, withLabels = false): GuideControlPoints {
   const { courseHeight: H, loopHeight: h, dmax } = layout;
@@ -137,6 +140,7 @@ export function guideControlPoints(layout: WarpLayout, lap: BarLapping, k: numbe
   const w = layout.widths[k];
   const out: GuideControlPoints = { points: [], tensions: [], underlaps: [], courseStarts: [], centres: [], labels: [] };
   const { points, tensions, labels } = out;
+  const outlets: number[] = [];
   const n = lap.courses.length;
   const cycles = layout.cycles;
   // a knitting cycle at a time: a course, or on two needle beds its front and its back cycle
@@ -170,6 +174,7 @@ export function guideControlPoints(layout: WarpLayout, lap: BarLapping, k: numbe
         X - cw * root, Y - outlet, zo, // p7 root
         X - cw * root, Y - outlet, zu, // p8 underlap outlet
       );
+      outlets.push(points.length / 3 - 1);
       const t = layout.rootTension;
       tensions.push(t, 0, 0, 0, 0, 0, t); // Fig. 8: straight roots (t = 1), smooth elsewhere
       if (withLabels) for (let p = 1; p <= 8; p++) labels.push(`c${c + 1} p${p}`);
@@ -185,6 +190,12 @@ export function guideControlPoints(layout: WarpLayout, lap: BarLapping, k: numbe
       tensions.push(0, 0);
       if (withLabels) for (let p = 1; p <= 3; p++) labels.push(`c${c + 1} inlay p${p}`);
     }
+  }
+  // Fig. 5 rule i: pulled by its underlap, an outlet gives way toward where the underlap goes,
+  // while the inlets stay where Table I puts them (rule ii holds as placed: for c = 1 the inlet,
+  // p1 at +c·root, is on the right)
+  for (const i of outlets) {
+    if (3 * (i + 1) < points.length) points[3 * i] += Math.sign(points[3 * (i + 1)] - points[3 * i]) * OUTLET_GIVE * d;
   }
   if (layout.deform) deformPoints(layout, out.points);
   return out;

@@ -14,8 +14,12 @@ import { formatThreading } from './threading';
 export const WARP_KNIT_KEYS = ['bars', 'loop', 'beds', 'spacer', 'spline'] as const;
 const SPLINE_KEYS = ['rootTension', 'underlapPoints'] as const;
 const BAR_KEYS = ['name', 'chain', 'threading', 'yarn', 'twist', 'draw'] as const;
-/** The largest elastane draw: a fraction of the laid underlap (powernet elastane is drawn ~2–3× in knitting, but past this the ground buckles: its courses fold together). */
-export const MAX_DRAW = 0.4;
+/**
+ * The largest elastane draw, a fraction of the laid underlap: past it the drawn-in loops press
+ * into each other further than the contact relaxation can part them (powernet at 0.4 keeps only
+ * 0.66 × (r1 + r2) between its yarns; at 0.3, 0.96).
+ */
+export const MAX_DRAW = 0.3;
 const LOOP_KEYS = ['width', 'height'] as const;
 /** Guide bars a warp knit may have (the paper's structures use two to four). */
 export const MAX_BARS = 8;

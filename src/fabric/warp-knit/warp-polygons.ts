@@ -3,6 +3,7 @@ import { lcm } from '../period/minimal-period';
 import { CONTACT_DEFAULTS, relaxContacts, type ContactStrand } from '../contact-relaxation';
 import type { WarpKnitSpec } from '../spec-types';
 import { builtGuides, guideReach } from './built-guides';
+import { isThreaded } from './threading';
 import { guideControlPoints, type WarpLayout } from './warp-control-points';
 import type { WarpPlan } from './warp-plan';
 
@@ -38,9 +39,10 @@ export function warpPolygons(spec: WarpKnitSpec, plan: WarpPlan, layout: WarpLay
   const guideMargin = guideReach(plan.lapping);
   const cellGuides = guideRepeat + 2 * guideMargin;
   const cellCourses = courseRepeat + 2 * COURSE_MARGIN;
-  const fabric = polygons(spec, plan, layout, size.guides, size.courses, withLabels);
+  const fabric = polygons(spec, plan, layout, size.guides, size.courses, withLabels, builtGuides(plan.bars, plan.lapping, size.guides));
   const mod = (v: number, m: number): number => ((v % m) + m) % m;
-  const cell = polygons(spec, plan, layout, cellGuides, cellCourses, false);
+  // the cell stands for the fabric's inside: every threaded guide, no edge left out
+  const cell = polygons(spec, plan, layout, cellGuides, cellCourses, false, (k, g) => isThreaded(plan.bars[k].threading, g));
   const before = cell.map((p) => p.points.slice());
   // tie each point of the cell to its copies one repeat of guides or courses away
   const classes = new Map<string, number>();
@@ -83,9 +85,8 @@ function relax(polys: GuidePolygon[], layout: WarpLayout, tied?: Int32Array): vo
   relaxContacts(strands, CONTACT_DEFAULTS, tied);
 }
 
-function polygons(spec: WarpKnitSpec, plan: WarpPlan, layout: WarpLayout, guides: number, courses: number, withLabels: boolean): GuidePolygon[] {
+function polygons(spec: WarpKnitSpec, plan: WarpPlan, layout: WarpLayout, guides: number, courses: number, withLabels: boolean, built: (bar: number, guide: number) => boolean): GuidePolygon[] {
   const out: GuidePolygon[] = [];
-  const built = builtGuides(plan.bars, plan.lapping, guides);
   const underlapPoints = spec.spline.underlapPoints;
   plan.bars.forEach((_, k) => {
     for (let g = 0; g < guides; g++) {

@@ -1,5 +1,5 @@
 import { describe, expect, it } from 'vitest';
-import { buildFabric, releaseFabric } from '../../../src/fabric/build';
+import { buildFabric, releaseFabric } from '../../../src/image/registered-build';
 import { defaultSpec, parseSpec } from '../../../src/fabric/spec';
 import type { FabricSpec } from '../../../src/fabric/spec-types';
 import { WORKER_BUILD_THRESHOLD, builtLoops, buildsInWorker, estimateBuildWork, sectionPointsOf } from '../../../src/app/build-estimate';

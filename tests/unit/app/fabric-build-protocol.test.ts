@@ -1,5 +1,5 @@
 import { describe, expect, it } from 'vitest';
-import { buildFabric, releaseFabric } from '../../../src/fabric/build';
+import { buildFabric, releaseFabric } from '../../../src/image/registered-build';
 import type { BuiltFabric } from '../../../src/fabric/built-fabric';
 import { parseSpec } from '../../../src/fabric/spec';
 import { fabricBuffers } from '../../../src/app/fabric-build-protocol';

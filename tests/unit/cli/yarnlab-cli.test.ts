@@ -3,7 +3,7 @@ import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { describe, expect, it } from 'vitest';
 import { yarnlabProcess } from './run-yarnlab';
-import { buildFabric } from '../../../src/fabric/build';
+import { buildFabric } from '../../../src/image/registered-build';
 import { dumpCenterlines } from '../../../src/fabric/centerline-dump';
 import { applyOverride, parseSpec } from '../../../src/fabric/spec';
 import { appearanceById, REGISTERED_APPEARANCES } from '../../../src/image/appearance-registry';

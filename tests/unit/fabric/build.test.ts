@@ -1,5 +1,5 @@
 import { describe, expect, it } from 'vitest';
-import { buildFabric } from '../../../src/fabric/build';
+import { buildFabric } from '../../../src/image/registered-build';
 import { parseSpec } from '../../../src/fabric/spec';
 import { FRAME_STRIDE } from '../../../src/loops/frames';
 import { REGISTERED_APPEARANCES } from '../../../src/image/appearance-registry';

@@ -8,7 +8,7 @@
  * two segments agree — Table I's straight roots make warp loops turn at p2 and p7 by design).
  */
 import { describe, expect, it } from 'vitest';
-import { buildFabric, releaseFabric } from '../../../src/fabric/build';
+import { buildFabric, releaseFabric } from '../../../src/image/registered-build';
 import type { BuiltFabric } from '../../../src/fabric/built-fabric';
 import { dumpCenterlines } from '../../../src/fabric/centerline-dump';
 import { parseSpec } from '../../../src/fabric/spec';

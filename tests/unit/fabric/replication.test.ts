@@ -1,5 +1,5 @@
 import { describe, expect, it } from 'vitest';
-import { buildFabric, releaseFabric } from '../../../src/fabric/build';
+import { buildFabric, releaseFabric } from '../../../src/image/registered-build';
 import type { BuiltFabric, BuiltYarn } from '../../../src/fabric/built-fabric';
 import { dumpCenterlines } from '../../../src/fabric/centerline-dump';
 import { CHART_PRESET_NAMES } from '../../../src/fabric/weft-knit/chart/chart-presets';

@@ -1,5 +1,5 @@
 import { describe, expect, it } from 'vitest';
-import { buildFabric, releaseFabric } from '../../../src/fabric/build';
+import { buildFabric, releaseFabric } from '../../../src/image/registered-build';
 import { MAX_STRIPES, yarnAssignment, yarnAt, type YarnAssignment } from '../../../src/fabric/weft-knit/layout/yarn-layout';
 import { SpecError, parseSpec } from '../../../src/fabric/spec';
 import type { WeftKnitSpec } from '../../../src/fabric/spec-types';

@@ -1,5 +1,5 @@
 import { describe, expect, it } from 'vitest';
-import { buildFabric, releaseFabric } from '../../../src/fabric/build';
+import { buildFabric, releaseFabric } from '../../../src/image/registered-build';
 import { parseSpec } from '../../../src/fabric/spec';
 import { clearPool, giveBack, pooledByteCount, takeFloat32, takeUint32 } from '../../../src/yarn/typed-array-pool';
 import { REGISTERED_APPEARANCES } from '../../../src/image/appearance-registry';

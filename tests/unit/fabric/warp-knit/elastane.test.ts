@@ -1,5 +1,5 @@
 /**
- * Issue 9 item 7: elastane draw. The powernet's elastane inlay bars drawn by 0–0.4: no draw, no
+ * Issue 9 item 7: elastane draw. The powernet's elastane inlay bars drawn by 0–0.3: no draw, no
  * deformation; a draw pulls the wales together, more draw more, without collapsing the ground;
  * the loops shift within a repeat; and the drawn fabric still keeps its yarns apart and
  * replicates exactly (warp-clearance.test.ts and family-conformance.test.ts build it too).
@@ -31,10 +31,10 @@ describe('elastane draw', () => {
   });
 
   it('draws the wales together, the more the larger the draw', () => {
-    const sx = [0.1, 0.2, 0.3, 0.4].map((d) => layoutOf(powernet(d)).deform!.sx);
+    const sx = [0.1, 0.2, 0.3].map((d) => layoutOf(powernet(d)).deform!.sx);
     for (let i = 1; i < sx.length; i++) expect(sx[i]).toBeLessThan(sx[i - 1]);
     expect(sx[0]).toBeLessThan(1);
-    expect(sx[3]).toBeGreaterThan(0.6); // the ground resists: no collapse
+    expect(sx[2]).toBeGreaterThan(0.7); // the ground resists: no collapse
   });
 
   it('moves the loops of one repeat, alike in every repeat, and the replication step with them', () => {
@@ -45,7 +45,7 @@ describe('elastane draw', () => {
     expect(layout.stepX).toBeCloseTo(d.sx * layout.pitch, 12);
   });
 
-  it('rejects a draw past 0.4 with its path', () => {
-    expect(() => powernet(0.5)).toThrow(/^bars\[2\]\.draw must be a number 0–0\.4, got 0\.5\.$/);
+  it('rejects a draw past 0.3 with its path', () => {
+    expect(() => powernet(0.4)).toThrow(/^bars\[2\]\.draw must be a number 0–0\.3, got 0\.4\.$/);
   });
 });

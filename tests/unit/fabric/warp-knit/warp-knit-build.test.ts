@@ -5,7 +5,7 @@
  * after the contacts are relaxed.
  */
 import { describe, expect, it } from 'vitest';
-import { buildFabric } from '../../../../src/fabric/build';
+import { buildFabric } from '../../../../src/image/registered-build';
 import { SpecError, parseSpec } from '../../../../src/fabric/spec';
 import type { WarpKnitSpec } from '../../../../src/fabric/spec-types';
 import { overlappedNeedles } from '../../../../src/fabric/warp-knit/needle-space';
@@ -59,7 +59,7 @@ describe('warp-knit spec', () => {
   it('names the bar and the position of a bad chain, an unknown yarn and an unknown key', () => {
     expect(specError({ ...TRICOT, bars: [{ chain: '1-0/1-x//', yarn: 'a' }] })).toMatch(/^bars\[0\]\.chain \(GB1\), character 7: /);
     expect(specError({ ...TRICOT, bars: [{ chain: '1-0/1-2//', yarn: 'zz' }] })).toMatch(/^bars\[0\]\.yarn \(GB1\)[^\n]*"zz" is not a yarn id/);
-    expect(specError({ ...TRICOT, chart: { preset: 'jersey' } })).toMatch(/^chart is not a known key \(known: version, kind, wales, courses, yarns, mesh, replicate, seed, render, bars, loop, beds, spacer\)\.$/);
+    expect(specError({ ...TRICOT, chart: { preset: 'jersey' } })).toMatch(/^chart is not a known key \(known: version, kind, wales, courses, yarns, mesh, replicate, seed, render, bars, loop, beds, spacer, spline\)\.$/);
     expect(specError({ ...TRICOT, bars: [] })).toMatch(/^bars must be an array of 1–8 guide bars/);
     expect(specError({ ...TRICOT, bars: [{ chain: '0-0/1-1//' }] })).toMatch(/no bar overlaps a needle/);
   });
