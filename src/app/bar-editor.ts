@@ -36,13 +36,16 @@ export interface BarValues {
 // reflected count as one value; text the parser rejects is compared as typed (trimmed).
 const ANY_BAR = barRef(0, 'GB1');
 
-/** Chain text → the parser's canonical form ("1-0/1-2//"). */
+/** Chain text → the parser's canonical form ("1-0/1-2//", or "1-0-0-1//" for two needle beds). */
 export function canonicalChain(text: string): string {
-  try {
-    return formatChain(parseChain(text, ANY_BAR));
-  } catch {
-    return text.trim();
+  for (const cycles of [1, 2] as const) {
+    try {
+      return formatChain(parseChain(text, ANY_BAR, { cycles }), cycles);
+    } catch {
+      // not a chain for this many beds: try the other, else keep the text as typed
+    }
   }
+  return text.trim();
 }
 
 /** Threading text → the form the panel shows: "full", "N in M out", else a "|." pattern. */

@@ -5,10 +5,10 @@
  * (size, yarns, rendering); `write` adds the structure, `reflect` shows a spec's structure.
  * Editing the bars makes the select follow (the preset the bars spell, else "custom bars").
  *
- * A bar's `draw` and the top-level `beds` and `spacer` are new keys of the spec (being added in
- * fabric/warp-knit): they are written only when they differ from their defaults (draw 0, one
- * bed), so a fabric from default inputs is the spec every parser reads, and a parser without
- * them names the unknown key in #message like any other error.
+ * A bar's `draw` and the top-level `beds` and `spacer` are written only when they differ from
+ * their defaults (draw 0, one bed), so a fabric from default inputs is the shortest spec; a value
+ * the parser refuses (a draw past 0.3, a chain without its back-bed lapping) is one sentence in
+ * #message like any other error.
  */
 import { parseSpec } from '../fabric/spec';
 import type { CommonSpec, WarpKnitSpec } from '../fabric/spec-types';
@@ -124,7 +124,7 @@ export class WarpDesigner {
     });
     const hint = document.createElement('p');
     hint.className = 'hint';
-    hint.textContent = 'Chain: "a-b" per course, the overlap from needle space a to b, "/" between courses, "//" ends the repeat. Threading: full, 1 in 1 out, or a pattern such as |.|. (| threaded, . empty).';
+    hint.textContent = 'Chain: "a-b" per course, the overlap from needle space a to b, "/" between courses, "//" ends the repeat; on two beds "a-b-c-d", the front bed\u2019s overlap a-b then the back bed\u2019s c-d. Threading: full, 1 in 1 out, or a pattern such as |.|. (| threaded, . empty).';
 
     const bedsRow = document.createElement('div');
     bedsRow.className = 'row';

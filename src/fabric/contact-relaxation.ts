@@ -41,10 +41,11 @@ export interface ContactOptions {
 export const CONTACT_DEFAULTS: ContactOptions = { iterations: 100, sampleSpacing: 0.4, step: 2, clearance: 1.06, neighbourAlong: 2.5 };
 
 /**
- * Relax the strands in place; returns the smallest distance / (r1 + r2) seen in the last pass
- * (Infinity when nothing was close). `tied[p]` (points numbered strand after strand) names the
- * class of point p: the points of one class pool their moves and move alike — copies of one point
- * in the repeats of a periodic structure, so the relaxed cell stays periodic.
+ * Relax the strands in place; returns the smallest distance / (r1 + r2) among the candidate pairs
+ * of the last pass, measured before its moves (Infinity when none was closer than the target).
+ * `tied[p]` (points numbered strand after strand) names the class of point p: the points of one
+ * class pool their moves and move alike — copies of one point in the repeats of a periodic
+ * structure, so the relaxed cell stays periodic.
  */
 export function relaxContacts(strands: readonly ContactStrand[], options: ContactOptions = CONTACT_DEFAULTS, tied?: Int32Array): number {
   const samples = sampleTable(strands, options.sampleSpacing);
@@ -116,7 +117,8 @@ const REACH = 1.5;
 /** Pairs of samples within `reach` of each other that may touch: of different yarns, or of one yarn far apart along it. */
 function nearPairs(strands: readonly ContactStrand[], samples: SampleTable, pos: Float64Array, hash: SpatialHash, reach: number, neighbourAlong: number): Uint32Array {
   hash.build(pos, reach);
-  const out: number[] = [];
+  let out = new Uint32Array(1 << 12);
+  let used = 0;
   const r2 = reach * reach;
   const n = samples.strand.length;
   const keys = new Int32Array(27);
@@ -138,11 +140,18 @@ function nearPairs(strands: readonly ContactStrand[], samples: SampleTable, pos:
         const dx = x - pos[3 * j];
         const dy = y - pos[3 * j + 1];
         const dz = z - pos[3 * j + 2];
-        if (dx * dx + dy * dy + dz * dz < r2) out.push(i, j);
+        if (dx * dx + dy * dy + dz * dz >= r2) continue;
+        if (used + 2 > out.length) {
+          const grown = new Uint32Array(2 * out.length);
+          grown.set(out);
+          out = grown;
+        }
+        out[used++] = i;
+        out[used++] = j;
       }
     }
   }
-  return new Uint32Array(out);
+  return out.subarray(0, used);
 }
 
 /** Give every point of a class the sum of its class's moves and hits. */

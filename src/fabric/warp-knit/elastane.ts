@@ -107,7 +107,9 @@ function relax(springs: readonly Spring[], needles: number, courses: number, P: 
   springs.forEach((s, i) => {
     for (let q = 0; q < 4; q++) stiffness[loops[4 * i + q]] += s.k * weights[4 * i + q];
   });
-  const STEP = 0.5 / Math.max(...stiffness);
+  let stiffest = 0;
+  for (const k of stiffness) stiffest = Math.max(stiffest, k);
+  const STEP = 0.5 / stiffest;
   for (let step = 0; step < STEPS; step++) {
     force.fill(0);
     let gx = 0;

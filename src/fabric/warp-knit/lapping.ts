@@ -97,9 +97,9 @@ export function isInlayChain(movements: readonly Movement[]): boolean {
   return !movements.some(isOverlap);
 }
 
-/** The fabric's lapping repeat: the lcm of the bars' chain lengths. */
-export function lappingRepeat(bars: readonly LappedBar[], base = 'bars'): number {
-  return combinedRepeat(bars.map((b) => b.movements.length), MAX_LAPPING_REPEAT, base, "the bars' chains", 'courses');
+/** The fabric's lapping repeat in knitting cycles: the lcm of the bars' chain lengths (counted in courses in the message: 4096 on one bed, 2048 on two). */
+export function lappingRepeat(bars: readonly LappedBar[], base = 'bars', cycles: 1 | 2 = 1): number {
+  return cycles * combinedRepeat(bars.map((b) => b.movements.length / cycles), MAX_LAPPING_REPEAT / cycles, base, "the bars' chains", 'courses');
 }
 
 /** Analyse the lapping of bars listed front (GB1) to back. `base` is their JSON path, for errors; `cycles` 2 on two needle beds. */
@@ -117,10 +117,18 @@ export function analyseLapping(bars: readonly LappedBar[], base = 'bars', cycles
   if (front > 0) {
     throw barError(barRef(0, bars[0].name, base), 'chain', null, 'this inlay bar (no course overlaps) lies in front of every stitching bar, so nothing traps its yarn; move it behind a stitching bar or give it an overlap.');
   }
+  if (cycles === 2 && !bars.some((bar) => onBed(bar, 0))) {
+    throw new SpecError(base, `${base}: no bar overlaps on the front needle bed (every course's a-b has a = b), so the fabric has one bed; give a bar a front-bed overlap such as "1-0-0-0", or set "beds": 1 and write the back bed's laps as a-b.`);
+  }
+  if (cycles === 2) {
+    // the front bed holds the inlays: one of them in front of every bar that stitches there is trapped by nothing
+    const first = bars.findIndex((bar, k) => onBed(bar, 0) || !stitching[k]);
+    if (!onBed(bars[first], 0)) throw barError(barRef(first, bars[first].name, base), 'chain', null, 'this inlay bar lies in front of every bar that stitches on the front bed, where inlays lie, so nothing traps its yarn; move it behind one or give it an overlap.');
+  }
   if (cycles === 2 && !bars.some((bar) => onBed(bar, 1))) {
     throw new SpecError(base, `${base}: no bar overlaps on the back needle bed (every course's c-d has c = d), so the fabric has one bed; set "beds": 1, or give a bar a back-bed overlap such as "1-0-0-1".`);
   }
-  const repeat = lappingRepeat(bars, base);
+  const repeat = lappingRepeat(bars, base, cycles);
   // each bed's layers (Eq. 1–3) over the bars present on it, counted from the bar nearest that
   // bed: GB1 on the front bed, the last bar on the back bed (the machine's guides lie between the beds)
   const layersByBed: Array<Array<BarLayers | null>> = [];

@@ -8,7 +8,11 @@ import { formatChain } from './chain-notation';
 import { readGuideBar } from './guide-bar';
 import { analyseLapping } from './lapping';
 import { loopPitch } from './warp-control-points';
-import { formatThreading } from './threading';
+import { formatThreading, threadingRepeat } from './threading';
+import { cellSize } from './cell-size';
+import { warpPlan } from './warp-plan';
+import { underlapInsertCount } from '../../loops/cardinal';
+import { proxySize } from '../period/tile-plan';
 
 /** The warp-knit keys of a spec, beside the common ones. */
 export const WARP_KNIT_KEYS = ['bars', 'loop', 'beds', 'spacer', 'spline'] as const;
@@ -56,7 +60,9 @@ export function readWarpKnitSection(top: JsonObject, common: CommonSpec): WarpKn
     bars.push({ name, chain: formatChain(bar.movements, beds), threading: formatThreading(bar.threading), yarn, twist, draw });
     return bar;
   });
-  const lapping = analyseLapping(guideBars, 'bars', beds); // no stitching bar, an inlay in front of every stitching bar, no back-bed overlap, repeats too long
+  const lapping = analyseLapping(guideBars, 'bars', beds); // no stitching bar, an inlay in front of every stitching bar, an empty bed, repeats too long
+  const guideRepeat = threadingRepeat(guideBars.map((b) => b.threading)); // at most MAX_THREADING_LCM
+  checkCell(guideBars.length, cellSize(guideRepeat, lapping));
   const diameters = bars.map((b) => common.yarns.find((y) => y.id === b.yarn)!.coreDiameter);
   const stitched = diameters.reduce((sum, d, k) => sum + (lapping.bars[k].role === 'stitching' ? d : 0), 0);
   const loop = readLoop(top, loopPitch(stitched, Math.max(...diameters)), 4 * Math.max(...diameters));
@@ -64,6 +70,7 @@ export function readWarpKnitSection(top: JsonObject, common: CommonSpec): WarpKn
   if (beds === 2) spec.spacer = readNumber(top, 'spacer', '', SPEC_LIMITS.loopSize.min, SPEC_LIMITS.loopSize.max, 6 * Math.max(...diameters));
   else if (top.spacer !== undefined) throw new SpecError('spacer', 'spacer is the gap between two needle beds; it needs "beds": 2.');
   checkSize(spec);
+  checkReplicate(spec);
   return spec;
 }
 
@@ -91,14 +98,44 @@ function readLoop(top: JsonObject, pitch: number, courseHeight: number): WarpKni
   return { width: readNumber(o, 'width', 'loop', min, max, defaults.width), height: readNumber(o, 'height', 'loop', min, max, defaults.height) };
 }
 
+/**
+ * The contact relaxation and the elastane run on one periodic cell of the structure (lapping repeat
+ * × threading repeat, with margins): its yarns must stay few enough to relax in a moment.
+ */
+function checkCell(bars: number, cell: { guides: number; courses: number }): void {
+  const loops = bars * cell.guides * cell.courses;
+  if (loops > MAX_CELL_LOOPS) {
+    throw new SpecError('bars', `bars: the lapping and threading repeat only every ${cell.courses - 2} courses × ${cell.guides} guides with their margins, ${loops.toLocaleString('en-US')} loops of ${bars} bars, over the ${MAX_CELL_LOOPS.toLocaleString('en-US')} one repeat may hold; use shorter chains or threadings with common factors.`);
+  }
+}
+
+/** The most loops (bars × guides × courses) the periodic cell may hold: about two seconds to relax on this 2-core machine. */
+export const MAX_CELL_LOOPS = 1000;
+
+/** `replicate: "always"` needs a tile between the borders, as for a weft knit. */
+function checkReplicate(spec: WarpKnitSpec): void {
+  if (spec.replicate !== 'always') return;
+  const plan = warpPlan(spec);
+  if (plan.replicated) return;
+  const p = plan.period!;
+  throw new SpecError('replicate', `replicate "always" cannot tile a ${spec.wales} × ${spec.courses} warp knit: its laps repeat every ${p.wales} guides × ${p.courses} courses, and a tile needs border strips beside it; make it larger or use "auto".`);
+}
+
 /** Every threaded guide's yarn is one strand over all courses: it must fit a browser tab. */
 function checkSize(spec: WarpKnitSpec): void {
   const ring = Math.max(...spec.yarns.map((y) => sectionPoints(y.model, spec.mesh.radialSegments, y.plies)));
-  // at most: every bar fully threaded, 8 segments a course plus the underlap's extra points
-  const perCourse = 8 * Math.max(1, Math.ceil(spec.mesh.samplesPerLoop / 8)) * 2;
-  const vertices = spec.bars.length * spec.wales * spec.courses * perCourse * ring;
+  const S = Math.max(2, Math.round(spec.mesh.samplesPerLoop / 8));
+  // at most per knitting cycle: Table I's 8 points and Eq. 5's on the longest underlap (a shog of
+  // n needles is at most n pitches wide and a course high)
+  const plan = warpPlan(spec);
+  let shog = 0;
+  for (const bar of plan.lapping.bars) for (const c of bar.courses) shog = Math.max(shog, Math.abs(c.underlap[1] - c.underlap[0]));
+  const perCycle = (8 + underlapInsertCount(Math.hypot(shog * spec.loop.width, spec.loop.height) + spec.loop.height, spec.loop.height)) * S;
+  // a replicated build stores only its proxy (border + tile + border on each axis)
+  const built = plan.replicated && plan.tiles ? proxySize(plan.tiles) : { wales: spec.wales, courses: spec.courses };
+  const vertices = spec.bars.length * built.wales * built.courses * spec.beds * perCycle * ring;
   if (vertices > SPEC_LIMITS.maxVertices) {
-    throw new SpecError('wales', `${spec.bars.length} bars × ${spec.wales} needles × ${spec.courses} courses would need up to ${vertices.toLocaleString('en-US')} vertices, over the limit of ${SPEC_LIMITS.maxVertices.toLocaleString('en-US')}; lower wales, courses or mesh.samplesPerLoop.`);
+    throw new SpecError('wales', `${spec.bars.length} bars × ${built.wales} needles × ${built.courses} courses${plan.replicated ? ' (the replicated proxy)' : ''} would need up to ${vertices.toLocaleString('en-US')} vertices, over the limit of ${SPEC_LIMITS.maxVertices.toLocaleString('en-US')}; lower wales, courses or mesh.samplesPerLoop${plan.tiles ? '' : ', or make the structure periodic so it replicates'}.`);
   }
 }
 

@@ -1,8 +1,8 @@
 import { insertUnderlapPoints } from '../../loops/cardinal';
-import { lcm } from '../period/minimal-period';
 import { CONTACT_DEFAULTS, relaxContacts, type ContactStrand } from '../contact-relaxation';
 import type { WarpKnitSpec } from '../spec-types';
-import { builtGuides, guideReach } from './built-guides';
+import { builtGuides } from './built-guides';
+import { COURSE_MARGIN, cellSize } from './cell-size';
 import { isThreaded } from './threading';
 import { guideControlPoints, type WarpLayout } from './warp-control-points';
 import type { WarpPlan } from './warp-plan';
@@ -19,8 +19,6 @@ export interface GuidePolygon {
   labels: string[];
 }
 
-/** Courses around the relaxed cell, so its contacts are those of the fabric's inside. */
-const COURSE_MARGIN = 1;
 
 /**
  * Every threaded guide's control polygon over the whole fabric (or its first `size.guides` guides
@@ -35,10 +33,9 @@ const COURSE_MARGIN = 1;
  */
 export function warpPolygons(spec: WarpKnitSpec, plan: WarpPlan, layout: WarpLayout, size: { guides: number; courses: number } = { guides: spec.wales, courses: spec.courses }, withLabels = false): GuidePolygon[] {
   const courseRepeat = plan.lapping.courses / plan.lapping.cycles;
-  const guideRepeat = plan.bars.reduce((r, b) => lcm(r, b.threading.pattern.length), 1);
-  const guideMargin = guideReach(plan.lapping);
-  const cellGuides = guideRepeat + 2 * guideMargin;
-  const cellCourses = courseRepeat + 2 * COURSE_MARGIN;
+  const guideRepeat = plan.period?.wales ?? 1;
+  // bounded by the spec (warp-knit-spec.ts checkCell)
+  const { guides: cellGuides, courses: cellCourses, guideMargin } = cellSize(guideRepeat, plan.lapping);
   const fabric = polygons(spec, plan, layout, size.guides, size.courses, withLabels, builtGuides(plan.bars, plan.lapping, size.guides));
   const mod = (v: number, m: number): number => ((v % m) + m) % m;
   // the cell stands for the fabric's inside: every threaded guide, no edge left out
@@ -64,7 +61,7 @@ export function warpPolygons(spec: WarpKnitSpec, plan: WarpPlan, layout: WarpLay
   for (const poly of fabric) {
     const g = guideMargin + mod(poly.guide - guideMargin, guideRepeat);
     const i = byKey.get(`${poly.bar} ${g}`);
-    if (i === undefined) continue; // cannot happen: threading repeats with guideRepeat
+    if (i === undefined) throw new Error(`warpPolygons: bar ${poly.bar} guide ${poly.guide} has no counterpart in the periodic cell (its threading repeats every ${guideRepeat} guides).`);
     const model = cell[i];
     const moved = model.points;
     const was = before[i];

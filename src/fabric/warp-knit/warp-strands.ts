@@ -9,7 +9,7 @@ import { warpLayout } from './warp-control-points';
 import { warpPolygons } from './warp-polygons';
 import type { WarpPlan } from './warp-plan';
 
-/** Apart in the dump's sample order: guide g's samples are numbered from g × this. */
+/** Apart in the dump's sample order: guide g's samples are numbered from g × this (or more: see guideStride). */
 const GUIDE_SAMPLES = 1_000_000;
 
 /**
@@ -43,16 +43,32 @@ export function warpStrands(spec: WarpKnitSpec, plan: WarpPlan, appearanceOf: (y
     storage.push(positions);
     scratch.push(tangents);
     if ((i & 63) === 63) onProgress?.((0.25 * (i + 1)) / polygons.length);
-    return { poly, positions, tangents, count };
+    return { poly, positions, tangents, count, arc: arcLengths(positions, count) };
   });
+  // each guide's samples in the whole fabric, so that guides never interleave in the dump's order
+  const longest = sampled.reduce((m, s) => Math.max(m, s.count + (tiles ? (tiles.courses.repeats - 1) * S * (s.poly.courseStarts[tiles.courses.low + tiles.courses.tile] - s.poly.courseStarts[tiles.courses.low]) : 0)), 0);
+  const stride = Math.max(GUIDE_SAMPLES, longest + 1);
+  // Frames close (end on their canonical frame) and the texture holds whole repeats at the tile
+  // boundaries of the courses, the same courses whether built whole or replicated (plan.tiles is
+  // planned either way): a tile's yarn is then framed and textured as in the whole build, and a
+  // twist is kept to within half a turn per tile rather than per course.
+  const split = plan.tiles?.courses ?? null;
+  const closures: number[] = [];
+  if (split && tiles) closures.push(split.low, split.low + split.tile);
+  else if (split) for (let j = 0; j <= split.repeats; j++) closures.push(split.low + j * split.tile);
   // the piece of a guide's yarn over courses [from, to): samples S·courseStarts[from] to S·courseStarts[to] (shared with the next piece)
   const piece = (s: (typeof sampled)[number], from: number, to: number): Strand => {
     const starts = s.poly.courseStarts;
     const first = S * starts[from];
     const last = to < starts.length ? S * starts[to] : s.count - 1;
-    const spans = new Uint32Array(Math.max(0, to - from - 1));
-    for (let c = from + 1; c < to; c++) spans[c - from - 1] = S * starts[c] - first;
+    const spans = Uint32Array.from(closures.filter((c) => c > from && c < to), (c) => S * starts[c] - first);
     const k = s.poly.bar;
+    // the yarn's texture repeat, stretched so that a tile of courses holds a whole number of them
+    let repeat = repeats[k];
+    if (split) {
+      const tileArc = s.arc[S * starts[split.low + split.tile]] - s.arc[S * starts[split.low]];
+      repeat = tileArc / Math.max(1, Math.round(tileArc / repeat));
+    }
     return {
       yarn: yarnIndex[k],
       positions: s.positions,
@@ -60,10 +76,10 @@ export function warpStrands(spec: WarpKnitSpec, plan: WarpPlan, appearanceOf: (y
       offset: first,
       count: last - first + 1,
       frames: { kind: 'recursive', twistPerMm: spec.bars[k].twist, starts: spans },
-      repeatLength: repeats[k],
-      uStart: 0,
+      repeatLength: repeat,
+      uStart: s.arc[first] / repeat,
       row: k,
-      firstSample: s.poly.guide * GUIDE_SAMPLES + first, // the dump's order: by bar, then by guide, then along it
+      firstSample: s.poly.guide * stride + first, // the dump's order: by bar, then by guide, then along it
     };
   };
   const patches: Patch[] = [];
@@ -76,14 +92,15 @@ export function warpStrands(spec: WarpKnitSpec, plan: WarpPlan, appearanceOf: (y
     for (const cb of bands(tiles.courses)) {
       for (const gb of bands(tiles.wales)) {
         const mine = sampled.filter((s) => s.poly.guide >= gb.from && s.poly.guide < gb.to);
-        // a tile of courses moves each bar's yarn by its own number of samples: a patch per bar
-        for (const bar of new Set(mine.map((s) => s.poly.bar))) {
-          const strands = mine.filter((s) => s.poly.bar === bar);
+        // a tile of courses moves a yarn by its own number of samples (per bar, and per guide where
+        // the elastane deforms guides of one repeat differently): a patch per bar and that number
+        for (const key of new Set(mine.map((s) => `${s.poly.bar} ${tileSamples(s)}`))) {
+          const strands = mine.filter((s) => `${s.poly.bar} ${tileSamples(s)}` === key);
           const perTile = tileSamples(strands[0]);
           const instances: PatchInstance[] = [];
           for (const dg of gb.steps) {
             // guide g + dg is guide g moved dg needles on (needle-space.ts), drawn in by the elastane alike
-            for (const dc of cb.steps) instances.push({ row: 0, sample: dg * GUIDE_SAMPLES + (dc / tile) * perTile, x: needleSpaceX(dg) * layout.stepX, y: dc * layout.stepY });
+            for (const dc of cb.steps) instances.push({ row: 0, sample: dg * stride + (dc / tile) * perTile, x: needleSpaceX(dg) * layout.stepX, y: dc * layout.stepY });
           }
           patches.push({ strands: strands.map((s) => piece(s, cb.from, cb.to)), instances });
         }
@@ -91,6 +108,13 @@ export function warpStrands(spec: WarpKnitSpec, plan: WarpPlan, appearanceOf: (y
     }
   }
   return { role: 'bar', patches, storage, scratch };
+}
+
+/** Arc length along the sampled centerline at each sample, mm. */
+function arcLengths(p: Float64Array, count: number): Float64Array {
+  const arc = new Float64Array(count);
+  for (let i = 1; i < count; i++) arc[i] = arc[i - 1] + Math.hypot(p[3 * i] - p[3 * i - 3], p[3 * i + 1] - p[3 * i - 2], p[3 * i + 2] - p[3 * i - 1]);
+  return arc;
 }
 
 /**

@@ -29,6 +29,18 @@ describe.each([2, 3, 5, 8])('plied section of %i plies', (n) => {
     expect(outer).toBeGreaterThan(R * 0.999);
   });
 
+  it('outlines only what no other ply covers: every point lies on or outside every ply', () => {
+    const rp = (R * Math.sin(Math.PI / n)) / (1 + Math.sin(Math.PI / n));
+    const a = R - rp;
+    for (let i = 0; i < sec.pointCount; i++) {
+      for (let k = 0; k < n; k++) {
+        const alpha = Math.PI - (2 * Math.PI * k) / n;
+        const d = Math.hypot(sec.points[2 * i] - a * Math.cos(alpha), sec.points[2 * i + 1] - a * Math.sin(alpha));
+        expect(d).toBeGreaterThanOrEqual(rp * (1 - 1e-9));
+      }
+    }
+  });
+
   it('winds clockwise and closes on its first point', () => {
     let area = 0;
     for (let i = 0; i + 1 < sec.pointCount; i++) area += sec.points[2 * i] * sec.points[2 * i + 3] - sec.points[2 * i + 2] * sec.points[2 * i + 1];

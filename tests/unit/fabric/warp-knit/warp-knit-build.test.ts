@@ -12,6 +12,16 @@ import { overlappedNeedles } from '../../../../src/fabric/warp-knit/needle-space
 import { guideControlPoints, warpLayout } from '../../../../src/fabric/warp-knit/warp-control-points';
 import { warpPlan } from '../../../../src/fabric/warp-knit/warp-plan';
 import { warpPolygons } from '../../../../src/fabric/warp-knit/warp-polygons';
+import { warpKnit } from '../../../../src/fabric/warp-knit/warp-knit-family';
+import type { Strand } from '../../../../src/fabric/family';
+
+/** Arc length of a strand's samples from its first to sample `to` (in its arrays). */
+function arcTo(s: Strand, to: number): number {
+  let arc = 0;
+  const p = s.positions;
+  for (let i = s.offset + 1; i <= to; i++) arc += Math.hypot(p[3 * i] - p[3 * i - 3], p[3 * i + 1] - p[3 * i - 2], p[3 * i + 2] - p[3 * i - 1]);
+  return arc;
+}
 import { isThreaded } from '../../../../src/fabric/warp-knit/threading';
 import { REGISTERED_APPEARANCES } from '../../../../src/image/appearance-registry';
 
@@ -45,6 +55,36 @@ describe('warp-knit spec', () => {
     expect(specError({ ...TRICOT, beds: 3 })).toBe('beds must be 1 or 2 (needle beds), got 3.');
     expect(specError({ ...TRICOT, spacer: 4 })).toBe('spacer is the gap between two needle beds; it needs "beds": 2.');
     expect(specError({ ...spacer, bars: spacer.bars.map((b, i) => (i === 1 ? { ...b, draw: 0.2 } : b)) })).toMatch(/^bars\[1\]\.draw: an elastane draw is modelled on one needle bed only/);
+  });
+
+  it('refuses what it cannot build in a moment, in one sentence: no tile for "always", a periodic cell too large, an empty front bed', () => {
+    expect(specError({ ...TRICOT, replicate: 'always' })).toBe('replicate "always" cannot tile a 6 × 5 warp knit: its laps repeat every 1 guides × 2 courses, and a tile needs border strips beside it; make it larger or use "auto".');
+    const long = Array(100).fill('1-0/1-2').join('/');
+    expect(specError({ ...TRICOT, bars: [{ chain: long, yarn: 'a' }, { chain: '1-2/1-0', yarn: 'b' }] })).toMatch(/^bars: the lapping and threading repeat only every 200 courses × 5 guides with their margins, 2,020 loops of 2 bars, over the 1,000 one repeat may hold; /);
+    expect(specError({ ...TRICOT, bars: [{ chain: '1-0', threading: '|' + '.'.repeat(96), yarn: 'a' }, { chain: '1-0', threading: '|' + '.'.repeat(98), yarn: 'b' }] })).toMatch(/^bars: the bars' threadings repeat together only every 9603 guides/);
+    expect(specError({ ...TRICOT, beds: 2, bars: [{ chain: '0-0-1-0/0-0-1-2', yarn: 'a' }] })).toMatch(/^bars: no bar overlaps on the front needle bed/);
+  });
+
+  it('frames and textures a replicated tile as the whole build does: closed at tile boundaries, whole texture repeats a tile', () => {
+    const doc = { ...TRICOT, wales: 12, courses: 30, bars: TRICOT.bars.map((b) => ({ ...b, twist: 0.3 })) };
+    const whole = warpKnit.strands(parse({ ...doc, replicate: 'never' }), warpPlan(parse({ ...doc, replicate: 'never' })), () => ({ aspect: 1, coreRatio: 0.8 }));
+    const spec = parse({ ...doc, replicate: 'always' });
+    const plan = warpPlan(spec);
+    const split = plan.tiles!.courses;
+    const tiled = warpKnit.strands(spec, plan, () => ({ aspect: 1, coreRatio: 0.8 }));
+    const w = whole.patches[0].strands[0];
+    // the whole build closes its frames only where tiles begin and end, not every course: a twist of 0.3 rad/mm survives
+    expect(w.frames.kind === 'recursive' && w.frames.starts.length).toBe(split.repeats + 1);
+    for (const patch of tiled.patches) {
+      for (const t of patch.strands) {
+        const same = whole.patches[0].strands.find((x) => x.row === t.row && Math.floor(x.firstSample / 1e6) === Math.floor(t.firstSample / 1e6))!;
+        expect(t.repeatLength).toBeCloseTo(same.repeatLength, 9);
+        // the whole strand's u at this piece's first sample, less whole repeats, is the piece's u
+        const uWhole = same.uStart + (0 + arcTo(same, t.offset)) / same.repeatLength;
+        const frac = (u: number): number => u - Math.floor(u + 1e-9);
+        expect(frac(t.uStart)).toBeCloseTo(frac(uWhole), 6);
+      }
+    }
   });
 
   it('normalizes bars: names GB1…, full threading, the chain as the parser prints it', () => {
