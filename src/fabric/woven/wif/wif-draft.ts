@@ -112,37 +112,9 @@ export function readWif(text: string): WifDraft {
     shed = treadling.map((ts) => [...new Set(ts.flatMap((t) => tieup[t - 1]))].sort((a, b) => a - b));
   }
 
-  const palette = colourTable(sections, warnings);
-  const colours = (side: WifSection, overrides: string, count: number): Rgb[] => {
-    const base = side.entries.get('COLOR');
-    const fallback = base ? colourOf(palette, base.value, `${where(side, base)}`, NO_COLOUR, warnings) : NO_COLOUR;
-    const out: Rgb[] = Array.from({ length: count }, () => fallback);
-    const s = sections.get(overrides);
-    for (const e of s?.entries.values() ?? []) {
-      const i = Number(e.key);
-      if (!Number.isInteger(i) || i < 1 || i > count) {
-        warnings.push(`${where(s!, e)}: "${e.key}" is not a thread of this draft; the line is ignored.`);
-        continue;
-      }
-      if (e.value !== '') out[i - 1] = colourOf(palette, e.value, where(s!, e), fallback, warnings);
-    }
-    return out;
-  };
-
-  const measure = (side: WifSection, key: string, overrides: string, count: number): Array<number | null> => {
-    const mm = unitsToMm(side, warnings);
-    const read = (s: WifSection, e: WifEntry): number | null => {
-      const v = Number(e.value);
-      if (e.value === '' ) return null;
-      if (!(v > 0) || !Number.isFinite(v)) {
-        warnings.push(`${where(s, e)}: "${e.value}" is not a positive length; ignored.`);
-        return null;
-      }
-      return v * mm;
-    };
-    const base = side.entries.get(key);
-    const fallback = base ? read(side, base) : null;
-    const out = Array.from({ length: count }, () => fallback);
+  /** A side's value for every thread, with the per-thread overrides of section `overrides` (empty: the side's). */
+  const perThread = <T>(fallback: T, overrides: string, count: number, read: (s: WifSection, e: WifEntry) => T | null): T[] => {
+    const out: T[] = Array.from({ length: count }, () => fallback);
     const s = sections.get(overrides);
     for (const e of s?.entries.values() ?? []) {
       const i = Number(e.key);
@@ -154,6 +126,28 @@ export function readWif(text: string): WifDraft {
       if (v !== null) out[i - 1] = v;
     }
     return out;
+  };
+
+  const palette = colourTable(sections, warnings);
+  const colours = (side: WifSection, overrides: string, count: number): Rgb[] => {
+    const base = side.entries.get('COLOR');
+    const fallback = base ? colourOf(palette, base.value, where(side, base), NO_COLOUR, warnings) : NO_COLOUR;
+    return perThread(fallback, overrides, count, (s, e) => (e.value === '' ? null : colourOf(palette, e.value, where(s, e), fallback, warnings)));
+  };
+
+  const measure = (side: WifSection, key: string, overrides: string, count: number): Array<number | null> => {
+    const mm = unitsToMm(side, warnings);
+    const read = (s: WifSection, e: WifEntry): number | null => {
+      if (e.value === '') return null;
+      const v = Number(e.value);
+      if (!(v > 0) || !Number.isFinite(v)) {
+        warnings.push(`${where(s, e)}: "${e.value}" is not a positive length; ignored.`);
+        return null;
+      }
+      return v * mm;
+    };
+    const base = side.entries.get(key);
+    return perThread(base ? read(side, base) : null, overrides, count, read);
   };
 
   return {
