@@ -1,4 +1,5 @@
 import type { WarpKnitSpec } from '../spec-types';
+import { mod } from '../../math/modulo';
 import type { WarpPlan } from './warp-plan';
 import { isThreaded } from './threading';
 import { needleSpaceX } from './needle-space';
@@ -78,7 +79,6 @@ export function elastaneDeformation(spec: WarpKnitSpec, plan: WarpPlan, pitch: n
   return relax(springs, needles, courses, P, H);
 }
 
-const mod = (v: number, m: number): number => ((v % m) + m) % m;
 
 function relax(springs: readonly Spring[], needles: number, courses: number, P: number, H: number): Deformation {
   const cells = needles * courses;

@@ -1,5 +1,6 @@
 import { barError, characterNumber, describeCharAt, type BarRef } from './bar-ref';
 import { combinedRepeat } from './repeat';
+import { mod } from '../../math/modulo';
 
 /**
  * Threading: which guides of a bar carry a yarn, as a repeat across the bar (issue 9 item 1).
@@ -44,8 +45,7 @@ export function parseThreading(text: string, bar: BarRef): Threading {
 
 /** Is guide `guide` (0-based, any integer) threaded? */
 export function isThreaded(threading: Threading, guide: number): boolean {
-  const n = threading.pattern.length;
-  return threading.pattern[((guide % n) + n) % n];
+  return threading.pattern[mod(guide, threading.pattern.length)];
 }
 
 /** The repeat as an explicit `|` / `.` pattern. */

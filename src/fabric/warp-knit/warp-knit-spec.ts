@@ -10,7 +10,7 @@ import { analyseLapping } from './lapping';
 import { loopPitch } from './warp-control-points';
 import { formatThreading, threadingRepeat } from './threading';
 import { cellSize } from './cell-size';
-import { warpPlan } from './warp-plan';
+import { warpPlan, type WarpPlan } from './warp-plan';
 import { underlapInsertCount } from '../../loops/cardinal';
 import { proxySize } from '../period/tile-plan';
 
@@ -69,8 +69,9 @@ export function readWarpKnitSection(top: JsonObject, common: CommonSpec): WarpKn
   const spec: WarpKnitSpec = { ...common, kind: 'warp-knit', bars, loop, beds, spline: readSpline(top) };
   if (beds === 2) spec.spacer = readNumber(top, 'spacer', '', SPEC_LIMITS.loopSize.min, SPEC_LIMITS.loopSize.max, 6 * Math.max(...diameters));
   else if (top.spacer !== undefined) throw new SpecError('spacer', 'spacer is the gap between two needle beds; it needs "beds": 2.');
-  checkSize(spec);
-  checkReplicate(spec);
+  const plan = warpPlan(spec); // the build's plan, once: its tiles and lapping decide both checks
+  checkSize(spec, plan);
+  checkReplicate(spec, plan);
   return spec;
 }
 
@@ -113,21 +114,19 @@ function checkCell(bars: number, cell: { guides: number; courses: number }): voi
 export const MAX_CELL_LOOPS = 1000;
 
 /** `replicate: "always"` needs a tile between the borders, as for a weft knit. */
-function checkReplicate(spec: WarpKnitSpec): void {
+function checkReplicate(spec: WarpKnitSpec, plan: WarpPlan): void {
   if (spec.replicate !== 'always') return;
-  const plan = warpPlan(spec);
   if (plan.replicated) return;
   const p = plan.period!;
   throw new SpecError('replicate', `replicate "always" cannot tile a ${spec.wales} × ${spec.courses} warp knit: its laps repeat every ${p.wales} guides × ${p.courses} courses, and a tile needs border strips beside it; make it larger or use "auto".`);
 }
 
 /** Every threaded guide's yarn is one strand over all courses: it must fit a browser tab. */
-function checkSize(spec: WarpKnitSpec): void {
+function checkSize(spec: WarpKnitSpec, plan: WarpPlan): void {
   const ring = Math.max(...spec.yarns.map((y) => sectionPoints(y.model, spec.mesh.radialSegments, y.plies)));
   const S = Math.max(2, Math.round(spec.mesh.samplesPerLoop / 8));
   // at most per knitting cycle: Table I's 8 points and Eq. 5's on the longest underlap (a shog of
   // n needles is at most n pitches wide and a course high)
-  const plan = warpPlan(spec);
   let shog = 0;
   for (const bar of plan.lapping.bars) for (const c of bar.courses) shog = Math.max(shog, Math.abs(c.underlap[1] - c.underlap[0]));
   const perCycle = (8 + underlapInsertCount(Math.hypot(shog * spec.loop.width, spec.loop.height) + spec.loop.height, spec.loop.height)) * S;

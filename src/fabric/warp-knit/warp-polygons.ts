@@ -1,4 +1,5 @@
 import { insertUnderlapPoints } from '../../loops/cardinal';
+import { mod } from '../../math/modulo';
 import { CONTACT_DEFAULTS, relaxContacts, type ContactStrand } from '../contact-relaxation';
 import type { WarpKnitSpec } from '../spec-types';
 import { builtGuides } from './built-guides';
@@ -37,7 +38,6 @@ export function warpPolygons(spec: WarpKnitSpec, plan: WarpPlan, layout: WarpLay
   // bounded by the spec (warp-knit-spec.ts checkCell)
   const { guides: cellGuides, courses: cellCourses, guideMargin } = cellSize(guideRepeat, plan.lapping);
   const fabric = polygons(spec, plan, layout, size.guides, size.courses, withLabels, builtGuides(plan.bars, plan.lapping, size.guides));
-  const mod = (v: number, m: number): number => ((v % m) + m) % m;
   // the cell stands for the fabric's inside: every threaded guide, no edge left out
   const cell = polygons(spec, plan, layout, cellGuides, cellCourses, false, (k, g) => isThreaded(plan.bars[k].threading, g));
   const before = cell.map((p) => p.points.slice());
