@@ -346,7 +346,7 @@ export class Panel {
       this.reflectCommon(spec, true);
       this.chart.reflect(spec.chart);
       this.layout.reflect(spec);
-    } else {
+    } else if (spec.kind === 'warp-knit') {
       this.warpBase = warpDocument(spec);
       this.reflectCommon(spec, false);
       this.warp.reflect(this.warpBase);

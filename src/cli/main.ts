@@ -1,10 +1,12 @@
 import { once } from 'node:events';
-import { open } from 'node:fs/promises';
+import { open, writeFile } from 'node:fs/promises';
 import { parseArgs, type ParseArgsConfig } from 'node:util';
 import { buildFabric } from '../image/registered-build';
 import type { BuiltFabric } from '../fabric/built-fabric';
 import { MAX_DUMP_POINTS, centerlineDumpPoints, centerlineEntries } from '../fabric/centerline-dump';
 import { objChunks } from '../fabric/obj-export';
+import { ExportLimitError, glbBytes } from '../fabric/glb-export';
+import { centerlineCsvChunks } from '../fabric/centerline-csv';
 import { readGuideBar } from '../fabric/warp-knit/guide-bar';
 import { lapsDump } from '../fabric/warp-knit/lapping';
 import { SPEC_LIMITS, SpecError, parseSpec } from '../fabric/spec';
@@ -16,7 +18,7 @@ import { loadSpecFile } from './load-spec';
 import { prepareOutputFile } from './output-path';
 
 const USAGE = `usage:
-  yarnlab build  <spec.json> [--set key=value]… [--stats] [--dump centerlines|laps] [--out fabric.obj]
+  yarnlab build  <spec.json> [--set key=value]… [--stats] [--dump centerlines|laps] [--out fabric.obj|fabric.glb|centerlines.csv]
   yarnlab maps   <photo.png|jpg> --out <dir> [--threshold 0-255] [--px-per-mm N | --tex N] [--angle DEG] [--crop x,y,w,h]
   yarnlab render <spec.json> --out shot.png [--set key=value]… [--width W --height H --view front|back|side|iso --lighting none|ambient|directional|vsm]
   yarnlab bench  [--json]`;
@@ -103,9 +105,7 @@ async function buildCommand(args: string[]): Promise<number> {
     throw new UsageError(`--dump ${quoteUserText(dump)} is not a dump; use centerlines, laps (warp knits) or interlacement (woven).`);
   }
   const out = values.out as string | undefined;
-  if (out !== undefined && !/\.obj$/i.test(out)) {
-    throw new UsageError(`--out ${out}: this version writes Wavefront OBJ (.obj); GLB export comes with embedding.`);
-  }
+  const format = out === undefined ? undefined : outFormat(out);
   const { spec } = await loadSpecFile(file, (values.set as string[] | undefined) ?? []);
   if (dump === 'laps' || dump === 'interlacement') {
     const wanted = dump === 'laps' ? 'warp-knit' : 'woven';
@@ -113,25 +113,53 @@ async function buildCommand(args: string[]): Promise<number> {
   }
   if (out !== undefined) await prepareOutputFile(out);
   const fabric = buildFabric(spec);
-  if (out !== undefined && fabric.stats.vertices > SPEC_LIMITS.maxVertices) {
-    // OBJ has no instancing: a replicated fabric is written out whole.
-    throw new UsageError(`--out ${out}: the fabric has ${fabric.stats.vertices.toLocaleString('en-US')} vertices once its instances are expanded, over the ${SPEC_LIMITS.maxVertices.toLocaleString('en-US')} an OBJ export writes; lower wales or courses.`);
-  }
+  if (out !== undefined) checkOutSize(out, format, fabric);
   if (dump === 'centerlines') checkDumpSize(fabric);
-  if (out !== undefined) {
-    const handle = await open(out, 'w');
-    try {
-      for (const chunk of objChunks(fabric)) await handle.write(chunk);
-    } finally {
-      await handle.close();
-    }
-  }
+  if (out !== undefined) await writeOut(out, format, fabric);
   if (dump === 'centerlines') await streamCenterlines(fabric);
   if (dump === 'laps' && spec.kind === 'warp-knit') process.stdout.write(JSON.stringify(lapsDump(spec.bars.map((b, i) => ({ name: b.name, movements: readGuideBar(i, b.name, b.chain, b.threading, 'bars', { cycles: spec.beds }).movements })), 'bars', spec.beds)) + '\n');
   if (values.stats || (dump === undefined && out === undefined)) {
     process.stdout.write(JSON.stringify(fabric.stats) + '\n');
   }
   return 0;
+}
+
+type OutFormat = 'obj' | 'glb' | 'csv';
+
+function outFormat(out: string): OutFormat {
+  const ext = /\.(obj|glb|csv)$/i.exec(out)?.[1].toLowerCase();
+  if (ext === undefined) throw new UsageError(`--out ${out}: unknown file type; use .obj (Wavefront OBJ), .glb (binary glTF) or .csv (centerline points).`);
+  return ext as OutFormat;
+}
+
+function checkOutSize(out: string, format: OutFormat | undefined, fabric: BuiltFabric): void {
+  if (format === 'csv') {
+    // the CSV writes centerline points, not meshes: the dump's limit
+    const points = centerlineDumpPoints(fabric);
+    if (points > MAX_DUMP_POINTS) throw new UsageError(`--out ${out}: the fabric has up to ${points.toLocaleString('en-US')} centerline points, over the ${MAX_DUMP_POINTS.toLocaleString('en-US')} a CSV export writes; lower wales, courses or mesh.samplesPerLoop.`);
+  } else if (fabric.stats.vertices > SPEC_LIMITS.maxVertices) {
+    // OBJ has no instancing and glTF viewers expand the shared meshes: the whole fabric counts.
+    throw new UsageError(`--out ${out}: the fabric has ${fabric.stats.vertices.toLocaleString('en-US')} vertices once its instances are expanded, over the ${SPEC_LIMITS.maxVertices.toLocaleString('en-US')} ${format === 'glb' ? 'a GLB' : 'an OBJ'} export writes; lower wales or courses.`);
+  }
+}
+
+async function writeOut(out: string, format: OutFormat | undefined, fabric: BuiltFabric): Promise<void> {
+  const meanColorOf = (id: string) => appearanceById(id).meanColor;
+  if (format === 'glb') {
+    try {
+      await writeFile(out, await glbBytes(fabric, meanColorOf));
+    } catch (err) {
+      if (err instanceof ExportLimitError) throw new UsageError(`--out ${out}: ${err.message}`);
+      throw err;
+    }
+    return;
+  }
+  const handle = await open(out, 'w');
+  try {
+    for (const chunk of format === 'csv' ? centerlineCsvChunks(fabric, meanColorOf) : objChunks(fabric)) await handle.write(chunk);
+  } finally {
+    await handle.close();
+  }
 }
 
 function checkDumpSize(fabric: BuiltFabric): void {

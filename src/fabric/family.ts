@@ -56,6 +56,8 @@ export interface Strand {
   firstSample: number;
   /** a yarn carried between rows (an intarsia turn): its own entry in the dump. */
   carry?: boolean;
+  /** the strand's role where a family's yarns have several (woven: warp or weft); else FamilyGeometry.role. */
+  role?: YarnRole;
 }
 
 /** Where one copy of a patch is drawn: its translation (mm) and how its pieces' dump order moves. */

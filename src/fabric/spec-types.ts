@@ -134,8 +134,53 @@ export interface WarpKnitSpec extends CommonSpec {
   spline: { rootTension: number; underlapPoints: boolean };
 }
 
+/** A weave as the spec keeps it: the built-in name it came from (or null) and its matrix rows. */
+export interface WeaveSpec {
+  preset: string | null;
+  /** the interlacement matrix as drawn, top row (the last pick of the repeat) first: "+" weft over, "-" under, "." absent. */
+  rows: string[];
+}
+
+/** One thread system of a woven fabric. */
+export interface ThreadsSpec {
+  /** a yarn id per thread (end from the left, or pick from the first), repeated across the fabric. */
+  yarns: string[];
+  /** centre to centre distance of neighbouring threads, mm (the sett is 10 / spacing threads per cm). */
+  spacing: number;
+}
+
+/** One colour region's yarn and weave in a segment filling insertion fabric. */
+export interface RegionKeySpec {
+  yarn: string;
+  weave: WeaveSpec;
+}
+
+/**
+ * Segment filling insertion (the segment-filling paper): the pattern cell by cell, one symbol per
+ * end and pick (top row = last pick first, as drawn), each symbol a region woven by its own weft.
+ */
+export interface RegionsSpec {
+  rows: string[];
+  key: Record<string, RegionKeySpec>;
+}
+
+/**
+ * A woven fabric: `ends` warp threads by `picks` weft threads (CommonSpec's wales and courses are
+ * the same numbers), interlaced by a weave repeated over the cloth, or by a region pattern.
+ */
+export interface WovenSpec extends CommonSpec {
+  kind: 'woven';
+  ends: number;
+  picks: number;
+  weave: WeaveSpec;
+  warp: ThreadsSpec;
+  /** `selvedge`: "turn", one continuous weft turning at the edges (a shuttle loom), or "cut" (each pick its own, Fig. 1). */
+  weft: ThreadsSpec & { selvedge: 'turn' | 'cut' };
+  regions?: RegionsSpec;
+}
+
 /** FabricSpec v1: one family's spec, discriminated by `kind`. */
-export type FabricSpec = WeftKnitSpec | WarpKnitSpec;
+export type FabricSpec = WeftKnitSpec | WarpKnitSpec | WovenSpec;
 
 /** The statistics object of DESIGN.md (`--stats`, `window.yarnlab.stats()`). */
 export interface FabricStats {

@@ -51,14 +51,13 @@ export function parseSpec(input: unknown, appearances: AppearanceCatalogue): Fab
   if (!isObject(input)) throw new SpecError('', `the spec must be a JSON object, got ${describeValue(input)}.`);
   const kind = readEnum(input, 'kind', '', ['weft-knit', 'warp-knit', 'woven'] as const, 'weft-knit');
   const family = FAMILY_SECTIONS[kind];
-  if (!family) throw new SpecError('kind', `kind "${kind}" is not built yet; this version builds ${Object.keys(FAMILY_SECTIONS).map((k) => `"${k}"`).join(' and ')}.`);
   const top = readObject(input, '', [...COMMON_KEYS, ...family.keys]);
   if (top.version !== 1) throw new SpecError('version', `version must be 1, got ${describeValue(top.version)}.`);
   const common: CommonSpec = {
     version: 1,
     kind,
-    wales: readInteger(top, 'wales', '', SPEC_LIMITS.size.min, SPEC_LIMITS.size.max, 20),
-    courses: readInteger(top, 'courses', '', SPEC_LIMITS.size.min, SPEC_LIMITS.size.max, 20),
+    wales: readSize(top, kind === 'woven' ? 'ends' : 'wales'),
+    courses: readSize(top, kind === 'woven' ? 'picks' : 'courses'),
     yarns: readYarns(top, appearances),
     mesh: readMesh(top),
     replicate: readEnum(top, 'replicate', '', REPLICATE, 'auto'),
@@ -66,6 +65,20 @@ export function parseSpec(input: unknown, appearances: AppearanceCatalogue): Fab
     render: readRender(top),
   };
   return family.readSection(top, common);
+}
+
+/**
+ * The fabric's size: wales and courses, or for a woven fabric ends and picks (DESIGN.md). A woven
+ * spec may still say wales and courses (the normalized spec carries both); they must agree.
+ */
+function readSize(top: JsonObject, key: 'wales' | 'courses' | 'ends' | 'picks'): number {
+  const { min, max } = SPEC_LIMITS.size;
+  const alias = key === 'ends' ? 'wales' : key === 'picks' ? 'courses' : null;
+  if (alias === null) return readInteger(top, key, '', min, max, 20);
+  const own = top[key] === undefined ? undefined : readInteger(top, key, '', min, max);
+  const other = top[alias] === undefined ? undefined : readInteger(top, alias, '', min, max);
+  if (own !== undefined && other !== undefined && own !== other) throw new SpecError(key, `${key} is ${own} but ${alias} is ${other}; a woven fabric's ${alias} are its ${key}: give one of them.`);
+  return own ?? other ?? 20;
 }
 
 function readYarns(top: JsonObject, appearances: AppearanceCatalogue): YarnSpec[] {

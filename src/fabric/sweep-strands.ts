@@ -64,10 +64,14 @@ export function sweepStrands(spec: FabricSpec, geometry: FamilyGeometry, appeara
   };
   for (const patch of geometry.patches) {
     const instances = instancesOf(patch.instances);
-    spec.yarns.forEach((yarn, yi) => {
-      const mine = patch.strands.filter((s) => s.yarn === yi);
-      if (mine.length > 0) yarns.push(sweepYarn(mine, yarn, sections[yi], instances, geometry.role, frames, () => (++swept, report(false))));
-    });
+    // one mesh per yarn and role (a woven yarn may serve as warp and as weft)
+    const roles = [...new Set(patch.strands.map((s) => s.role ?? geometry.role))];
+    for (const role of roles) {
+      spec.yarns.forEach((yarn, yi) => {
+        const mine = patch.strands.filter((s) => s.yarn === yi && (s.role ?? geometry.role) === role);
+        if (mine.length > 0) yarns.push(sweepYarn(mine, yarn, sections[yi], instances, role, frames, () => (++swept, report(false))));
+      });
+    }
     report(true);
   }
   giveBack(frames, ...geometry.scratch);

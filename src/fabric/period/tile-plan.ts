@@ -72,3 +72,16 @@ export function planTiles(wales: number, courses: number, period: Period | null,
 export function proxySize(plan: TilePlan): { wales: number; courses: number } {
   return { wales: plan.wales.low + plan.wales.tile + plan.wales.high, courses: plan.courses.low + plan.courses.tile + plan.courses.high };
 }
+
+/**
+ * An axis of a replicated build in three bands of the proxy: the low border drawn once, the tile
+ * drawn at every repeat, the high border drawn once after the last repeat (steps in grid units).
+ */
+export function axisBands(axis: AxisSplit): Array<{ from: number; to: number; steps: number[] }> {
+  const tileEnd = axis.low + axis.tile;
+  return [
+    { from: 0, to: axis.low, steps: [0] },
+    { from: axis.low, to: tileEnd, steps: Array.from({ length: axis.repeats }, (_, j) => j * axis.tile) },
+    { from: tileEnd, to: tileEnd + axis.high, steps: [(axis.repeats - 1) * axis.tile] },
+  ].filter((b) => b.to > b.from);
+}

@@ -1,7 +1,7 @@
 import { cardinalSampleCount, sampleCardinal } from '../../loops/cardinal';
 import { takeFloat64 } from '../../yarn/typed-array-pool';
 import type { AppearanceInfo, FamilyGeometry, Patch, PatchInstance, Strand } from '../family';
-import type { AxisSplit } from '../period/tile-plan';
+import { axisBands as bands } from '../period/tile-plan';
 import type { WarpKnitSpec, YarnSpec } from '../spec-types';
 import { baseRepeatLength } from '../sweep-strands';
 import { needleSpaceX } from './needle-space';
@@ -115,17 +115,4 @@ function arcLengths(p: Float64Array, count: number): Float64Array {
   const arc = new Float64Array(count);
   for (let i = 1; i < count; i++) arc[i] = arc[i - 1] + Math.hypot(p[3 * i] - p[3 * i - 3], p[3 * i + 1] - p[3 * i - 2], p[3 * i + 2] - p[3 * i - 1]);
   return arc;
-}
-
-/**
- * An axis of a replicated build in three bands of the proxy: the low border drawn once, the tile
- * drawn at every repeat, the high border drawn once after the last repeat (steps in grid units).
- */
-function bands(axis: AxisSplit): Array<{ from: number; to: number; steps: number[] }> {
-  const tileEnd = axis.low + axis.tile;
-  return [
-    { from: 0, to: axis.low, steps: [0] },
-    { from: axis.low, to: tileEnd, steps: Array.from({ length: axis.repeats }, (_, j) => j * axis.tile) },
-    { from: tileEnd, to: tileEnd + axis.high, steps: [(axis.repeats - 1) * axis.tile] },
-  ].filter((b) => b.to > b.from);
 }

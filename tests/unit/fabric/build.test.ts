@@ -1,3 +1,4 @@
+import type { WeftKnitSpec } from '../../../src/fabric/spec-types';
 import { describe, expect, it } from 'vitest';
 import { buildFabric } from '../../../src/image/registered-build';
 import { parseSpec } from '../../../src/fabric/spec';
@@ -62,8 +63,8 @@ describe('buildFabric (weft knit, loop by loop)', () => {
     ]);
     expect(fabric.stats.yarns).toBe(7);
     expect(fabric.bounds.min[0]).toBeLessThan(0);
-    expect(fabric.bounds.max[0]).toBeGreaterThan(5 * spec.loop.width);
-    expect(fabric.bounds.max[1]).toBeGreaterThan(6 * spec.loop.height);
+    expect(fabric.bounds.max[0]).toBeGreaterThan(5 * (spec as WeftKnitSpec).loop.width);
+    expect(fabric.bounds.max[1]).toBeGreaterThan(6 * (spec as WeftKnitSpec).loop.height);
   });
 
   it('is deterministic', () => {

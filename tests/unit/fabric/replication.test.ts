@@ -1,3 +1,4 @@
+import type { WeftKnitSpec } from '../../../src/fabric/spec-types';
 import { describe, expect, it } from 'vitest';
 import { buildFabric, releaseFabric } from '../../../src/image/registered-build';
 import type { BuiltFabric, BuiltYarn } from '../../../src/fabric/built-fabric';
@@ -169,7 +170,7 @@ describe('replicated fabrics at scale', () => {
     // geometry bytes: the stored meshes and 64 bytes per instance, a tiny share of the whole
     expect(large.stats.geometryBytes).toBeLessThan(8e6);
     expect(large.stats.instances).toBeGreaterThan(1000);
-    const [w, h] = [large.spec.loop.width, large.spec.loop.height];
+    const [w, h] = [(large.spec as WeftKnitSpec).loop.width, (large.spec as WeftKnitSpec).loop.height];
     expect(large.bounds.max[0] - large.bounds.min[0]).toBeGreaterThan(999 * w);
     expect(large.bounds.max[1] - large.bounds.min[1]).toBeGreaterThan(999 * h);
   });
@@ -188,8 +189,8 @@ describe('replicated fabrics at scale', () => {
     for (const [c, y] of dump.yarns.entries()) {
       expect(y.points).toHaveLength(40 * 24 + 1);
       expect(y.points[0][0]).toBeCloseTo(0, 4);
-      expect(y.points[0][1]).toBeCloseTo(c * f.spec.loop.height, 4);
-      expect(y.points[y.points.length - 1][0]).toBeCloseTo(40 * f.spec.loop.width, 4);
+      expect(y.points[0][1]).toBeCloseTo(c * (f.spec as WeftKnitSpec).loop.height, 4);
+      expect(y.points[y.points.length - 1][0]).toBeCloseTo(40 * (f.spec as WeftKnitSpec).loop.width, 4);
     }
   });
 });

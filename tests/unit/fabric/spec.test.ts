@@ -1,3 +1,4 @@
+import type { WeftKnitSpec } from '../../../src/fabric/spec-types';
 import { describe, expect, it } from 'vitest';
 import { SpecError, applyOverride, defaultSpec, parseSpec } from '../../../src/fabric/spec';
 import { REGISTERED_APPEARANCES } from '../../../src/image/appearance-registry';
@@ -31,7 +32,7 @@ describe('FabricSpec v1', () => {
     expect(spec.yarns[0]).toMatchObject({ id: 'a', model: 'tube', coreDiameter: 1, appearance: 'builtin:fuzzy', color: '#ffffff' });
     // fuzzWidth "auto": from the appearance's core ratio k (builtin:fuzzy, k = 0.34): D·(1/k − 1)/2
     expect(spec.yarns[0].fuzzWidth).toBeCloseTo((1 / 0.34 - 1) / 2, 2);
-    expect(spec.loop).toEqual({ width: 4, height: 3.3, depth: 1 });
+    expect((spec as WeftKnitSpec).loop).toEqual({ width: 4, height: 3.3, depth: 1 });
     expect(spec.render).toEqual({ view: 'front', lighting: 'vsm', background: '#1e2226' });
   });
 
@@ -67,7 +68,9 @@ describe('FabricSpec v1', () => {
     [{ ...MINIMAL, mesh: { samplesPerLoop: 2 } }, 'mesh.samplesPerLoop must be an integer 4–128, got 2.'],
     [{ ...MINIMAL, render: { view: 'top' } }, 'render.view must be one of "front", "back", "side", "iso", got "top".'],
     [{ ...MINIMAL, loop: { width: 'wide' } }, 'loop.width must be a number 0.05–200, got "wide".'],
-    [{ ...MINIMAL, kind: 'woven' }, 'kind "woven" is not built yet'],
+    [{ version: 1, kind: 'woven', weave: 'twill 1/1' }, 'weave "twill 1/1" is not a weave: a twill needs at least 3 ends'],
+    [{ version: 1, kind: 'woven', ends: 10, wales: 12 }, 'ends is 10 but wales is 12'],
+    [{ version: 1, kind: 'woven', weave: { rows: ['+-', '+-'] } }, 'weave.rows: column 1 never changes side'],
     [{ ...MINIMAL, wales: 2000, courses: 2000 }, 'over the limit of 20,000,000'],
     [[1, 2], 'the spec must be a JSON object, got an array.'],
   ])('rejects %j with one sentence naming the path', (input, expected) => {

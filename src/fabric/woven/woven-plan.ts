@@ -1,0 +1,65 @@
+import type { FamilyPlan } from '../family';
+import { lcm, type Period } from '../period/minimal-period';
+import { planTiles } from '../period/tile-plan';
+import type { WovenSpec } from '../spec-types';
+import { weftTrajectories, type WeftTrajectory } from './segment-filling';
+import { specWeave, wovenCells, type WovenCells } from './woven-cells';
+import { wovenDims, type WovenDims } from './woven-geometry';
+
+/** Above this many crossings `replicate: "auto"` replicates (a 23 × 23 cloth), as the knits do above 500 loops. */
+export const AUTO_REPLICATE_CROSSINGS = 500;
+
+/**
+ * How the wefts run: "trajectories", each class's weft turning from row to row (segment filling,
+ * or one shuttle per weft yarn turning at the selvedges); "cut", each pick its own length of weft
+ * from selvedge to selvedge (a shuttleless loom, Fig. 1b).
+ */
+export type WeftMode = 'trajectories' | 'cut';
+
+export interface WovenPlan extends FamilyPlan {
+  cells: WovenCells;
+  dims: WovenDims;
+  mode: WeftMode;
+  /** the whole fabric's weft trajectories (segment filling only: it is never replicated). */
+  trajectories: WeftTrajectory[] | null;
+}
+
+export function wovenPlan(spec: WovenSpec): WovenPlan {
+  const cells = wovenCells(spec);
+  const dims = wovenDims(spec);
+  const mode: WeftMode = spec.regions || spec.weft.selvedge === 'turn' ? 'trajectories' : 'cut';
+  const crossings = spec.ends * spec.picks;
+  const grid = { wales: spec.ends, courses: spec.picks };
+  if (spec.regions) {
+    // a pattern's wefts wander over the whole cloth: nothing repeats, it is built whole
+    const trajectories = weftTrajectories(cells, { turnOut: dims.turnOut });
+    const keys = trajectories.reduce((n, t) => n + t.keys.length, 0);
+    return { cells, dims, mode, trajectories, period: null, tiles: null, replicated: false, loops: crossings, controlPoints: keys + crossings, yarnPieces: trajectories.length + spec.ends, grid };
+  }
+  const period = wovenPeriod(spec, mode);
+  // a return at the selvedge reaches a turn outside the edge end, and a crossing's tangent looks one
+  // thread on: one border thread each side keeps every tile's key points those of the whole cloth
+  const tiles = planTiles(spec.ends, spec.picks, period, { wales: 1, courses: 1 });
+  const wanted = spec.replicate === 'always' || (spec.replicate === 'auto' && crossings > AUTO_REPLICATE_CROSSINGS);
+  // a weft of trajectories has one return between consecutive picks of its yarn
+  const returns = mode === 'cut' ? 0 : spec.picks - cells.classes;
+  const wefts = mode === 'cut' ? spec.picks : cells.classes;
+  return { cells, dims, mode, trajectories: null, period, tiles, replicated: wanted && tiles !== null, loops: crossings, controlPoints: 2 * crossings + returns, yarnPieces: wefts + spec.ends, grid };
+}
+
+/**
+ * The ordinary cloth repeats with its weave, its warp and weft yarn orders, and — when a shuttle
+ * turns at the selvedges — the direction of its picks: a weft yarn with an odd number of picks in
+ * the weft order comes back the other way round after one order, so then it takes two.
+ */
+function wovenPeriod(spec: WovenSpec, mode: WeftMode): Period {
+  const weave = specWeave(spec.weave.rows);
+  const order = spec.weft.yarns;
+  let weftOrder = order.length;
+  if (mode === 'trajectories') {
+    const counts = new Map<string, number>();
+    for (const id of order) counts.set(id, (counts.get(id) ?? 0) + 1);
+    if ([...counts.values()].some((c) => c % 2 === 1)) weftOrder *= 2;
+  }
+  return { wales: lcm(weave.ends, spec.warp.yarns.length), courses: lcm(weave.picks, weftOrder) };
+}
