@@ -5,7 +5,12 @@ import { parseJsonDocument } from '../fabric/spec-json';
 import type { FabricSpec } from '../fabric/spec-types';
 import { UsageError } from './cli-error';
 import { registerSampleAppearances } from './sample-appearances';
-import { REGISTERED_APPEARANCES } from '../image/appearance-registry';
+import { REGISTERED_APPEARANCES, appearanceById } from '../image/appearance-registry';
+import { PatternError } from '../image/pattern-image';
+import { readPatternFile } from '../image/pattern-file';
+import { TINTED_BASE, patternSpecDocument, wifSpecDocument } from '../fabric/woven/draft-spec';
+import { readWif } from '../fabric/woven/wif/wif-draft';
+import { MAX_WIF_BYTES, WifError } from '../fabric/woven/wif/wif-sections';
 
 /** Spec files larger than this are refused unread (the largest real spec, a 200 × 200 chart, is ~50 kB). */
 export const MAX_SPEC_FILE_BYTES = 4 * 1024 * 1024;
@@ -13,27 +18,55 @@ export const MAX_SPEC_FILE_BYTES = 4 * 1024 * 1024;
 /** Read a spec document from a file, apply `--set` overrides in order, validate. */
 export async function loadSpecFile(path: string, overrides: readonly string[]): Promise<{ spec: FabricSpec; document: unknown }> {
   const ext = extname(path).toLowerCase();
-  if (ext === '.wif') throw new UsageError(`${path}: WIF weaving drafts are not built yet; this version builds weft-knit specs (.json).`);
-  if (ext === '.png' || ext === '.jpg' || ext === '.jpeg') {
-    throw new UsageError(`${path}: pattern images are not built yet; this version builds weft-knit specs (.json).`);
-  }
-  const text = await readSpecText(path);
-  const parsed = parseJsonDocument(text, path);
+  const parsed = ext === '.wif' ? await wifDocument(path) : ext === '.png' || ext === '.jpg' || ext === '.jpeg' ? await patternDocument(path) : parseJsonDocument(await readSpecText(path), path);
   // overrides go on one checked copy (a file holding a non-object is reported by parseSpec)
   const document = overrides.length > 0 ? applyOverrides(parsed, overrides) : parsed;
   await registerSampleAppearances(document);
   return { spec: parseSpec(document, REGISTERED_APPEARANCES), document };
 }
 
-async function readSpecText(path: string): Promise<string> {
+const baseMean = (): [number, number, number] => appearanceById(TINTED_BASE).meanColor;
+
+/** A WIF draft as a woven spec document; its warnings (forgiven problems, with section and line) go to stderr. */
+async function wifDocument(path: string): Promise<unknown> {
+  const text = await readSpecText(path, MAX_WIF_BYTES);
+  try {
+    const draft = readWif(text);
+    for (const w of draft.warnings) process.stderr.write(`warning: ${path}: ${w}\n`);
+    return wifSpecDocument(draft, path, baseMean());
+  } catch (err) {
+    if (err instanceof WifError) throw new UsageError(`${path}: ${err.message}`);
+    throw err;
+  }
+}
+
+/** A pattern image as a segment filling spec document (plain weave in every region unless --set says otherwise). */
+async function patternDocument(path: string): Promise<unknown> {
+  const bytes = await readSpecBytes(path, MAX_PATTERN_FILE_BYTES);
+  try {
+    return patternSpecDocument(readPatternFile(bytes, path), baseMean());
+  } catch (err) {
+    if (err instanceof PatternError) throw new UsageError(err.message);
+    throw err;
+  }
+}
+
+/** Pattern images larger than this are refused unread (a 2000 × 2000 PNG of a few colours is well under it). */
+const MAX_PATTERN_FILE_BYTES = 64 * 1024 * 1024;
+
+async function readSpecText(path: string, limit = MAX_SPEC_FILE_BYTES): Promise<string> {
+  return new TextDecoder().decode(await readSpecBytes(path, limit));
+}
+
+async function readSpecBytes(path: string, limit: number): Promise<Uint8Array> {
   try {
     const info = await stat(path);
     if (info.isDirectory()) throw new UsageError(`${path} is a folder; give a spec file (spec.json).`);
     if (!info.isFile()) throw new UsageError(`${path} is not a regular file; give a spec file (spec.json).`);
-    if (info.size > MAX_SPEC_FILE_BYTES) {
-      throw new UsageError(`${path} is ${(info.size / 1024 / 1024).toFixed(1)} MB; spec files up to ${MAX_SPEC_FILE_BYTES / 1024 / 1024} MB are read.`);
+    if (info.size > limit) {
+      throw new UsageError(`${path} is ${(info.size / 1024 / 1024).toFixed(1)} MB; files up to ${limit / 1024 / 1024} MB are read.`);
     }
-    return await readFile(path, 'utf8');
+    return new Uint8Array(await readFile(path));
   } catch (err) {
     if (err instanceof UsageError) throw err;
     const code = (err as NodeJS.ErrnoException).code;

@@ -13,12 +13,13 @@ import { SPEC_LIMITS, SpecError, parseSpec } from '../fabric/spec';
 import { appearanceById, REGISTERED_APPEARANCES } from '../image/appearance-registry';
 import { oneLineMessage, quoteUserText } from '../math/user-text';
 import { PhotoError } from '../image/photo-error';
+import { interlacementDump, wovenCells } from '../fabric/woven/woven-cells';
 import { UsageError, argsError } from './cli-error';
 import { loadSpecFile } from './load-spec';
 import { prepareOutputFile } from './output-path';
 
 const USAGE = `usage:
-  yarnlab build  <spec.json> [--set key=value]… [--stats] [--dump centerlines|laps] [--out fabric.obj|fabric.glb|centerlines.csv]
+  yarnlab build  <spec.json | draft.wif | pattern.png> [--set key=value]… [--stats] [--dump centerlines|interlacement|laps] [--out fabric.obj|fabric.glb|centerlines.csv]
   yarnlab maps   <photo.png|jpg> --out <dir> [--threshold 0-255] [--px-per-mm N | --tex N] [--angle DEG] [--crop x,y,w,h]
   yarnlab render <spec.json> --out shot.png [--set key=value]… [--width W --height H --view front|back|side|iso --lighting none|ambient|directional|vsm]
   yarnlab bench  [--json]`;
@@ -99,7 +100,7 @@ async function buildCommand(args: string[]): Promise<number> {
     dump: { type: 'string' },
     out: { type: 'string' },
   });
-  const file = onePositional(positionals, 'spec file (spec.json)');
+  const file = onePositional(positionals, 'spec file (spec.json, draft.wif or pattern.png)');
   const dump = values.dump as string | undefined;
   if (dump !== undefined && !['centerlines', 'laps', 'interlacement'].includes(dump)) {
     throw new UsageError(`--dump ${quoteUserText(dump)} is not a dump; use centerlines, laps (warp knits) or interlacement (woven).`);
@@ -110,6 +111,11 @@ async function buildCommand(args: string[]): Promise<number> {
   if (dump === 'laps' || dump === 'interlacement') {
     const wanted = dump === 'laps' ? 'warp-knit' : 'woven';
     if (spec.kind !== wanted) throw new UsageError(`--dump ${dump} is for ${wanted === 'warp-knit' ? 'warp knits' : 'woven fabrics'}; this spec is a ${spec.kind} (use --dump centerlines).`);
+  }
+  if (dump === 'interlacement' && spec.kind === 'woven') {
+    // the draft's drawdown needs no yarn geometry
+    process.stdout.write(JSON.stringify(interlacementDump(wovenCells(spec))) + '\n');
+    if (out === undefined && !values.stats) return 0;
   }
   if (out !== undefined) await prepareOutputFile(out);
   const fabric = buildFabric(spec);
@@ -194,7 +200,7 @@ async function renderCommand(args: string[]): Promise<number> {
     view: { type: 'string' },
     lighting: { type: 'string' },
   });
-  const file = onePositional(positionals, 'spec file (spec.json)');
+  const file = onePositional(positionals, 'spec file (spec.json, draft.wif or pattern.png)');
   const out = values.out as string | undefined;
   if (!out || !/\.png$/i.test(out)) throw new UsageError('render needs --out shot.png.');
   const width = pixels(values.width as string | undefined, '--width', 1024);

@@ -1,3 +1,4 @@
+import { linearToSrgb, srgbToLinear } from '../math/srgb';
 import type { BuiltFabric, BuiltYarn, YarnRole } from './built-fabric';
 
 /** `--dump centerlines` (DESIGN.md "CLI"): every yarn piece of the whole fabric, mm. */
@@ -114,10 +115,3 @@ export function tintedHex(meanLinear: [number, number, number], tint: string): s
   return '#' + meanLinear.map((m, i) => Math.round(linearToSrgb(Math.min(1, Math.max(0, m * t[i]))) * 255).toString(16).padStart(2, '0')).join('');
 }
 
-function srgbToLinear(c: number): number {
-  return c <= 0.04045 ? c / 12.92 : ((c + 0.055) / 1.055) ** 2.4;
-}
-
-function linearToSrgb(c: number): number {
-  return c <= 0.0031308 ? c * 12.92 : 1.055 * c ** (1 / 2.4) - 0.055;
-}

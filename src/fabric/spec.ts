@@ -99,7 +99,7 @@ function readYarns(top: JsonObject, appearances: AppearanceCatalogue): YarnSpec[
     const appearance = readString(o, 'appearance', path, APPEARANCE_ID, 'an appearance id such as "builtin:fuzzy", "sample:mohair" or "photo:…"', 'builtin:fuzzy');
     const ratio = appearances.coreRatioOf(appearance);
     if (ratio === undefined) {
-      throw new SpecError(join(path, 'appearance'), `${join(path, 'appearance')} "${appearance}" is not loaded; use a built-in yarn (builtin:fuzzy, builtin:smooth, builtin:red), a sample or a photo added in this session.`);
+      throw new SpecError(join(path, 'appearance'), `${join(path, 'appearance')} "${appearance}" is not loaded; use a built-in yarn (builtin:fuzzy, builtin:smooth, builtin:cotton, builtin:red), a sample or a photo added in this session.`);
     }
     const fuzzWidth =
       o.fuzzWidth === undefined || o.fuzzWidth === 'auto'

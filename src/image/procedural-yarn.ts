@@ -648,6 +648,20 @@ export const BUILTIN_YARNS: Record<string, Partial<ProceduralYarnOptions> & { la
     color: [0.5, 0.62, 0.78],
     colorVariation: 0.05,
   },
+  'builtin:cotton': {
+    // near-white and hardly hairy: the base that woven drafts and patterns tint with their colours
+    label: 'Cotton, white (for tinting)',
+    seed: 41,
+    lengthPx: 1024,
+    widthPx: 256,
+    coreRatio: 0.78,
+    plies: 2,
+    twistPerTile: 1,
+    fuzzDensity: 0.4,
+    fuzzLength: 0.1,
+    color: [0.93, 0.92, 0.9],
+    colorVariation: 0.04,
+  },
   'builtin:red': {
     label: 'Red wool',
     seed: 37,

@@ -28,8 +28,10 @@ export interface WovenDims {
   /** crimp heights of weft and warp, mm. */
   hWeft: number;
   hWarp: number;
-  /** the plane floats run in, behind every thread of the cloth, mm (negative). */
+  /** the plane the first weft's floats run in, behind every thread of the cloth, mm (negative). */
   zBack: number;
+  /** how much further back each next weft's floats run (their floats cross behind the cloth), mm. */
+  zBackStep: number;
   /** how far outside the edge end a return turns, in ends (clear of the edge warp). */
   turnOut: number;
 }
@@ -61,16 +63,18 @@ export function wovenDims(spec: WovenSpec): WovenDims {
   const hWeft = R - hWarp;
   // behind the lowest warp (z = −h_warp − r_warp) and the lowest weft (−h_weft − r_weft), by a weft radius and 5%
   const zBack = -1.05 * (Math.max(hWarp + rWarp, hWeft + rWeft) + rWeft);
-  return { sx: spec.warp.spacing, sy: spec.weft.spacing, rWarp, rWeft, hWeft, hWarp, zBack, turnOut: R / spec.warp.spacing };
+  return { sx: spec.warp.spacing, sy: spec.weft.spacing, rWarp, rWeft, hWeft, hWarp, zBack, zBackStep: 2.1 * rWeft, turnOut: R / spec.warp.spacing };
 }
 
 /**
- * A weft's key points in mm with their Hermite tangents. Crossings lie level on the end they
+ * A weft's key points in mm with their Hermite tangents; its floats run `layer` steps behind the
+ * first weft's (the class index: no two wefts' floats share a plane). Crossings lie level on the end they
  * cross (tangent along x); auxiliary points (returns, floats) take the direction from the point
  * before to the point after. Tangent lengths are the shorter neighbouring chord, so short
  * segments next to long floats do not overshoot.
  */
-export function weftKeyArrays(keys: readonly KeyPoint[], dims: WovenDims, from = 0, to = keys.length): { points: Float64Array; tangents: Float64Array } {
+export function weftKeyArrays(keys: readonly KeyPoint[], dims: WovenDims, layer = 0, from = 0, to = keys.length): { points: Float64Array; tangents: Float64Array } {
+  const zFloat = dims.zBack - layer * dims.zBackStep;
   const n = to - from;
   const points = new Float64Array(3 * n);
   const tangents = new Float64Array(3 * n);
@@ -78,7 +82,7 @@ export function weftKeyArrays(keys: readonly KeyPoint[], dims: WovenDims, from =
     const k = keys[i];
     out[o] = k.x * dims.sx;
     out[o + 1] = k.y * dims.sy;
-    out[o + 2] = k.back ? dims.zBack : k.z * dims.hWeft;
+    out[o + 2] = k.back ? zFloat : k.z * dims.hWeft;
   };
   const prev = new Float64Array(3);
   const next = new Float64Array(3);

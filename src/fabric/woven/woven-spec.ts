@@ -4,7 +4,7 @@ import { SPEC_LIMITS, sectionPoints } from '../spec-limits';
 import { isObject, join, readEnum, readNumber, readObject, type JsonObject } from '../spec-reader';
 import type { CommonSpec, RegionKeySpec, RegionsSpec, WeaveSpec, WovenSpec } from '../spec-types';
 import { proxySize } from '../period/tile-plan';
-import { MAX_WEAVE_REPEAT, namedWeave, weaveFromRows, weaveRows } from './weaves';
+import { namedWeave, weaveFromRows, weaveRows } from './weaves';
 import { defaultSpacing } from './woven-geometry';
 import { wovenPlan } from './woven-plan';
 import { samplesPerCrossing } from './woven-strands';
@@ -26,15 +26,19 @@ export function readWovenSection(top: JsonObject, common: CommonSpec): WovenSpec
   const warpIn = top.warp === undefined ? {} : readObject(top.warp, 'warp', WARP_KEYS);
   const weftIn = top.weft === undefined ? {} : readObject(top.weft, 'weft', WEFT_KEYS);
   const warpYarns = readOrder(warpIn, 'warp', ids, [ids[0]]);
-  if (regions && weftIn.yarns !== undefined) throw new SpecError('weft.yarns', 'weft.yarns cannot be given with regions: each region\'s weft yarn is in regions.key.');
-  const weftYarns = regions ? [...new Set(Object.values(regions.key).map((k) => k.yarn))] : readOrder(weftIn, 'weft', ids, [ids[1 % ids.length]]);
+  const regionWefts = regions ? [...new Set(Object.values(regions.key).map((k) => k.yarn))] : null;
+  // (a normalized spec read again says what the regions give: that is not a conflict)
+  if (regionWefts && weftIn.yarns !== undefined && JSON.stringify(weftIn.yarns) !== JSON.stringify(regionWefts)) {
+    throw new SpecError('weft.yarns', 'weft.yarns cannot be given with regions: each region\'s weft yarn is in regions.key.');
+  }
+  const weftYarns = regionWefts ?? readOrder(weftIn, 'weft', ids, [ids[1 % ids.length]]);
   const d = (list: string[]): number => Math.max(...list.map((id) => common.yarns.find((y) => y.id === id)!.coreDiameter));
   const spacing = defaultSpacing(d(warpYarns), d(weftYarns), regions !== undefined);
   const { min, max } = SPEC_LIMITS.loopSize;
   const warp = { yarns: warpYarns, spacing: readNumber(warpIn, 'spacing', 'warp', min, max, spacing.warp) };
   const distinctWefts = new Set(weftYarns).size;
-  const selvedge = readEnum(weftIn, 'selvedge', 'weft', ['turn', 'cut'] as const, distinctWefts > 1 ? 'cut' : 'turn');
-  if (regions && weftIn.selvedge !== undefined) throw new SpecError('weft.selvedge', 'weft.selvedge is for an ordinary cloth; a region pattern\'s wefts always turn back at their regions\' edges.');
+  const selvedge = readEnum(weftIn, 'selvedge', 'weft', ['turn', 'cut'] as const, distinctWefts > 1 && !regions ? 'cut' : 'turn');
+  if (regions && weftIn.selvedge !== undefined && weftIn.selvedge !== 'turn') throw new SpecError('weft.selvedge', 'weft.selvedge is for an ordinary cloth; a region pattern\'s wefts always turn back at their regions\' edges.');
   const weft = { yarns: weftYarns, spacing: readNumber(weftIn, 'spacing', 'weft', min, max, spacing.weft), selvedge };
   const spec: WovenSpec = { ...common, kind: 'woven', ends: common.wales, picks: common.courses, weave, warp, weft };
   if (regions) spec.regions = regions;
@@ -54,38 +58,21 @@ export function readWeave(raw: unknown, path: string, fallback?: string): WeaveS
   const o = readObject(raw, path, ['preset', 'rows']);
   if (o.rows === undefined) return readWeave(o.preset, path);
   const rows = o.rows;
-  if (!Array.isArray(rows) || rows.length === 0 || rows.length > MAX_WEAVE_REPEAT) {
-    throw new SpecError(join(path, 'rows'), `${join(path, 'rows')} must be 1–${MAX_WEAVE_REPEAT} rows of the weave (top row = last pick), each a string of "+" (weft over) and "-" (weft under) or an array of 1 and −1, got ${describeValue(rows)}.`);
+  if (!Array.isArray(rows) || rows.length === 0 || rows.length > SPEC_LIMITS.size.max) {
+    throw new SpecError(join(path, 'rows'), `${join(path, 'rows')} must be 1–${SPEC_LIMITS.size.max} rows of the weave (top row = last pick), each a string of "+" (weft over) and "-" (weft under) or an array of 1 and −1, got ${describeValue(rows)}.`);
   }
   for (let i = 0; i < rows.length; i++) {
     const r = rows[i];
     if (typeof r !== 'string' && !Array.isArray(r)) throw new SpecError(join(join(path, 'rows'), i), `${join(join(path, 'rows'), i)} must be a string of "+" and "-" or an array of 1 and −1, got ${describeValue(r)}.`);
-    if (r.length > MAX_WEAVE_REPEAT) throw new SpecError(join(join(path, 'rows'), i), `${join(join(path, 'rows'), i)} has ${r.length} cells; a weave repeats within ${MAX_WEAVE_REPEAT} ends.`);
+    if (r.length > SPEC_LIMITS.size.max) throw new SpecError(join(join(path, 'rows'), i), `${join(join(path, 'rows'), i)} has ${r.length} cells; a weave (a whole draft, at most) spans ${SPEC_LIMITS.size.max} ends.`);
   }
   const w = weaveFromRows(rows as Array<string | number[]>);
   if (typeof w === 'string') throw new SpecError(join(path, 'rows'), `${join(path, 'rows')}: ${w}.`);
   if (w.cells.includes(0)) throw new SpecError(join(path, 'rows'), `${join(path, 'rows')}: a weave crosses every end on every pick, so "." (absent) has no place in it; a region pattern leaves a weft out where its region ends.`);
-  checkInterlaces(w, join(path, 'rows'));
   const preset = typeof o.preset === 'string' ? o.preset : null;
   return { preset, rows: weaveRows(w) };
 }
 
-/** Every end and every pick must interlace somewhere in the repeat, or that thread floats loose across the whole cloth. */
-function checkInterlaces(w: { ends: number; picks: number; cells: Int8Array }, path: string): void {
-  for (let e = 0; e < w.ends; e++) {
-    let over = false;
-    let under = false;
-    for (let p = 0; p < w.picks; p++) {
-      if (w.cells[p * w.ends + e] > 0) over = true;
-      else under = true;
-    }
-    if (!over || !under) throw new SpecError(path, `${path}: column ${e + 1} never changes side (the end would lie loose on one face of the whole cloth); every end needs a "+" and a "-".`);
-  }
-  for (let p = 0; p < w.picks; p++) {
-    const row = w.cells.subarray(p * w.ends, (p + 1) * w.ends);
-    if (!row.includes(1) || !row.includes(-1)) throw new SpecError(path, `${path}: row ${w.picks - p} never changes side (the pick would lie loose on one face); every row needs a "+" and a "-".`);
-  }
-}
 
 function readOrder(o: JsonObject, path: string, ids: string[], fallback: string[]): string[] {
   const p = join(path, 'yarns');

@@ -78,7 +78,7 @@ export function wovenStrands(spec: WovenSpec, plan: WovenPlan, appearanceOf: (ya
   const wefts = plan.mode === 'cut' ? spec.picks : trajectories.length;
   // the weft pieces: a pick at a time, and where a pick passes from one band of ends to the next
   trajectories.forEach((t, w) => {
-    const { points, tangents } = weftKeyArrays(t.keys, dims);
+    const { points, tangents } = weftKeyArrays(t.keys, dims, t.cls);
     const line = sample(points, tangents);
     const yarn = cells.classYarn[t.cls];
     let start = 0;
