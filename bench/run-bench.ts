@@ -5,6 +5,7 @@ import { medianMs } from './stats';
 import { printPhotoBench, runPhotoBench } from './photo-bench';
 import { printResponsivenessBench, runResponsivenessBench } from './responsiveness-bench';
 import { printWarpBench, runWarpBench } from './warp-bench';
+import { printWovenBench, runWovenBench } from './woven-bench';
 import { BENCH_POOL_LIMIT, plainSpec, runTable1, type LoopByLoopResult, type Table1Result } from './table1';
 import { PAPER_TABLE1, table1Markdown, table1MemoryLine, table1TargetLines } from './table1-format';
 
@@ -83,15 +84,17 @@ export async function runBench(options: { json: boolean; runs?: number }): Promi
   const table1 = runTable1(loopByLoop, { runs, log: options.json ? undefined : (line) => process.stderr.write(line + '\n') });
   const photo = runPhotoBench({ runs });
   const warp = runWarpBench({ runs });
+  const woven = runWovenBench({ runs });
   const responsiveness = await runResponsivenessBench();
   if (options.json) {
     const t1 = { ...table1, loopByLoopRuns: runs, markdown: table1Markdown(table1.rows), targets: table1TargetLines(table1.rows), memory: table1MemoryLine(table1.rows) };
-    process.stdout.write(JSON.stringify({ runs, machine: `${process.platform} ${process.arch}, node ${process.version}`, jersey: rows, table1: t1, photo, warp, responsiveness }, null, 2) + '\n');
+    process.stdout.write(JSON.stringify({ runs, machine: `${process.platform} ${process.arch}, node ${process.version}`, jersey: rows, table1: t1, photo, warp, woven, responsiveness }, null, 2) + '\n');
   } else {
     printTable(rows, runs);
     printTable1(table1, runs);
     printPhotoBench(photo);
     printWarpBench(warp);
+    printWovenBench(woven);
     printResponsivenessBench(responsiveness);
   }
   return rows;

@@ -7,13 +7,10 @@
  * included) and the warm rebuild with recycled storage (a slider), median of several runs.
  * Target: warm ≤ 150 ms.
  */
-import { execFileSync } from 'node:child_process';
-import { join } from 'node:path';
-import { buildFabric, releaseFabric } from '../src/image/registered-build';
 import { parseSpec } from '../src/fabric/spec';
 import { WARP_KNIT_PRESETS } from '../src/fabric/warp-knit/presets';
 import { REGISTERED_APPEARANCES } from '../src/image/appearance-registry';
-import { medianMs } from './stats';
+import { childFirstBuildMs, timedFirstBuild, warmRebuild } from './fabric-case';
 
 export const WARP_BENCH_TARGET_MS = 150;
 
@@ -53,10 +50,7 @@ export function powernetSpec(replicate: 'auto' | 'never' = 'auto') {
 /** The first build of this process, in ms (run as a child: `node bin/… --warp-first-build`). */
 export function firstBuildMs(replicate: 'auto' | 'never'): number {
   const spec = powernetSpec(replicate);
-  buildFabric(parseSpec({ ...spec, wales: 2, courses: 2 }, REGISTERED_APPEARANCES)); // appearances generated, modules loaded
-  const t0 = performance.now();
-  buildFabric(spec);
-  return performance.now() - t0;
+  return timedFirstBuild(spec, parseSpec({ ...spec, wales: 2, courses: 2 }, REGISTERED_APPEARANCES));
 }
 
 export function runWarpBench(options: { runs?: number } = {}): WarpBenchResult[] {
@@ -64,16 +58,8 @@ export function runWarpBench(options: { runs?: number } = {}): WarpBenchResult[]
 }
 
 function runCase(replicate: 'auto' | 'never', runs: number): WarpBenchResult {
-  const script = `import('./bench/warp-bench.ts').then((m) => process.stdout.write(String(m.firstBuildMs('${replicate}'))))`;
-  const root = join(import.meta.dirname, '..');
-  const first = Number(execFileSync(process.execPath, ['--import', 'tsx', '-e', script], { cwd: root, encoding: 'utf8' }));
-  const spec = powernetSpec(replicate);
-  let built = buildFabric(spec);
-  const warmMs = medianMs(runs, () => {
-    releaseFabric(built);
-    built = buildFabric(spec);
-  });
-  const s = built.stats;
+  const first = childFirstBuildMs('bench/warp-bench.ts', 'firstBuildMs', replicate);
+  const { warmMs, stats: s } = warmRebuild(powernetSpec(replicate), runs);
   const result: WarpBenchResult = {
     fabric: '100 × 100 4-bar powernet, elastane drawn 0.3',
     replicate,
@@ -83,11 +69,10 @@ function runCase(replicate: 'auto' | 'never', runs: number): WarpBenchResult {
     vertices: s.vertices,
     controlPoints: s.controlPoints,
     firstBuildMs: Math.round(first),
-    warmMs: Math.round(warmMs * 10) / 10,
+    warmMs,
     runs,
     targetMs: WARP_BENCH_TARGET_MS,
   };
-  releaseFabric(built);
   return result;
 }
 
