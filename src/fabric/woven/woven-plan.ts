@@ -37,9 +37,10 @@ export function wovenPlan(spec: WovenSpec): WovenPlan {
     return { cells, dims, mode, trajectories, period: null, tiles: null, replicated: false, loops: crossings, controlPoints: keys + crossings, yarnPieces: trajectories.length + spec.ends, grid };
   }
   const period = wovenPeriod(spec, mode);
-  // a return at the selvedge reaches a turn outside the edge end, and a crossing's tangent looks one
-  // thread on: one border thread each side keeps every tile's key points those of the whole cloth
-  const tiles = planTiles(spec.ends, spec.picks, period, { wales: 1, courses: 1 });
+  // A weft crossing's tangent looks one end on each side, and a piece ends on the first crossing of
+  // the next band: two border ends each side keep that crossing's neighbours the whole cloth's
+  // (not the selvedge return's). Picks are cut one by one, so one border pick does.
+  const tiles = planTiles(spec.ends, spec.picks, period, { wales: 2, courses: 1 });
   const wanted = spec.replicate === 'always' || (spec.replicate === 'auto' && crossings > AUTO_REPLICATE_CROSSINGS);
   // a weft of trajectories has one return between consecutive picks of its yarn
   const returns = mode === 'cut' ? 0 : spec.picks - cells.classes;
