@@ -10,6 +10,20 @@ import type { FabricSpec, FabricStats } from '../src/fabric/spec-types';
 import { buildFabric, releaseFabric } from '../src/image/registered-build';
 import { medianMs } from './stats';
 
+/** What a family bench reports per fabric. */
+export interface FabricBenchResult {
+  fabric: string;
+  replicated: boolean;
+  instances: number;
+  storedVertices: number;
+  vertices: number;
+  controlPoints: number;
+  firstBuildMs: number;
+  warmMs: number;
+  runs: number;
+  targetMs: number;
+}
+
 /** `fn(arg)` of the bench module `module` (a path from the repository root) in a fresh Node process: its first-build ms. */
 export function childFirstBuildMs(module: string, fn: string, arg: string): number {
   const script = `import('./${module}').then((m) => process.stdout.write(String(m.${fn}(${JSON.stringify(arg)}))))`;

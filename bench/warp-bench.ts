@@ -10,22 +10,12 @@
 import { parseSpec } from '../src/fabric/spec';
 import { WARP_KNIT_PRESETS } from '../src/fabric/warp-knit/presets';
 import { REGISTERED_APPEARANCES } from '../src/image/appearance-registry';
-import { childFirstBuildMs, timedFirstBuild, warmRebuild } from './fabric-case';
+import { childFirstBuildMs, timedFirstBuild, warmRebuild, type FabricBenchResult } from './fabric-case';
 
 export const WARP_BENCH_TARGET_MS = 150;
 
-export interface WarpBenchResult {
-  fabric: string;
+export interface WarpBenchResult extends FabricBenchResult {
   replicate: 'auto' | 'never';
-  replicated: boolean;
-  instances: number;
-  storedVertices: number;
-  vertices: number;
-  controlPoints: number;
-  firstBuildMs: number;
-  warmMs: number;
-  runs: number;
-  targetMs: number;
 }
 
 export function powernetSpec(replicate: 'auto' | 'never' = 'auto') {

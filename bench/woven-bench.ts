@@ -9,25 +9,14 @@ import { parseSpec } from '../src/fabric/spec';
 import type { FabricSpec } from '../src/fabric/spec-types';
 import { segmentFillingDocument } from '../src/fabric/woven/presets';
 import { REGISTERED_APPEARANCES } from '../src/image/appearance-registry';
-import { childFirstBuildMs, timedFirstBuild, warmRebuild } from './fabric-case';
+import { childFirstBuildMs, timedFirstBuild, warmRebuild, type FabricBenchResult } from './fabric-case';
 
 export const WOVEN_BENCH_TARGET_MS = 250;
 const MESH = { samplesPerLoop: 24, radialSegments: 8 };
 
 export type WovenCase = 'twill-auto' | 'twill-never' | 'segment-filling';
 
-export interface WovenBenchResult {
-  fabric: string;
-  replicated: boolean;
-  instances: number;
-  storedVertices: number;
-  vertices: number;
-  controlPoints: number;
-  firstBuildMs: number;
-  warmMs: number;
-  runs: number;
-  targetMs: number;
-}
+export type WovenBenchResult = FabricBenchResult;
 
 export function wovenBenchSpec(which: WovenCase, size = 200): FabricSpec {
   if (which === 'segment-filling') return parseSpec({ ...segmentFillingDocument(size), mesh: MESH }, REGISTERED_APPEARANCES);
