@@ -70,7 +70,7 @@ describe('FabricSpec v1', () => {
     [{ ...MINIMAL, loop: { width: 'wide' } }, 'loop.width must be a number 0.05–200, got "wide".'],
     [{ version: 1, kind: 'woven', weave: 'twill 1/1' }, 'weave "twill 1/1" is not a weave: a twill needs at least 3 ends'],
     [{ version: 1, kind: 'woven', ends: 10, wales: 12 }, 'ends is 10 but wales is 12'],
-    [{ version: 1, kind: 'woven', weave: { rows: ['+-', '+-'] } }, 'weave.rows: column 1 never changes side'],
+    [{ version: 1, kind: 'woven', weave: { rows: ['+-', '+'] } }, 'weave.rows: row 2 has 1 cells, row 1 has 2'],
     [{ ...MINIMAL, wales: 2000, courses: 2000 }, 'over the limit of 20,000,000'],
     [[1, 2], 'the spec must be a JSON object, got an array.'],
   ])('rejects %j with one sentence naming the path', (input, expected) => {
