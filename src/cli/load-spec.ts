@@ -32,8 +32,10 @@ async function wifDocument(path: string): Promise<unknown> {
   const text = await readSpecText(path, MAX_WIF_BYTES);
   try {
     const draft = readWif(text);
-    for (const w of draft.warnings) process.stderr.write(`warning: ${path}: ${w}\n`);
-    return wifSpecDocument(draft, path, baseMean());
+    const warnings = [...draft.warnings];
+    const doc = wifSpecDocument(draft, path, baseMean(), warnings);
+    for (const w of warnings) process.stderr.write(`warning: ${path}: ${w}\n`);
+    return doc;
   } catch (err) {
     if (err instanceof WifError) throw new UsageError(`${path}: ${err.message}`);
     throw err;

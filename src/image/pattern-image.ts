@@ -35,7 +35,8 @@ export class PatternError extends Error {
   }
 }
 
-export const MAX_PATTERN_COLORS = 16;
+/** Region colours a pattern may have: a weft yarn each, and the warp's, within the spec's 16 yarns. */
+export const MAX_PATTERN_COLORS = 15;
 export const MAX_PATTERN_SIDE = 2000;
 /** CIELAB ΔE76 (2.3 is a just-noticeable difference): JPEG noise of ±6 per channel merges, distinct yarn colours do not. */
 export const DEFAULT_PATTERN_TOLERANCE = 10;
@@ -235,5 +236,5 @@ function meanRgb(binCluster: Int32Array, sum: Float64Array, weight: Float64Array
 }
 
 function tooMany(name: string, found: string, cap: number): PatternError {
-  return new PatternError(`${name} has ${found} distinct colours after merging near-identical shades, more than the ${cap} yarn colours a pattern may use; reduce its palette (posterize it to ${cap} colours or fewer) and try again.`);
+  return new PatternError(`${name} has ${found} distinct colours after merging near-identical shades, more than the ${cap} region colours a pattern may use (a weft yarn each, besides the warp); reduce its palette (posterize it to ${cap} colours or fewer) and try again.`);
 }

@@ -659,8 +659,8 @@ export const BUILTIN_YARNS: Record<string, Partial<ProceduralYarnOptions> & { la
     twistPerTile: 1,
     fuzzDensity: 0.4,
     fuzzLength: 0.1,
-    color: [0.93, 0.92, 0.9],
-    colorVariation: 0.04,
+    color: [1, 1, 1],
+    colorVariation: 0.02,
   },
   'builtin:red': {
     label: 'Red wool',

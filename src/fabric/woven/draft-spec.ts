@@ -1,5 +1,6 @@
 import { linearToSrgb, srgbToLinear } from '../../math/srgb';
 import { SPEC_LIMITS } from '../spec-limits';
+import { defaultSpacing } from './woven-geometry';
 import { drawdown, type Rgb, type WifDraft } from './wif/wif-draft';
 import { WifError } from './wif/wif-sections';
 
@@ -35,9 +36,9 @@ interface YarnDoc {
 /**
  * A WIF draft as a woven spec: its drawdown as the weave (the cloth is the draft, end for end),
  * a yarn per warp and per weft colour and thickness, spacing the mean of the draft's (or the
- * default). Throws WifError when the draft is larger than a spec builds or has too many colours.
+ * default, and never closer than round yarns lie: a note goes to `warnings`). Throws WifError when the draft is larger than a spec builds or has too many colours.
  */
-export function wifSpecDocument(d: WifDraft, name: string, baseMean: Linear): Record<string, unknown> {
+export function wifSpecDocument(d: WifDraft, name: string, baseMean: Linear, warnings?: string[]): Record<string, unknown> {
   const { max } = SPEC_LIMITS.size;
   if (d.ends > max || d.picks > max) throw new WifError(`${name} has ${d.ends} ends × ${d.picks} picks; at most ${max} of each are built.`);
   const yarns: YarnDoc[] = [];
@@ -73,8 +74,17 @@ export function wifSpecDocument(d: WifDraft, name: string, baseMean: Linear): Re
   };
   const ws = mean(d.warpSpacing);
   const fs = mean(d.weftSpacing);
-  if (ws !== undefined) (doc.warp as Record<string, unknown>).spacing = clampSpacing(ws);
-  if (fs !== undefined) (doc.weft as Record<string, unknown>).spacing = clampSpacing(fs);
+  // round yarns cannot lie closer than the default spacing for their diameters (the draft's may
+  // assume flattened ones): the cloth is spaced out to that, and the weaver told
+  const dia = (ids: string[]): number => Math.max(...ids.map((id) => yarns.find((y) => y.id === id)!.coreDiameter));
+  const least = defaultSpacing(dia(warp), dia(weft), false);
+  const spaced = (side: 'warp' | 'weft', given: number | undefined, min: number): void => {
+    if (given === undefined) return;
+    if (given < min) warnings?.push(`[${side.toUpperCase()}] Spacing: ${given} mm is closer than round ${side} yarns of these thicknesses lie; spaced at ${min} mm.`);
+    (doc[side] as Record<string, unknown>).spacing = clampSpacing(Math.max(given, min));
+  };
+  spaced('warp', ws, least.warp);
+  spaced('weft', fs, least.weft);
   return doc;
 }
 

@@ -7,7 +7,7 @@ import type { WovenCells } from './woven-cells';
  * Weft = [P1(X, Y, Z), …, N(…), Q(…), …] are recorded in order, X the end, Y the pick, Z the
  * interlacement (1 weft over, −1 under) of its cell.
  */
-export type KeyKind = 'crossing' | 'return' | 'float';
+export type KeyKind = 'crossing' | 'return' | 'step' | 'float';
 
 export interface KeyPoint {
   kind: KeyKind;
@@ -15,7 +15,7 @@ export interface KeyPoint {
   x: number;
   /** pick (fractional for auxiliary points). */
   y: number;
-  /** −1…1: the side of the cloth (crossings ±1); a float lies behind the cloth (`back`). */
+  /** −1…1: the side of the cloth (crossings ±1); off the cloth (`back`: floats, carries) ≤ −1 behind it, ≥ 1 in front (beyond 1: further off, in float-plane steps). */
   z: number;
   back: boolean;
   /** crossings: the travel direction in the row (+1 rightward, −1 leftward); auxiliary points: the side they turn out to. */
@@ -74,13 +74,18 @@ export function rowSegments(cells: WovenCells, cls: number, pick: number): Segme
 }
 
 /**
- * Where a return's auxiliary point lies outside the edge end, in ends: the yarn must clear the
- * edge warp (its centre r_warp + r_weft from the warp's) — Eq. 2's X midpoint would put it inside
- * the edge end. Set by the geometry (woven-geometry.ts).
+ * Where auxiliary points go, in ends (woven-geometry.ts sets them): a return turns `turnOut`
+ * outside the edge end (clear of the edge warp: Eq. 2's X midpoint would put it inside the end);
+ * beyond the selvedge each weft turns `selvedgeStep` further out than the one before it, so
+ * several shuttles' turns and carries at one edge lie side by side.
  */
 export interface TrajectoryOptions {
   turnOut: number;
+  selvedgeStep: number;
 }
+
+/** How far a float's first and last points move off their pick, in picks: the float leaving a gap passes the one arriving in it. */
+export const FLOAT_OFFSET = 0.35;
 
 /** Every class's weft, in class order (one weft per class: each region woven by one continuous yarn). */
 export function weftTrajectories(cells: WovenCells, options: TrajectoryOptions): WeftTrajectory[] {
@@ -99,10 +104,11 @@ function classTrajectory(cells: WovenCells, cls: number, options: TrajectoryOpti
   for (let p = 0; p < cells.picks; p++) {
     const segs = rowSegments(cells, cls, p);
     if (segs.length === 0) continue;
-    // Eq. 1: start at the row's end nearer the previous row's last point (the first row from the left)
+    // Eq. 1: start at the row's end nearer the previous row's last point (the first row from the
+    // left); a row of one cell is woven the other way round from the last, so the weft turns back
     const qm = segs[0].from;
     const qn = segs[segs.length - 1].to;
-    const rightward = last === null || nextRowStart(last.x, qm, qn) === 'Qm';
+    const rightward = last === null ? true : qm === qn ? last.dir < 0 : nextRowStart(last.x, qm, qn) === 'Qm';
     const dir = rightward ? 1 : -1;
     const ordered = rightward ? segs : [...segs].reverse();
     for (let i = 0; i < ordered.length; i++) {
@@ -110,7 +116,7 @@ function classTrajectory(cells: WovenCells, cls: number, options: TrajectoryOpti
       const first = rightward ? seg.from : seg.to;
       const lastEnd = rightward ? seg.to : seg.from;
       const Q: KeyPoint = { kind: 'crossing', x: first, y: p, z: z(first, p), back: false, dir };
-      if (last !== null) keys.push(...connect(last, Q, i === 0 ? rowTurnSide(last, Q) : dir, i > 0, options));
+      if (last !== null) keys.push(...connect(last, Q, i > 0, cls, cells.ends, cells.classes, options));
       for (let e = first; ; e += dir) {
         keys.push({ kind: 'crossing', x: e, y: p, z: z(e, p), back: false, dir });
         if (e === lastEnd) break;
@@ -121,34 +127,69 @@ function classTrajectory(cells: WovenCells, cls: number, options: TrajectoryOpti
   return keys;
 }
 
-/** Which way a turn between rows goes out: the way the weft was travelling (it turns past its last end). */
-function rowTurnSide(P: KeyPoint, Q: KeyPoint): number {
-  return Q.x === P.x ? P.dir : Math.sign(Q.x - P.x) || P.dir;
-}
-
 /**
- * The auxiliary points between the last crossing P and the next Q. A return (Q in the next row,
- * or the same column rows further up) gets Eq. 2's N, pushed out past the edge end. A float —
- * to a distant cell, or between two segments of one row — runs behind the cloth: down under the
- * end next to P, along the back through N, and up under the end next to Q.
+ * The auxiliary points between the last crossing P and the next Q (Eq. 2's N and the float's).
+ *  - A return (Q in the next row, the weft reversing, Q within an end of P): N pushed out past
+ *    the edge on the side the weft was travelling — past the edge of the row that reaches less
+ *    far, so that on a stepped edge two regions' returns between the same rows keep a gap apart.
+ *  - A step (the next row, within an end, the same direction): N as Eq. 2 gives it, in the gap
+ *    between the ends (or, on the same end, round it).
+ *  - A carry (Q in the same column further up): N out past the edge end, off the cloth — behind
+ *    it for the even layers, in front for the odd ones, so two shuttles' carries at a selvedge pass.
+ *  - A float (to a distant cell, or another segment of the row): behind the cloth, down under
+ *    the end next to P, through N, and up under the end next to Q, off its pick by FLOAT_OFFSET so
+ *    that one weft's float leaving a gap passes another's arriving in it.
  */
-function connect(P: KeyPoint, Q: KeyPoint, side: number, sameRow: boolean, options: TrajectoryOptions): KeyPoint[] {
+function connect(P: KeyPoint, Q: KeyPoint, sameRow: boolean, layer: number, ends: number, classes: number, options: TrajectoryOptions): KeyPoint[] {
   const dx = Q.x - P.x;
-  if (!sameRow && Math.abs(dx) <= 1) {
-    const n = auxiliaryPoint(P, Q);
-    // a return that changes sides (N on the mid-plane) passes the edge end beside it; one that goes
-    // round to the other face and back sweeps a wider arc, and turns half as far out again
-    const reach = n.z === 0 ? options.turnOut : 1.5 * options.turnOut;
-    const out = side > 0 ? Math.max(P.x, Q.x) + reach : Math.min(P.x, Q.x) - reach;
-    return [{ kind: 'return', x: out, y: n.y, z: n.z, back: false, dir: side }];
-  }
-  const s = Math.sign(dx) || side;
+  const dy = Q.y - P.y;
   const n = auxiliaryPoint(P, Q);
+  const past = (edge: number, side: number, reach: number): number => {
+    const x = edge + side * reach;
+    return x < 0 || x > ends - 1 ? x + side * layer * options.selvedgeStep : x;
+  };
+  // a return that changes sides (N on the mid-plane) passes the edge end beside it; one that goes
+  // round to the other face and back sweeps a wider arc, and turns half as far out again
+  const turn = (n.z === 0 ? 1 : 1.5) * options.turnOut;
+  if (!sameRow && dy === 1) {
+    if (Q.dir === P.dir && Math.abs(dx) <= 1) {
+      const x = dx === 0 ? past(P.x, -P.dir, options.turnOut) : n.x;
+      return [{ kind: 'step', x, y: n.y, z: n.z, back: false, dir: P.dir }];
+    }
+    if (Q.dir !== P.dir) {
+      // the weft reverses: it turns round Q's end from the side it was travelling to
+      if (Math.abs(dx) <= 1 && Math.sign(dx) !== P.dir) return [{ kind: 'return', x: past(Q.x, P.dir, turn), y: n.y, z: n.z, back: false, dir: P.dir }];
+      if (Math.sign(dx) === P.dir) {
+        // Q further out: along the back under the ends up to Q, and up round its end from outside
+        return [
+          { kind: 'float', x: P.x + P.dir, y: P.y + FLOAT_OFFSET, z: -1, back: true, dir: P.dir },
+          { kind: 'float', x: past(Q.x, P.dir, 1.5 * options.turnOut), y: n.y, z: -1, back: true, dir: P.dir },
+        ];
+      }
+      // Q further in: round P's own end to the back, then along the back to Q
+      return [
+        { kind: 'float', x: past(P.x, P.dir, 1.5 * options.turnOut), y: P.y + 0.5 * FLOAT_OFFSET, z: -1, back: true, dir: P.dir },
+        { kind: 'float', x: (P.x + Q.x) / 2, y: n.y, z: -1, back: true, dir: -P.dir },
+        { kind: 'float', x: Q.x - Math.sign(dx), y: Q.y - FLOAT_OFFSET, z: -1, back: true, dir: -P.dir },
+      ];
+    }
+  }
+  if (Math.abs(dx) <= 1) {
+    // a carry: beyond the selvedge, outside every weft's returns there (it passes them all)
+    const edge = P.dir > 0 ? Math.max(P.x, Q.x) : Math.min(P.x, Q.x);
+    let x = edge + P.dir * 2 * options.turnOut;
+    if (x < 0 || x > ends - 1) x += P.dir * (classes + layer) * options.selvedgeStep;
+    return [{ kind: 'float', x, y: n.y, z: layer % 2 === 0 ? -1 : 1, back: true, dir: P.dir }];
+  }
+  const s = Math.sign(dx);
   const mid: KeyPoint = { kind: 'float', x: n.x, y: n.y, z: -1, back: true, dir: s };
   if (Math.abs(dx) <= 2) return [mid];
+  // between rows the float leaves toward Q's row and arrives from P's; within a row it leaves below
+  // its pick and arrives above it (away from a weft coming up from the row below into that gap)
+  const off = dy === 0 ? -FLOAT_OFFSET : Math.sign(dy) * FLOAT_OFFSET;
   return [
-    { kind: 'float', x: P.x + s, y: P.y, z: -1, back: true, dir: s },
+    { kind: 'float', x: P.x + s, y: P.y + off, z: -1, back: true, dir: s },
     mid,
-    { kind: 'float', x: Q.x - s, y: Q.y, z: -1, back: true, dir: s },
+    { kind: 'float', x: Q.x - s, y: Q.y - off, z: -1, back: true, dir: s },
   ];
 }

@@ -18,6 +18,9 @@ export const WARP_CRIMP = 0.4;
  */
 export const SPACING_OVER_DIAMETERS = 1.25;
 
+/** The tangent of a crossing next to a turn back, relative to the plain one. */
+const CURL = 0.3;
+
 export interface WovenDims {
   /** end and pick spacing, mm. */
   sx: number;
@@ -25,15 +28,23 @@ export interface WovenDims {
   /** the thickest warp and weft radii, mm. */
   rWarp: number;
   rWeft: number;
-  /** crimp heights of weft and warp, mm. */
-  hWeft: number;
-  hWarp: number;
+  /** per end of the warp order and per weft class, the yarn's radius (a crossing's crimp is its two yarns'). */
+  warpRadius: number[];
+  classRadius: number[];
   /** the plane the first weft's floats run in, behind every thread of the cloth, mm (negative). */
   zBack: number;
   /** how much further back each next weft's floats run (their floats cross behind the cloth), mm. */
   zBackStep: number;
   /** how far outside the edge end a return turns, in ends (clear of the edge warp). */
   turnOut: number;
+  /** beyond the selvedge, how much further out each next weft turns, in ends. */
+  selvedgeStep: number;
+}
+
+/** The crimp heights at a crossing of a warp of radius rw and a weft of radius rf: they touch, the warp taking WARP_CRIMP. */
+export function crimp(rw: number, rf: number): { hWarp: number; hWeft: number } {
+  const R = rw + rf;
+  return { hWarp: WARP_CRIMP * R, hWeft: (1 - WARP_CRIMP) * R };
 }
 
 /** Diameters of the thickest warp and weft yarns a spec uses. */
@@ -54,16 +65,26 @@ export function defaultSpacing(warp: number, weft: number, regions: boolean): { 
   return { warp: round(regions ? Math.max(wave, 1.05 * (warp + 2 * weft)) : wave), weft: round(wave) };
 }
 
-export function wovenDims(spec: WovenSpec): WovenDims {
+export function wovenDims(spec: WovenSpec, classYarn: readonly number[]): WovenDims {
   const d = threadDiameters(spec);
   const rWarp = d.warp / 2;
   const rWeft = d.weft / 2;
-  const R = rWarp + rWeft;
-  const hWarp = WARP_CRIMP * R;
-  const hWeft = R - hWarp;
+  const { hWarp, hWeft } = crimp(rWarp, rWeft);
   // behind the lowest warp (z = −h_warp − r_warp) and the lowest weft (−h_weft − r_weft), by a weft radius and 5%
   const zBack = -1.05 * (Math.max(hWarp + rWarp, hWeft + rWeft) + rWeft);
-  return { sx: spec.warp.spacing, sy: spec.weft.spacing, rWarp, rWeft, hWeft, hWarp, zBack, zBackStep: 2.1 * rWeft, turnOut: R / spec.warp.spacing };
+  const radius = (id: string): number => spec.yarns.find((y) => y.id === id)!.coreDiameter / 2;
+  return {
+    sx: spec.warp.spacing,
+    sy: spec.weft.spacing,
+    rWarp,
+    rWeft,
+    warpRadius: spec.warp.yarns.map(radius),
+    classRadius: classYarn.map((y) => spec.yarns[y].coreDiameter / 2),
+    zBack,
+    zBackStep: 2.1 * rWeft,
+    turnOut: (rWarp + rWeft) / spec.warp.spacing,
+    selvedgeStep: (2.1 * rWeft) / spec.warp.spacing,
+  };
 }
 
 /**
@@ -75,6 +96,9 @@ export function wovenDims(spec: WovenSpec): WovenDims {
  */
 export function weftKeyArrays(keys: readonly KeyPoint[], dims: WovenDims, layer = 0, from = 0, to = keys.length): { points: Float64Array; tangents: Float64Array } {
   const zFloat = dims.zBack - layer * dims.zBackStep;
+  const rf = dims.classRadius[layer];
+  // a crossing lies on its end's warp; an auxiliary point between the ends, at the thickest warp's crimp
+  const hWeft = (k: KeyPoint): number => crimp(k.kind === 'crossing' ? dims.warpRadius[k.x % dims.warpRadius.length] : dims.rWarp, rf).hWeft;
   const n = to - from;
   const points = new Float64Array(3 * n);
   const tangents = new Float64Array(3 * n);
@@ -82,7 +106,7 @@ export function weftKeyArrays(keys: readonly KeyPoint[], dims: WovenDims, layer 
     const k = keys[i];
     out[o] = k.x * dims.sx;
     out[o + 1] = k.y * dims.sy;
-    out[o + 2] = k.back ? zFloat : k.z * dims.hWeft;
+    out[o + 2] = k.back ? Math.sign(k.z) * (-zFloat + (Math.abs(k.z) - 1) * dims.zBackStep) : k.z * hWeft(k);
   };
   const prev = new Float64Array(3);
   const next = new Float64Array(3);
@@ -103,7 +127,10 @@ export function weftKeyArrays(keys: readonly KeyPoint[], dims: WovenDims, layer 
     const len = Number.isFinite(nearest) ? nearest : dims.sx;
     const k = keys[g];
     if (k.kind === 'crossing') {
-      tangents[o] = k.dir * Math.min(len, dims.sx);
+      // a weft that turns back right after (or right before) this crossing curls round its end:
+      // a short tangent keeps the curl tight against the end instead of sweeping through it
+      const back = (hasNext && keys[g + 1].kind !== 'crossing' && Math.sign(next[0] - points[o]) === -k.dir) || (hasPrev && keys[g - 1].kind !== 'crossing' && Math.sign(points[o] - prev[0]) === -k.dir);
+      tangents[o] = k.dir * Math.min(len, dims.sx) * (back ? CURL : 1);
       continue;
     }
     const a = hasPrev ? prev : points.subarray(o, o + 3);
@@ -119,8 +146,9 @@ export function weftKeyArrays(keys: readonly KeyPoint[], dims: WovenDims, layer 
   return { points, tangents };
 }
 
-/** End e's key points over picks [from, to): at every pick, on the other side of the weft there. */
-export function warpKeyArrays(interlacement: Int8Array, ends: number, e: number, from: number, to: number, dims: WovenDims): { points: Float64Array; tangents: Float64Array } {
+/** End e's key points over picks [from, to): at every pick, on the other side of the weft there (classOf: which weft). */
+export function warpKeyArrays(interlacement: Int8Array, classOf: Uint8Array, ends: number, e: number, from: number, to: number, dims: WovenDims): { points: Float64Array; tangents: Float64Array } {
+  const rw = dims.warpRadius[e % dims.warpRadius.length];
   const n = to - from;
   const points = new Float64Array(3 * n);
   const tangents = new Float64Array(3 * n);
@@ -128,7 +156,7 @@ export function warpKeyArrays(interlacement: Int8Array, ends: number, e: number,
     const p = from + i;
     points[3 * i] = e * dims.sx;
     points[3 * i + 1] = p * dims.sy;
-    points[3 * i + 2] = -interlacement[p * ends + e] * dims.hWarp;
+    points[3 * i + 2] = -interlacement[p * ends + e] * crimp(rw, dims.classRadius[classOf[p * ends + e]]).hWarp;
     tangents[3 * i + 1] = dims.sy;
   }
   return { points, tangents };

@@ -2,6 +2,7 @@ import type { FamilyPlan } from '../family';
 import { lcm, type Period } from '../period/minimal-period';
 import { planTiles } from '../period/tile-plan';
 import type { WovenSpec } from '../spec-types';
+import { relaxAuxiliaryPoints } from './float-relaxation';
 import { weftTrajectories, type WeftTrajectory } from './segment-filling';
 import { specWeave, wovenCells, type WovenCells } from './woven-cells';
 import { wovenDims, type WovenDims } from './woven-geometry';
@@ -26,13 +27,14 @@ export interface WovenPlan extends FamilyPlan {
 
 export function wovenPlan(spec: WovenSpec): WovenPlan {
   const cells = wovenCells(spec);
-  const dims = wovenDims(spec);
+  const dims = wovenDims(spec, cells.classYarn);
   const mode: WeftMode = spec.regions || spec.weft.selvedge === 'turn' ? 'trajectories' : 'cut';
   const crossings = spec.ends * spec.picks;
   const grid = { wales: spec.ends, courses: spec.picks };
   if (spec.regions) {
     // a pattern's wefts wander over the whole cloth: nothing repeats, it is built whole
-    const trajectories = weftTrajectories(cells, { turnOut: dims.turnOut });
+    const trajectories = weftTrajectories(cells, dims);
+    relaxAuxiliaryPoints(trajectories, cells, dims);
     const keys = trajectories.reduce((n, t) => n + t.keys.length, 0);
     return { cells, dims, mode, trajectories, period: null, tiles: null, replicated: false, loops: crossings, controlPoints: keys + crossings, yarnPieces: trajectories.length + spec.ends, grid };
   }

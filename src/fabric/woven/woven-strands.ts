@@ -60,10 +60,11 @@ export function wovenStrands(spec: WovenSpec, plan: WovenPlan, appearanceOf: (ya
   const E = tiles ? tiles.wales.low + tiles.wales.tile + tiles.wales.high : spec.ends;
   const P = tiles ? tiles.courses.low + tiles.courses.tile + tiles.courses.high : spec.picks;
   const cells = tiles ? cropCells(plan.cells, E, P) : plan.cells;
-  const trajectories = plan.trajectories ?? (plan.mode === 'cut' ? cutTrajectories(cells) : weftTrajectories(cells, { turnOut: dims.turnOut }));
+  const trajectories = plan.trajectories ?? (plan.mode === 'cut' ? cutTrajectories(cells) : weftTrajectories(cells, dims));
   const storage: Float64Array[] = [];
   const scratch: Float64Array[] = [];
   const sample = (points: Float64Array, tangents: Float64Array): Sampled => {
+    if (points.length === 3) [points, tangents] = stub(points, tangents);
     const count = hermiteSampleCount(points.length / 3, S);
     const positions = takeFloat64(3 * count);
     const outTangents = takeFloat64(3 * count);
@@ -91,14 +92,15 @@ export function wovenStrands(spec: WovenSpec, plan: WovenPlan, appearanceOf: (ya
       const newBand = k !== undefined && k.kind === 'crossing' && !newPick && endBand(k.x) !== endBand(t.keys[start].x);
       if (k !== undefined && !newPick && !newBand) continue;
       const first = t.keys[start];
-      const last = k === undefined ? i - 1 : i;
+      // the piece ends on the next piece's first key (shared), or on the line's last sample
+      const lastSample = k === undefined ? line.count - 1 : S * i;
       const e = first.x;
       // the dump's order: a pick's samples in the whole cloth (trajectories: every pick's
       // crossings and one return, so pick j of a weft starts at j · (ends + 1) keys)
       const along = first.dir > 0 ? e : spec.ends - 1 - e;
       const firstSample = plan.mode === 'cut' ? S * e : plan.trajectories ? S * start : S * (j * (spec.ends + 1) + along);
       pieces.push({
-        line, first: S * start, last: S * last, yarn, role: 'weft', row: plan.mode === 'cut' ? pick : w, firstSample, thread: pick, threadStart: S * pickStart,
+        line, first: S * start, last: lastSample, yarn, role: 'weft', row: plan.mode === 'cut' ? pick : w, firstSample, thread: pick, threadStart: S * pickStart,
         endBand: endBand(e), pickBand: pickBand(pick), cls: t.cls, dir: first.dir,
       });
       if (newPick) {
@@ -112,13 +114,13 @@ export function wovenStrands(spec: WovenSpec, plan: WovenPlan, appearanceOf: (ya
   });
   // the warps: an end at a time, cut at the bands of picks
   for (let e = 0; e < E; e++) {
-    const { points, tangents } = warpKeyArrays(cells.interlacement, cells.ends, e, 0, P, dims);
+    const { points, tangents } = warpKeyArrays(cells.interlacement, cells.classOf, cells.ends, e, 0, P, dims);
     const line = sample(points, tangents);
     const yarn = warpYarn(spec, e);
     const cuts = tiles ? [0, tiles.courses.low, tiles.courses.low + tiles.courses.tile, P].filter((c, i, a) => c < P && (i === 0 || c > a[i - 1])) : [0];
     cuts.forEach((from, c) => {
-      const to = c + 1 < cuts.length ? cuts[c + 1] : P - 1;
-      pieces.push({ line, first: S * from, last: S * to, yarn, role: 'warp', row: wefts + e, firstSample: S * from, thread: e, threadStart: 0, endBand: endBand(e), pickBand: pickBand(from), cls: -1, dir: 0 });
+      const last = c + 1 < cuts.length ? S * cuts[c + 1] : line.count - 1;
+      pieces.push({ line, first: S * from, last, yarn, role: 'warp', row: wefts + e, firstSample: S * from, thread: e, threadStart: 0, endBand: endBand(e), pickBand: pickBand(from), cls: -1, dir: 0 });
     });
   }
   onProgress?.(0.25);
@@ -242,6 +244,22 @@ function cutTrajectories(cells: WovenCells): WeftTrajectory[] {
     out.push({ cls: cells.classOf[p * cells.ends], keys });
   }
   return out;
+}
+
+/**
+ * A line of one key point (a region of one cell, a cloth one pick long or one end wide) as half a
+ * thread's length of yarn centred on it, along its tangent: a single point cannot be swept.
+ */
+function stub(point: Float64Array, tangent: Float64Array): [Float64Array, Float64Array] {
+  const l = Math.hypot(tangent[0], tangent[1], tangent[2]) || 1;
+  const half = 0.25 * l;
+  const points = new Float64Array(6);
+  for (let c = 0; c < 3; c++) {
+    points[c] = point[c] - (half * tangent[c]) / l;
+    points[3 + c] = point[c] + (half * tangent[c]) / l;
+  }
+  const scaled = Float64Array.from(tangent, (t) => (t / l) * 2 * half);
+  return [points, Float64Array.of(...scaled, ...scaled)];
 }
 
 function arcLengths(p: Float64Array, count: number): Float64Array {

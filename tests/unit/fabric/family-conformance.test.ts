@@ -14,6 +14,7 @@ import { dumpCenterlines } from '../../../src/fabric/centerline-dump';
 import { parseSpec } from '../../../src/fabric/spec';
 import { WARP_KNIT_PRESETS } from '../../../src/fabric/warp-knit/presets';
 import { CHART_PRESET_NAMES } from '../../../src/fabric/weft-knit/chart/chart-presets';
+import { WOVEN_WEAVE_PRESETS } from '../../../src/fabric/woven/presets';
 import { REGISTERED_APPEARANCES, appearanceById } from '../../../src/image/appearance-registry';
 
 const yarns = [
@@ -33,6 +34,14 @@ const PRESETS: Array<[string, Record<string, unknown>]> = [
   ]),
   // the elastane's deformation moves every repeat alike (elastane.ts): still exact replication
   ['warp-knit powernet drawn 0.3', { version: 1, kind: 'warp-knit', wales: 15, courses: 20, yarns, bars: WARP_KNIT_PRESETS.powernet.bars.map((b, i) => ({ ...b, yarn: i >= 2 ? 'd' : 'a', draw: i >= 2 ? 0.3 : 0 })), mesh }],
+  // woven: every built-in weave at 30 × 30 (warp a tube, weft a grooved ribbon: one shuttle turning at the selvedges)
+  ...WOVEN_WEAVE_PRESETS.map((weave): [string, Record<string, unknown>] => [`woven ${weave}`, { version: 1, kind: 'woven', ends: 30, picks: 30, yarns, weave, warp: { yarns: ['a'] }, weft: { yarns: ['b'] }, mesh }]),
+  // two weft yarns in stripes: two shuttles turning at the selvedges (stripes of 1 and 2 picks: the odd one
+  // comes back the other way after one order, so the period doubles), or every pick cut at both
+  ['woven stripes, selvedge turn', { version: 1, kind: 'woven', ends: 30, picks: 30, yarns, weave: 'twill 2/2', warp: { yarns: ['a'] }, weft: { yarns: ['b', 'c', 'c'], selvedge: 'turn' }, mesh }],
+  ['woven stripes, selvedge cut', { version: 1, kind: 'woven', ends: 30, picks: 30, yarns, weave: 'twill 2/2', warp: { yarns: ['a'] }, weft: { yarns: ['b', 'b', 'c', 'c'], selvedge: 'cut' }, mesh }],
+  // a warp order of three yarns (three models, three diameters): the period is lcm(weave, order) ends
+  ['woven warp order of 3', { version: 1, kind: 'woven', ends: 30, picks: 30, yarns, weave: 'plain', warp: { yarns: ['a', 'd', 'c'] }, weft: { yarns: ['d'] }, mesh }],
 ];
 
 function dumpOf(f: BuiltFabric): string {

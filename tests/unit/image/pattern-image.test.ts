@@ -161,7 +161,7 @@ describe('quantizePattern', () => {
     expect(quantizePattern(data, 30, 20, 'x.png')).toEqual(quantizePattern(data.slice(), 30, 20, 'x.png'));
   });
 
-  it('refuses 40 colours naming the count and the 16-colour cap, and takes them when the cap allows', () => {
+  it('refuses 40 colours naming the count and the cap, and takes them when the cap allows', () => {
     // 10 hues × 4 lightnesses: every pair is well over the merging tolerance apart
     const palette = [0.25, 0.45, 0.65, 0.85].flatMap((l) => [...Array(10).keys()].map((i) => hsl(i * 36, 0.8, l)));
     const data = image(64, 40, (x, y) => palette[Math.floor(y / 8) * 8 + Math.floor(x / 8)]);

@@ -1,0 +1,102 @@
+/**
+ * No yarn–yarn interpenetration in woven fabrics (DESIGN.md "Testing"): over the built fabric's
+ * dump (the whole cloth, replicated instances expanded), the centerlines of any two yarns — or of
+ * one yarn more than three thread spacings apart along it — stay at least 90 % of the sum of
+ * their radii apart (tests/unit/fabric/yarn-clearance.ts: 1 = touching). The samples are dense
+ * (mesh.samplesPerLoop 96: 16 per crossing) so that a pass between samples is not missed.
+ * Cases: every built-in weave at the default spacing with equal and with unequal yarns, the
+ * segment filling preset, the three WIF fixtures as the CLI reads them, two weft yarns turning at
+ * the selvedges or cut there, and the small region patterns that put wefts in each other's way.
+ */
+import { readFileSync } from 'node:fs';
+import { join } from 'node:path';
+import { describe, expect, it } from 'vitest';
+import { dumpCenterlines } from '../../../../src/fabric/centerline-dump';
+import { parseSpec } from '../../../../src/fabric/spec';
+import type { WovenSpec } from '../../../../src/fabric/spec-types';
+import { TINTED_BASE, wifSpecDocument } from '../../../../src/fabric/woven/draft-spec';
+import { WOVEN_WEAVE_PRESETS, segmentFillingDocument } from '../../../../src/fabric/woven/presets';
+import { readWif } from '../../../../src/fabric/woven/wif/wif-draft';
+import { REGISTERED_APPEARANCES, appearanceById } from '../../../../src/image/appearance-registry';
+import { buildFabric, releaseFabric } from '../../../../src/image/registered-build';
+import { minClearance } from '../yarn-clearance';
+import { presetsDoc } from './woven-docs';
+
+const mesh = { samplesPerLoop: 96, radialSegments: 3 };
+const MIN_RATIO = 0.9;
+
+/** The smallest clearance ratio of a spec document's built fabric, and where it is. */
+function clearanceOf(doc: Record<string, unknown>): { ratio: number; where: string } {
+  const spec = parseSpec({ ...doc, mesh }, REGISTERED_APPEARANCES) as WovenSpec;
+  const f = buildFabric(spec);
+  const dump = dumpCenterlines(f, (id) => appearanceById(id).meanColor);
+  releaseFabric(f);
+  const lines = dump.yarns.map((y, i) => ({ points: Float64Array.from(y.points.flat()), radius: y.radius, name: `${y.role} ${i} (${y.id})` }));
+  return minClearance(lines, 3 * Math.max(spec.warp.spacing, spec.weft.spacing));
+}
+
+function expectClear(doc: Record<string, unknown>): void {
+  const c = clearanceOf(doc);
+  expect(c.ratio, `clearance ${c.ratio.toFixed(4)} at ${c.where}`).toBeGreaterThanOrEqual(MIN_RATIO);
+}
+
+/** A region pattern (rows top row first), one 0.5 mm tube per symbol and one for the warp. */
+function patternDoc(rows: string[]): Record<string, unknown> {
+  const symbols = [...new Set(rows.join(''))];
+  return {
+    version: 1,
+    kind: 'woven',
+    ends: rows[0].length,
+    picks: rows.length,
+    yarns: [{ id: 'warp', model: 'tube', coreDiameter: 0.5 }, ...symbols.map((s) => ({ id: `y-${s}`, model: 'tube', coreDiameter: 0.5 }))],
+    warp: { yarns: ['warp'] },
+    regions: { rows, key: Object.fromEntries(symbols.map((s) => [s, { yarn: `y-${s}`, weave: 'plain' }])) },
+  };
+}
+
+describe('every built-in weave, 30 × 30, default spacing', () => {
+  it.each(WOVEN_WEAVE_PRESETS.map((w) => [w]))('%s, warp and weft 1 mm tubes', (weave) => {
+    expectClear(presetsDoc(weave, 30, 30, 1, 1));
+  });
+
+  it.each(WOVEN_WEAVE_PRESETS.map((w) => [w]))('%s, warp 0.6 mm, weft 1.0 mm', (weave) => {
+    expectClear(presetsDoc(weave, 30, 30, 0.6, 1.0));
+  });
+});
+
+describe('two weft yarns (1 mm tubes) in stripes', () => {
+  it.each([['cut'], ['turn']])('selvedge %s', (selvedge) => {
+    expectClear({ ...presetsDoc('plain', 30, 30, 1, 1), weft: { yarns: ['a', 'b'], selvedge } });
+  });
+});
+
+describe('segment filling', () => {
+  // KNOWN DEFECTS, issue 10 open: where a region's edge steps by an end from one pick to the next,
+  // its weft curls round the end it turns at and comes within 0.62 × (r1 + r2) of that warp (the
+  // preset's disc); a region with two segments a row floats over its own float (0.33, the diagonal
+  // band). `it.fails` keeps measuring: it turns red the day the geometry clears, and then the
+  // marker goes.
+  it.fails('the preset (ground, disc, and a band in two places)', () => {
+    expectClear(segmentFillingDocument());
+  });
+
+  it('a region woven in two bands of rows, another between them', () => {
+    expectClear(patternDoc([...Array(4).fill('aaaa'), ...Array(3).fill('bbbb'), ...Array(4).fill('aaaa')]));
+  });
+
+  it.fails('a diagonal band, the ground on both sides of it', () => {
+    expectClear(patternDoc(['ooooaaaa', 'oooaaaao', 'ooaaaaoo', 'oaaaaooo']));
+  });
+
+  it('two regions side by side, turning in one gap between ends', () => {
+    expectClear(patternDoc(Array(6).fill('aaaabbbb')));
+  });
+});
+
+describe('the WIF fixtures, as the CLI reads them', () => {
+  const FIXTURES = join(import.meta.dirname, '../../../fixtures/wif');
+  it.each([['8452.wif'], ['liftplan with defaults.wif'], ['treadles with defaults and private sections.wif']])('%s', (name) => {
+    const draft = readWif(readFileSync(join(FIXTURES, name), 'utf8'));
+    expectClear(wifSpecDocument(draft, name, appearanceById(TINTED_BASE).meanColor));
+  });
+});
