@@ -1,7 +1,9 @@
 /**
  * Shared start-up of both pages: viewer on the canvas, controller, photo controller (samples
- * named by a spec are analysed in the worker before it is built), page API, and the first
- * fabric: `?spec=` when given (an invalid one shows its message over the default sample).
+ * named by a spec are analysed in the worker before it is built), the woven files (WIF drafts,
+ * pattern images), page API, and the first fabric: `?spec=` (or `#spec=`, url-spec.ts) when
+ * given (an invalid one shows its message over the default sample). A link pasted into the
+ * address bar that changes only `#spec=` loads its spec without a reload.
  */
 import { defaultSpec } from '../fabric/spec';
 import { REGISTERED_APPEARANCES } from '../image/appearance-registry';
@@ -14,20 +16,24 @@ import { setPageState, userMessage } from './page-state';
 import { PhotoController } from './photo-controller';
 import type { PhotoHooks } from './photo-controller';
 import { specFromUrl } from './url-spec';
+import { DraftController } from './woven-files';
+import type { DraftHooks } from './woven-files';
 
 export interface Booted {
   viewer: FabricViewer;
   controller: FabricController;
   photos: PhotoController;
+  drafts: DraftController;
 }
 
-export function boot(canvas: HTMLCanvasElement, hooks: ControllerHooks = {}, photoHooks: PhotoHooks = {}): Booted {
+export function boot(canvas: HTMLCanvasElement, hooks: ControllerHooks = {}, photoHooks: PhotoHooks = {}, draftHooks: DraftHooks = {}): Booted {
   setPageState('loading');
   const viewer = new FabricViewer(canvas, resolveAppearance);
   const controller = new FabricController(viewer, hooks);
   const photos = new PhotoController(controller, viewer, photoHooks);
   controller.setAppearanceLoader((ids) => photos.ensureAppearances(ids));
-  installPageApi(controller, viewer, photos);
+  const drafts = new DraftController(controller, draftHooks);
+  installPageApi(controller, viewer, photos, drafts);
   const fromUrl = specFromUrl();
   const first = fromUrl ?? defaultSpec(REGISTERED_APPEARANCES);
   controller.load(first).catch(async (error: unknown) => {
@@ -40,5 +46,10 @@ export function boot(canvas: HTMLCanvasElement, hooks: ControllerHooks = {}, pho
   window.addEventListener('resize', () => {
     if (viewer.resize()) viewer.requestRender();
   });
-  return { viewer, controller, photos };
+  // (replaceState, which keeps the address bar in step, fires no hashchange)
+  window.addEventListener('hashchange', () => {
+    const text = specFromUrl();
+    if (text !== null) controller.load(text).catch(() => undefined); // errors are shown in #message
+  });
+  return { viewer, controller, photos, drafts };
 }

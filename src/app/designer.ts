@@ -4,18 +4,25 @@
  * per animation frame. A yarn photo dropped on the canvas (or opened with #photo-input, or a
  * sample picked in the yarn list) is analysed in a worker and put on the first yarn. Large
  * fabrics are built in the build worker; #build-progress shows while one runs.
+ *
+ * Files dropped on the page go by type and place: a .wif draft opens as a woven cloth wherever
+ * it lands; an image on the woven panel's drop zone, or on the right half of the canvas in the
+ * woven mode (stage-drop.ts), is a pattern image; any other file on the canvas is a yarn photo
+ * (the photo pipeline names what it cannot read), and elsewhere it is ignored.
  */
 import { BUILTIN_YARNS } from '../image/procedural-yarn';
 import type { FabricStats } from '../fabric/spec-types';
 import { boot } from './boot';
 import { BuildProgress } from './build-progress';
+import { installDropTarget, installPageDrop } from './file-drop';
 import { Panel } from './panel';
 import type { AppearanceGroup, PanelSpec } from './panel';
-import { installPhotoDrop } from './photo-drop';
 import { PhotoPanel } from './photo-panel';
 import type { PhotoProgress } from './photo-controller';
 import type { SampleInfo } from './photo-controller';
+import { installStageDrop } from './stage-drop';
 import { urlForSpec } from './url-spec';
+import { isWifFile } from './woven-files';
 
 const canvas = document.getElementById('viewport') as HTMLCanvasElement;
 const panelRoot = document.getElementById('controls') as HTMLElement;
@@ -32,7 +39,8 @@ let samples: SampleInfo[] = [];
 
 function showStats(stats: FabricStats | null): void {
   if (!statsEl || !stats) return;
-  statsEl.textContent = `${stats.loops.toLocaleString('en-US')} loops · ${stats.vertices.toLocaleString('en-US')} vertices · ${stats.triangles.toLocaleString('en-US')} triangles · built in ${stats.buildMs} ms`;
+  const what = stats.kind === 'woven' ? 'crossings' : 'loops';
+  statsEl.textContent = `${stats.loops.toLocaleString('en-US')} ${what} · ${stats.vertices.toLocaleString('en-US')} vertices · ${stats.triangles.toLocaleString('en-US')} triangles · built in ${stats.buildMs} ms`;
 }
 
 function showProgress(p: PhotoProgress | null): void {
@@ -44,7 +52,7 @@ function showProgress(p: PhotoProgress | null): void {
   if (progressText) progressText.textContent = `${p.name}: ${p.stage}…`;
 }
 
-const { controller, viewer, photos } = boot(
+const booted = boot(
   canvas,
   {
     onSpec(spec, live) {
@@ -55,7 +63,13 @@ const { controller, viewer, photos } = boot(
       showStats(controller.stats());
       // keep the address bar shareable, but not on every frame of a drag.
       clearTimeout(urlTimer);
-      urlTimer = window.setTimeout(() => history.replaceState(null, '', urlForSpec(spec)), 400);
+      urlTimer = window.setTimeout(() => {
+        try {
+          history.replaceState(null, '', urlForSpec(spec));
+        } catch {
+          // an address longer than the browser takes (a huge pattern): the bar keeps the last one
+        }
+      }, 400);
     },
     onBuildProgress: (fraction) => buildProgress.set(fraction),
   },
@@ -64,27 +78,38 @@ const { controller, viewer, photos } = boot(
     onAppearances: () => updatePicker(),
     onView: (view) => photoPanel.show(view),
   },
+  { onDraft: (info) => panel.showDraft(info) },
 );
+const { controller, viewer, photos, drafts } = booted;
+
+// the file readers show their errors in #message (the fabric stays): nothing to catch here
+const openWif = (file: File) => void drafts.loadWif(file, file.name).catch(() => undefined);
+const openPattern = (file: File) => void drafts.loadPattern(file, file.name).catch(() => undefined);
 
 let pending: PanelSpec | null = null;
 let scheduled = 0;
 const builtins = Object.entries(BUILTIN_YARNS).map(([id, y]) => ({ id, label: y.label }));
-const panel = new Panel(panelRoot, builtins, (spec) => {
-  pending = spec;
-  if (scheduled) return;
-  scheduled = requestAnimationFrame(() => {
-    scheduled = 0;
-    const next = pending;
-    pending = null;
-    if (!next) return;
-    fromPanel = true;
-    try {
-      controller.applyLive(next);
-    } finally {
-      fromPanel = false;
-    }
-  });
-});
+const panel = new Panel(
+  panelRoot,
+  builtins,
+  (spec) => {
+    pending = spec;
+    if (scheduled) return;
+    scheduled = requestAnimationFrame(() => {
+      scheduled = 0;
+      const next = pending;
+      pending = null;
+      if (!next) return;
+      fromPanel = true;
+      try {
+        controller.applyLive(next);
+      } finally {
+        fromPanel = false;
+      }
+    });
+  },
+  { onWifFile: openWif, onPatternFile: openPattern, onInvalid: (message) => controller.reportError(message) },
+);
 
 function updatePicker(): void {
   const groups: AppearanceGroup[] = [
@@ -119,8 +144,26 @@ const photoPanel = new PhotoPanel(photoPanelRoot, photos, (visible) => {
 });
 showButton.addEventListener('click', () => photoPanel.setVisible(true));
 
-installPhotoDrop(stage, document.getElementById('drop-hint'), photoRow.querySelector('#photo-input'), (file) => {
-  photos.loadPhoto(file, file.name).catch(() => undefined); // errors are shown in #message
+const openPhoto = (file: File) => void photos.loadPhoto(file, file.name).catch(() => undefined); // errors are shown in #message
+const photoInput = photoRow.querySelector('#photo-input') as HTMLInputElement;
+photoInput.addEventListener('change', () => {
+  const file = photoInput.files?.[0];
+  if (file) openPhoto(file);
+  photoInput.value = ''; // choosing the same file again is a new request
+});
+installStageDrop(stage, document.getElementById('drop-hint'), {
+  patternZone: () => panel.structureMode === 'woven',
+  onFile(file, zone) {
+    if (isWifFile(file)) openWif(file);
+    else if (zone === 'pattern') openPattern(file);
+    else openPhoto(file);
+  },
+});
+installDropTarget(panel.draftDropZone, { onDrop: (file) => (isWifFile(file) ? openWif(file) : openPattern(file)) });
+installPageDrop((file) => {
+  if (!isWifFile(file)) return false;
+  openWif(file);
+  return true;
 });
 
 void photos.samples().then((list) => {

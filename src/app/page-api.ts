@@ -4,6 +4,10 @@
  * The photo path (issue 3): loadPhoto(bytes | Blob, name) analyses a yarn photo in the worker,
  * puts it on the first yarn and resolves with the pipeline's report after the first frame;
  * bad input rejects with the one sentence also shown in #message (the fabric stays).
+ * The woven files: loadWif(text | bytes | Blob, name) and loadPattern(bytes | Blob, name) put a
+ * WIF draft or a pattern image on screen as a woven spec (woven-files.ts) and resolve with the
+ * stats and what was read (a WIF's warnings, a pattern's regions); bad input rejects with the
+ * sentence shown in #message (a WIF's names its section and line) and nothing is lost.
  */
 import type { YarnPhotoReport } from '../image/analyze-yarn-photo';
 import type { FabricSpec, FabricStats } from '../fabric/spec-types';
@@ -11,6 +15,7 @@ import type { FabricViewer } from '../render/fabric-viewer';
 import type { FabricController } from './fabric-controller';
 import type { PhotoController, PhotoTimings, SampleInfo } from './photo-controller';
 import type { PhotoOptions } from './photo-protocol';
+import type { DraftController, DraftResult } from './woven-files';
 
 export interface YarnlabPageApi {
   load(spec: unknown): Promise<FabricStats>;
@@ -31,6 +36,10 @@ export interface YarnlabPageApi {
   samples(): Promise<SampleInfo[]>;
   /** The photo behind the first yarn's appearance, when it came from a photo or sample this session. */
   photo(): PhotoInfo | null;
+  /** A WIF draft (its text, bytes or a Blob) as the woven cloth on screen; resolves after the first frame. */
+  loadWif(draft: Blob | ArrayBuffer | ArrayBufferView | string, name?: string): Promise<DraftResult>;
+  /** A pattern image (PNG, JPEG or WebP) woven by segment filling, plain in every region; resolves after the first frame. */
+  loadPattern(image: Blob | ArrayBuffer | ArrayBufferView, name?: string): Promise<DraftResult>;
 }
 
 export interface PhotoInfo {
@@ -65,7 +74,7 @@ declare global {
   }
 }
 
-export function installPageApi(controller: FabricController, viewer: FabricViewer, photos: PhotoController): YarnlabPageApi {
+export function installPageApi(controller: FabricController, viewer: FabricViewer, photos: PhotoController, drafts: DraftController): YarnlabPageApi {
   const api: YarnlabPageApi = {
     load: (spec) => controller.load(spec),
     stats: () => controller.stats(),
@@ -94,6 +103,8 @@ export function installPageApi(controller: FabricController, viewer: FabricViewe
       if (!v) return null;
       return structuredClone({ appearance: v.id, label: v.label, name: v.source.name, options: v.options, report: v.report, timings: v.timings });
     },
+    loadWif: (draft, name) => drafts.loadWif(draft, name),
+    loadPattern: (image, name) => drafts.loadPattern(image, name),
   };
   window.yarnlab = api;
   return api;

@@ -5,131 +5,44 @@
  * the controls. Picking another yarn sets its fuzz width to "auto" (the width its image shows,
  * Fig. 3) and, for a photo or sample yarn, the tint to white (the photo's own colour).
  *
- * Sections: Fabric (structure, size, loop, replication), Stitches (preset + chart text,
- * ChartEditor), Guide bars (WarpDesigner), Yarn (the first yarn, "a"), More yarns (yarns b–d,
- * YarnListEditor, and the yarn layout: in turn, stripes or blocks, YarnLayoutEditor),
- * Rendering. Wales and courses have a slider for the usual sizes and a number field for typing
- * up to 1000. Text the user types (chart, stripes, blocks, chains) stays when the spec it makes
- * is rejected (TextDraft).
+ * Sections: Fabric (structure, size, loop, replication; panel-controls.ts), Stitches (preset +
+ * chart text, ChartEditor), Guide bars (WarpDesigner), Weave and Warp and weft (WovenDesigner),
+ * Yarn (the first yarn, "a"), More yarns (yarns b–d, YarnListEditor, and the weft knit's yarn
+ * layout: in turn, stripes or blocks, YarnLayoutEditor), Rendering. Text the user types (chart,
+ * stripes, blocks, chains, weave rows, yarn orders) stays when the spec it makes is rejected
+ * (TextDraft).
  *
- * Two modes (#structure): weft knit (Stitches, the loop sliders and the yarn layout) and warp
- * knit (Guide bars). Size, yarns and rendering are shared controls, but each mode keeps its
- * own values: switching away keeps the mode's controls as its base, switching back shows them
- * again (the mode-only editors stay in the page, hidden, with their text as typed). A spec
- * loaded by URL or the API switches to its mode.
+ * Three modes (#structure, panel-modes.ts): weft knit, warp knit and woven. Size, yarns and
+ * rendering are shared controls, but each mode keeps its own values: switching away keeps the
+ * mode's controls as its base, switching back shows them again (the mode-only editors stay in
+ * the page, hidden, with their text as typed). A spec loaded by URL, the API or a file (a WIF
+ * draft, a pattern image) switches to its mode.
  */
-import { defaultSpec, parseSpec } from '../fabric/spec';
-import { isWeftKnit, type CommonSpec, type FabricSpec, type LightingPreset, type ReplicateMode, type ViewName, type WeftKnitSpec, type YarnModel } from '../fabric/spec-types';
+import { parseSpec } from '../fabric/spec';
+import { isWeftKnit, type CommonSpec, type FabricSpec, type WeftKnitSpec, type WovenSpec, type YarnModel } from '../fabric/spec-types';
 import { REGISTERED_APPEARANCES } from '../image/appearance-registry';
 import { ChartEditor } from './chart-editor';
+import { COLORS, RANGES, choiceRow, choices, colorRow, labelRange, rangeRow, rangeText, type ChoiceDef, type ColorDef, type RangeDef, type SectionName } from './panel-controls';
+import { MODE_SECTIONS, STRUCTURE_OPTIONS, firstWeft, type PanelSpec, type Structure } from './panel-modes';
 import { DEFAULT_WARP_PRESET, WarpDesigner, firstWarp, warpDocument, type WarpKnitDocument } from './warp-designer';
+import { WovenDesigner, type WovenDesignerHooks } from './woven-designer';
+import { firstWoven, wovenDocument, type WovenDocument } from './woven-document';
 import { YarnLayoutEditor } from './yarn-layout-editor';
-import { MODEL_OPTIONS, YarnListEditor, fillAppearanceOptions } from './yarn-list-editor';
+import { YarnListEditor, fillAppearanceOptions } from './yarn-list-editor';
 import type { AppearanceGroup } from './yarn-list-editor';
 
 export type { AppearanceGroup } from './yarn-list-editor';
 export type { WarpKnitDocument } from './warp-designer';
+export type { WovenDocument } from './woven-document';
+export type { PanelSpec, Structure } from './panel-modes';
 
-/** The families the panel edits. */
-export type Structure = 'weft-knit' | 'warp-knit';
-/** What the panel hands to `onChange`: a weft-knit spec or a warp-knit spec document. */
-export type PanelSpec = WeftKnitSpec | WarpKnitDocument;
-
-type SectionName = 'Fabric' | 'Stitches' | 'Guide bars' | 'Yarn' | 'More yarns' | 'Rendering';
-
-const STRUCTURE_OPTIONS: readonly { value: Structure; label: string }[] = [
-  { value: 'weft-knit', label: 'Weft knit' },
-  { value: 'warp-knit', label: 'Warp knit' },
-];
-
-interface RangeDef {
-  id: string;
-  section: SectionName;
-  label: string;
-  unit: string;
-  min: number;
-  max: number;
-  step: number;
-  /** a number field beside the slider takes values up to this (the slider keeps min–max). */
-  typedMax?: number;
-  /** a weft-knit control (the loop sliders), hidden in warp-knit mode. */
-  weftOnly?: boolean;
-  get(spec: CommonSpec): number;
-  set(spec: CommonSpec, value: number): void;
-}
-
-interface ChoiceDef {
-  id: string;
-  section: SectionName;
-  label: string;
-  options: readonly { value: string; label: string }[];
-  get(spec: CommonSpec): string;
-  set(spec: CommonSpec, value: string): void;
-}
-
-interface ColorDef {
-  id: string;
-  section: SectionName;
-  label: string;
-  get(spec: CommonSpec): string;
-  set(spec: CommonSpec, value: string): void;
-}
-
-/** The loop sliders are weft-knit controls (a warp knit's loop follows its yarns). */
-const weft = (s: CommonSpec) => s as WeftKnitSpec;
-
-const RANGES: RangeDef[] = [
-  { id: 'wales', section: 'Fabric', label: 'Wales', unit: '', min: 1, max: 50, step: 1, typedMax: 1000, get: (s) => s.wales, set: (s, v) => { s.wales = Math.round(v); } },
-  { id: 'courses', section: 'Fabric', label: 'Courses', unit: '', min: 1, max: 50, step: 1, typedMax: 1000, get: (s) => s.courses, set: (s, v) => { s.courses = Math.round(v); } },
-  { id: 'loop-width', section: 'Fabric', label: 'Loop width', unit: 'mm', min: 0.5, max: 12, step: 0.05, weftOnly: true, get: (s) => weft(s).loop.width, set: (s, v) => { weft(s).loop.width = v; } },
-  { id: 'loop-height', section: 'Fabric', label: 'Loop height', unit: 'mm', min: 0.5, max: 12, step: 0.05, weftOnly: true, get: (s) => weft(s).loop.height, set: (s, v) => { weft(s).loop.height = v; } },
-  { id: 'loop-depth', section: 'Fabric', label: 'Loop depth', unit: 'mm', min: 0, max: 6, step: 0.05, weftOnly: true, get: (s) => weft(s).loop.depth, set: (s, v) => { weft(s).loop.depth = v; } },
-  { id: 'core-diameter', section: 'Yarn', label: 'Core diameter', unit: 'mm', min: 0.1, max: 4, step: 0.05, get: (s) => s.yarns[0].coreDiameter, set: (s, v) => { s.yarns[0].coreDiameter = v; } },
-  { id: 'fuzz-width', section: 'Yarn', label: 'Fuzz width', unit: 'mm', min: 0, max: 4, step: 0.01, get: (s) => s.yarns[0].fuzzWidth, set: (s, v) => { s.yarns[0].fuzzWidth = v; } },
-];
-
-const REPLICATE_OPTIONS: { value: ReplicateMode; label: string }[] = [
-  { value: 'auto', label: 'Auto (over 500 loops)' },
-  { value: 'never', label: 'Never' },
-  { value: 'always', label: 'Always' },
-];
-const LIGHTING_OPTIONS: { value: LightingPreset; label: string }[] = [
-  { value: 'vsm', label: 'Soft shadows (VSM)' },
-  { value: 'directional', label: 'Ambient + directional' },
-  { value: 'ambient', label: 'Ambient only' },
-  { value: 'none', label: 'None (albedo)' },
-];
-const VIEW_OPTIONS: { value: ViewName; label: string }[] = [
-  { value: 'front', label: 'Front' },
-  { value: 'back', label: 'Back' },
-  { value: 'side', label: 'Side' },
-  { value: 'iso', label: 'Isometric' },
-];
-
-function choices(appearances: readonly { id: string; label: string }[]): ChoiceDef[] {
-  return [
-    { id: 'replicate', section: 'Fabric', label: 'Replication', options: REPLICATE_OPTIONS, get: (s) => s.replicate, set: (s, v) => { s.replicate = v as ReplicateMode; } },
-    { id: 'yarn-model', section: 'Yarn', label: 'Yarn model', options: MODEL_OPTIONS, get: (s) => s.yarns[0].model, set: (s, v) => { s.yarns[0].model = v as YarnModel; } },
-    { id: 'appearance', section: 'Yarn', label: 'Yarn', options: appearances.map((a) => ({ value: a.id, label: a.label })), get: (s) => s.yarns[0].appearance, set: (s, v) => { s.yarns[0].appearance = v; } },
-    { id: 'lighting', section: 'Rendering', label: 'Lighting', options: LIGHTING_OPTIONS, get: (s) => s.render.lighting, set: (s, v) => { s.render.lighting = v as LightingPreset; } },
-    { id: 'view', section: 'Rendering', label: 'View', options: VIEW_OPTIONS, get: (s) => s.render.view, set: (s, v) => { s.render.view = v as ViewName; } },
-  ];
-}
-
-const COLORS: ColorDef[] = [
-  { id: 'yarn-color', section: 'Yarn', label: 'Yarn tint', get: (s) => s.yarns[0].color, set: (s, v) => { s.yarns[0].color = v; } },
-  { id: 'background', section: 'Rendering', label: 'Background', get: (s) => s.render.background, set: (s, v) => { s.render.background = v; } },
-];
-
-function formatNumber(v: number, step: number): string {
-  return step >= 1 ? String(Math.round(v)) : String(Math.round(v * 100) / 100);
-}
+/** What the page does with the woven mode's files (a WIF draft, a pattern image) and with input the panel refuses itself. */
+export type PanelHooks = Pick<WovenDesignerHooks, 'onWifFile' | 'onPatternFile' | 'onInvalid'>;
 
 export class Panel {
   private mode: Structure = 'weft-knit';
   /** each mode's spec the controls start from: as last shown, or as left when switching away. */
-  private weftBase: WeftKnitSpec | null = null;
-  private warpBase: WarpKnitDocument | null = null;
+  private readonly bases: Record<Structure, PanelSpec | null> = { 'weft-knit': null, 'warp-knit': null, woven: null };
   private readonly choiceDefs: ChoiceDef[];
   private readonly sections = new Map<string, HTMLFieldSetElement>();
   /** the yarn picker changed since the last applied spec: its fuzz width follows the new yarn. */
@@ -137,6 +50,7 @@ export class Panel {
   private structure!: HTMLSelectElement;
   private chart!: ChartEditor;
   private warp!: WarpDesigner;
+  private woven!: WovenDesigner;
   private yarnList!: YarnListEditor;
   private layout!: YarnLayoutEditor;
 
@@ -144,6 +58,7 @@ export class Panel {
     private readonly root: HTMLElement,
     appearances: readonly { id: string; label: string }[],
     private readonly onChange: (spec: PanelSpec) => void,
+    private readonly hooks: PanelHooks = { onWifFile: () => undefined, onPatternFile: () => undefined, onInvalid: () => undefined },
   ) {
     this.choiceDefs = choices(appearances);
     this.render([{ label: '', options: appearances }]);
@@ -163,39 +78,32 @@ export class Panel {
     const fabric = section('Fabric');
     const stitches = section('Stitches');
     const bars = section('Guide bars');
+    const weave = section('Weave');
+    const threads = section('Warp and weft');
     section('Yarn', 'Yarn a');
     const more = section('More yarns');
     section('Rendering');
     const parentOf = (name: SectionName) => this.sections.get(name) as HTMLFieldSetElement;
     fabric.append(this.structureRow());
-    for (const d of RANGES) parentOf(d.section).append(this.rangeRow(d));
+    for (const d of RANGES) parentOf(d.section).append(rangeRow(d, () => this.emit()));
     for (const d of this.choiceDefs) {
-      const row = document.createElement('div');
-      row.className = 'row';
-      row.innerHTML = `<label for="${d.id}">${d.label}</label>`;
-      const select = document.createElement('select');
-      select.id = d.id;
-      select.name = d.id;
-      for (const o of d.options) select.add(new Option(o.label, o.value));
-      select.addEventListener('input', () => {
-        if (d.id === 'appearance') this.appearancePicked = true;
-        this.emit();
-      });
-      row.append(select);
-      parentOf(d.section).append(row);
+      parentOf(d.section).append(
+        choiceRow(d, () => {
+          if (d.id === 'appearance') this.appearancePicked = true;
+          this.emit();
+        }),
+      );
     }
-    for (const d of COLORS) {
-      const row = document.createElement('div');
-      row.className = 'row';
-      row.innerHTML = `<label for="${d.id}">${d.label}</label>`;
-      const input = document.createElement('input');
-      Object.assign(input, { type: 'color', id: d.id, name: d.id });
-      input.addEventListener('input', () => this.emit());
-      row.append(input);
-      parentOf(d.section).append(row);
-    }
+    for (const d of COLORS) parentOf(d.section).append(colorRow(d, () => this.emit()));
     this.chart = new ChartEditor(stitches, () => this.emit());
     this.warp = new WarpDesigner(bars, { yarnCount: () => this.yarnList.count(), onChange: () => this.emit() });
+    this.woven = new WovenDesigner(weave, threads, {
+      yarnCount: () => this.yarnList.count(),
+      onChange: () => this.emit(),
+      onWifFile: (f) => this.hooks.onWifFile(f),
+      onPatternFile: (f) => this.hooks.onPatternFile(f),
+      onInvalid: (m) => this.hooks.onInvalid(m),
+    });
     this.yarnList = new YarnListEditor(more, groups, {
       first: () => ({
         model: this.el<HTMLSelectElement>('yarn-model').value as YarnModel,
@@ -203,11 +111,15 @@ export class Panel {
         coreDiameter: Number(this.el<HTMLInputElement>('core-diameter').value),
       }),
       onChange: () => {
-        if (this.mode === 'warp-knit') this.warp.syncYarns();
+        this.syncYarns();
         this.emit();
       },
-      // only the mode on screen edits these yarns (the other mode keeps its own list)
-      onRemoved: (index) => (this.mode === 'weft-knit' ? this.layout.yarnRemoved(index) : this.warp.yarnRemoved(index)),
+      // only the mode on screen edits these yarns (the other modes keep their own lists)
+      onRemoved: (index) => {
+        if (this.mode === 'weft-knit') this.layout.yarnRemoved(index);
+        else if (this.mode === 'warp-knit') this.warp.yarnRemoved(index);
+        else this.woven.yarnRemoved(index);
+      },
     });
     this.layout = new YarnLayoutEditor(more, () => this.yarnList.count(), () => this.emit());
     this.root.append(frag);
@@ -226,49 +138,17 @@ export class Panel {
     return row;
   }
 
-  private rangeRow(d: RangeDef): HTMLElement {
-    const row = document.createElement('div');
-    row.className = d.typedMax ? 'row typed' : 'row';
-    row.innerHTML = `<label for="${d.id}">${d.label}</label>`;
-    const input = document.createElement('input');
-    Object.assign(input, { type: 'range', id: d.id, name: d.id, min: String(d.min), max: String(d.max), step: String(d.step) });
-    const out = document.createElement('output');
-    out.id = `${d.id}-value`;
-    out.htmlFor.add(d.id);
-    const show = (v: number) => {
-      out.textContent = `${formatNumber(v, d.step)}${d.unit ? ' ' + d.unit : ''}`;
-    };
-    row.append(input, out);
-    if (!d.typedMax) {
-      input.addEventListener('input', () => {
-        show(Number(input.value));
-        this.emit();
-      });
-      return row;
-    }
-    // the number field holds the value (the slider covers the usual sizes and stops at its end);
-    // the output stays for assistive technology and scripts, hidden behind the field.
-    const typed = document.createElement('input');
-    Object.assign(typed, { type: 'number', id: `${d.id}-number`, name: `${d.id}-number`, min: String(d.min), max: String(d.typedMax), step: String(d.step), inputMode: 'numeric' });
-    typed.setAttribute('aria-label', `${d.label} (up to ${d.typedMax})`);
-    out.classList.add('visually-hidden');
-    input.addEventListener('input', () => {
-      typed.value = input.value;
-      show(Number(input.value));
-      this.emit();
-    });
-    typed.addEventListener('input', () => {
-      const v = typed.valueAsNumber;
-      if (!Number.isFinite(v)) return; // half-typed: wait for a number
-      input.value = String(v);
-      show(v);
-      this.emit();
-    });
-    row.append(typed);
-    return row;
+  /** The drop zone of the woven mode's files (the page routes drops on it). */
+  get draftDropZone(): HTMLElement {
+    return this.woven.dropZone;
   }
 
-  /** A fieldset of the panel by its name ("Fabric", "Stitches", "Guide bars", "Yarn", "More yarns", "Rendering"), to add rows to. */
+  /** The mode on screen. */
+  get structureMode(): Structure {
+    return this.mode;
+  }
+
+  /** A fieldset of the panel by its name ("Fabric", "Stitches", "Guide bars", "Weave", "Warp and weft", "Yarn", "More yarns", "Rendering"), to add rows to. */
   section(title: string): HTMLFieldSetElement | undefined {
     return this.sections.get(title);
   }
@@ -279,18 +159,25 @@ export class Panel {
     this.yarnList.setAppearances(groups);
   }
 
+  /** What the last WIF draft or pattern image was, beside the weave (its warnings listed). */
+  showDraft(info: Parameters<WovenDesigner['showDraft']>[0]): void {
+    this.woven.showDraft(info);
+  }
+
   /**
    * After a panel edit was applied: shows the values the spec resolved that the panel did not
-   * set itself (the "auto" fuzz width and the tint of a newly picked yarn), and takes the typed
-   * chart, stripes, blocks and bars as accepted.
+   * set itself (the "auto" fuzz width and the tint of a newly picked yarn, a woven cloth's
+   * automatic sett), and takes the typed texts as accepted.
    */
   reflectResolved(spec: FabricSpec): void {
-    if (spec.kind !== this.mode) return; // a build of the other mode that finished after a switch
+    if (spec.kind !== this.mode) return; // a build of another mode that finished after a switch
     if (isWeftKnit(spec)) {
       this.chart.accept(spec.chart);
       this.layout.accept(spec);
-    } else {
+    } else if (spec.kind === 'warp-knit') {
       this.warp.accept(spec);
+    } else {
+      this.woven.accept(spec);
     }
     if (!this.appearancePicked) return;
     this.appearancePicked = false;
@@ -298,7 +185,7 @@ export class Panel {
     this.reflectRange(fuzz, fuzz.get(spec));
     const tint = COLORS.find((d) => d.id === 'yarn-color') as ColorDef;
     this.el<HTMLInputElement>(tint.id).value = tint.get(spec);
-    const base = this.mode === 'weft-knit' ? this.weftBase : this.warpBase;
+    const base = this.bases[this.mode];
     if (base) {
       base.yarns[0].fuzzWidth = spec.yarns[0].fuzzWidth;
       base.yarns[0].color = spec.yarns[0].color;
@@ -316,7 +203,7 @@ export class Panel {
       if (v < Number(input.min)) input.min = String(v);
     }
     input.value = String(v);
-    this.el<HTMLOutputElement>(`${d.id}-value`).textContent = `${formatNumber(v, d.step)}${d.unit ? ' ' + d.unit : ''}`;
+    this.el<HTMLOutputElement>(`${d.id}-value`).textContent = rangeText(d, v);
   }
 
   private rangeValue(d: RangeDef): number {
@@ -333,31 +220,38 @@ export class Panel {
 
   /**
    * Writes `spec` into the controls and switches to its mode; later edits start from it. A
-   * chart, stripes, blocks or chain text the user is still fixing (its spec was rejected) is
-   * kept when `spec` only brings back the last accepted value. The mode left keeps its edits.
+   * chart, stripes, blocks, chain, weave or yarn-order text the user is still fixing (its spec
+   * was rejected) is kept when `spec` only brings back the last accepted value. The modes left
+   * keep their edits.
    */
   reflect(spec: FabricSpec): void {
     if (spec.kind !== this.mode) {
       this.keepCurrent();
-      this.setMode(spec.kind as Structure);
+      this.setMode(spec.kind);
     }
     if (isWeftKnit(spec)) {
-      this.weftBase = structuredClone(spec);
-      this.reflectCommon(spec, true);
+      this.bases['weft-knit'] = structuredClone(spec);
+      this.reflectCommon(spec);
       this.chart.reflect(spec.chart);
       this.layout.reflect(spec);
     } else if (spec.kind === 'warp-knit') {
-      this.warpBase = warpDocument(spec);
-      this.reflectCommon(spec, false);
-      this.warp.reflect(this.warpBase);
+      const doc = warpDocument(spec);
+      this.bases['warp-knit'] = doc;
+      this.reflectCommon(spec);
+      this.warp.reflect(doc);
+    } else {
+      const doc = wovenDocument(spec);
+      this.bases.woven = doc;
+      this.reflectCommon(spec);
+      this.woven.reflect(doc, spec);
     }
   }
 
   /** Shows the controls every mode has (and, for a weft knit, the loop sliders). */
-  private reflectCommon(spec: CommonSpec, weftKnit: boolean): void {
+  private reflectCommon(spec: CommonSpec): void {
     this.appearancePicked = false;
     for (const d of RANGES) {
-      if (d.weftOnly && !weftKnit) continue;
+      if (d.weftOnly && this.mode !== 'weft-knit') continue;
       const v = d.get(spec);
       // a base kept while a picked yarn's fuzz width was still "auto": it stays "auto"
       if (typeof v !== 'number') this.appearancePicked = true;
@@ -371,27 +265,28 @@ export class Panel {
     }
     for (const d of COLORS) this.el<HTMLInputElement>(d.id).value = d.get(spec);
     this.yarnList.reflect(spec);
-    if (!weftKnit) this.warp.syncYarns();
+    this.syncYarns();
   }
 
   /** The panel's current state as a spec document of its mode. */
   read(): PanelSpec | null {
+    const base = this.bases[this.mode];
+    if (!base) return null;
+    const doc = structuredClone(base);
+    this.writeCommon(doc);
     if (this.mode === 'weft-knit') {
-      if (!this.weftBase) return null;
-      const spec = structuredClone(this.weftBase);
-      this.writeCommon(spec, true);
-      this.chart.write(spec);
-      this.layout.write(spec);
-      return spec;
+      this.chart.write(doc as WeftKnitSpec);
+      this.layout.write(doc as WeftKnitSpec);
+    } else if (this.mode === 'warp-knit') {
+      this.warp.write(doc as WarpKnitDocument);
+    } else {
+      this.woven.write(doc as WovenDocument);
     }
-    if (!this.warpBase) return null;
-    const doc = structuredClone(this.warpBase);
-    this.writeCommon(doc, false);
-    this.warp.write(doc);
     return doc;
   }
 
-  private writeCommon(spec: CommonSpec, weftKnit: boolean): void {
+  private writeCommon(spec: CommonSpec): void {
+    const weftKnit = this.mode === 'weft-knit';
     for (const d of RANGES) if (!d.weftOnly || weftKnit) d.set(spec, this.rangeValue(d));
     for (const d of this.choiceDefs) d.set(spec, this.el<HTMLSelectElement>(d.id).value);
     for (const d of COLORS) d.set(spec, this.el<HTMLInputElement>(d.id).value);
@@ -405,8 +300,8 @@ export class Panel {
 
   /**
    * The structure select: the mode left keeps its controls as its base; the other mode shows
-   * its own (a first warp knit starts from the weft knit's size, yarns and rendering with the
-   * default preset's bars; a first weft knit from the warp knit's, in jersey).
+   * its own (a first warp knit starts from the current size, yarns and rendering with the
+   * default preset's bars; a first weft knit in jersey; a first woven cloth in plain weave).
    */
   private switchTo(kind: Structure): void {
     const now = this.read();
@@ -416,31 +311,32 @@ export class Panel {
     }
     this.keepCurrent(now);
     this.setMode(kind);
-    if (kind === 'warp-knit') {
-      if (this.warpBase) {
-        this.reflectCommon(this.warpBase, false);
-      } else {
-        this.warpBase = firstWarp(now);
-        this.reflectCommon(this.warpBase, false);
-        this.warp.fillPreset(DEFAULT_WARP_PRESET);
-      }
-    } else if (this.weftBase) {
-      this.reflectCommon(this.weftBase, true);
-    } else {
+    const base = this.bases[kind];
+    if (base) {
+      this.reflectCommon(base);
+    } else if (kind === 'warp-knit') {
+      const doc = firstWarp(now);
+      this.bases['warp-knit'] = doc;
+      this.reflectCommon(doc);
+      this.warp.fillPreset(DEFAULT_WARP_PRESET);
+    } else if (kind === 'weft-knit') {
       const spec = firstWeft(now);
-      this.weftBase = spec;
-      this.reflectCommon(spec, true);
+      this.bases['weft-knit'] = spec;
+      this.reflectCommon(spec);
       this.chart.reflect(spec.chart);
       this.layout.reflect(spec);
+    } else {
+      const doc = firstWoven(now);
+      this.bases.woven = doc;
+      this.reflectCommon(doc);
+      this.woven.reflect(doc, resolvedWoven(doc));
     }
     this.emit();
   }
 
   /** The mode on screen keeps what its controls say now (to show again when switched back). */
   private keepCurrent(now: PanelSpec | null = this.read()): void {
-    if (!now) return;
-    if (now.kind === 'weft-knit') this.weftBase = now;
-    else this.warpBase = now;
+    if (now) this.bases[now.kind] = now;
   }
 
   private setMode(kind: Structure): void {
@@ -448,14 +344,25 @@ export class Panel {
     this.showMode();
   }
 
+  /** The yarn list changed: the structure editors of the mode on screen list its yarns. */
+  private syncYarns(): void {
+    if (this.mode === 'warp-knit') this.warp.syncYarns();
+    else if (this.mode === 'woven') this.woven.syncYarns();
+  }
+
   /** Each mode shows its own sections and rows. */
   private showMode(): void {
-    const warp = this.mode === 'warp-knit';
     this.structure.value = this.mode;
-    (this.sections.get('Stitches') as HTMLElement).hidden = warp;
-    (this.sections.get('Guide bars') as HTMLElement).hidden = !warp;
-    for (const d of RANGES) if (d.weftOnly) (this.el<HTMLElement>(d.id).closest('.row') as HTMLElement).hidden = warp;
-    this.layout.element.hidden = warp;
+    const own = new Set(MODE_SECTIONS[this.mode]);
+    for (const names of Object.values(MODE_SECTIONS)) for (const name of names) (this.sections.get(name) as HTMLElement).hidden = !own.has(name);
+    const woven = this.mode === 'woven';
+    for (const d of RANGES) {
+      const row = this.el<HTMLElement>(d.id).closest('.row') as HTMLElement;
+      if (d.weftOnly) row.hidden = this.mode !== 'weft-knit';
+      if (d.wovenLabel) labelRange(row, d, woven);
+    }
+    this.layout.element.hidden = this.mode !== 'weft-knit';
+    this.root.dataset.structure = this.mode;
   }
 
   private emit(): void {
@@ -464,12 +371,11 @@ export class Panel {
   }
 }
 
-/** A first weft knit from a warp knit's common keys: jersey, default loop (the parser's defaults). */
-function firstWeft(from: CommonSpec): WeftKnitSpec {
-  const { version, wales, courses, yarns, mesh, replicate, seed, render } = from;
+/** The spec a woven document parses to (for the automatic sett it shows), or null. */
+function resolvedWoven(doc: WovenDocument): WovenSpec | null {
   try {
-    return parseSpec({ version, kind: 'weft-knit', wales, courses, yarns, mesh, replicate, seed, render }, REGISTERED_APPEARANCES) as WeftKnitSpec;
+    return parseSpec(doc, REGISTERED_APPEARANCES) as WovenSpec;
   } catch {
-    return defaultSpec(REGISTERED_APPEARANCES) as WeftKnitSpec;
+    return null;
   }
 }
