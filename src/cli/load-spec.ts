@@ -29,7 +29,7 @@ const baseMean = (): [number, number, number] => appearanceById(TINTED_BASE).mea
 
 /** A WIF draft as a woven spec document; its warnings (forgiven problems, with section and line) go to stderr. */
 async function wifDocument(path: string): Promise<unknown> {
-  const text = await readSpecText(path, MAX_WIF_BYTES);
+  const text = await readSpecText(path, MAX_WIF_BYTES, 'WIF files');
   try {
     const draft = readWif(text);
     const warnings = [...draft.warnings];
@@ -44,7 +44,7 @@ async function wifDocument(path: string): Promise<unknown> {
 
 /** A pattern image as a segment filling spec document (plain weave in every region unless --set says otherwise). */
 async function patternDocument(path: string): Promise<unknown> {
-  const bytes = await readSpecBytes(path, MAX_PATTERN_FILE_BYTES);
+  const bytes = await readSpecBytes(path, MAX_PATTERN_FILE_BYTES, 'pattern images');
   try {
     return patternSpecDocument(readPatternFile(bytes, path), baseMean());
   } catch (err) {
@@ -56,17 +56,17 @@ async function patternDocument(path: string): Promise<unknown> {
 /** Pattern images larger than this are refused unread (a 2000 × 2000 PNG of a few colours is well under it). */
 const MAX_PATTERN_FILE_BYTES = 64 * 1024 * 1024;
 
-async function readSpecText(path: string, limit = MAX_SPEC_FILE_BYTES): Promise<string> {
-  return new TextDecoder().decode(await readSpecBytes(path, limit));
+async function readSpecText(path: string, limit = MAX_SPEC_FILE_BYTES, what = 'spec files'): Promise<string> {
+  return new TextDecoder().decode(await readSpecBytes(path, limit, what));
 }
 
-async function readSpecBytes(path: string, limit: number): Promise<Uint8Array> {
+async function readSpecBytes(path: string, limit: number, what: string): Promise<Uint8Array> {
   try {
     const info = await stat(path);
     if (info.isDirectory()) throw new UsageError(`${path} is a folder; give a spec file (spec.json).`);
     if (!info.isFile()) throw new UsageError(`${path} is not a regular file; give a spec file (spec.json).`);
     if (info.size > limit) {
-      throw new UsageError(`${path} is ${(info.size / 1024 / 1024).toFixed(1)} MB; files up to ${limit / 1024 / 1024} MB are read.`);
+      throw new UsageError(`${path} is ${(info.size / 1024 / 1024).toFixed(1)} MB; ${what} up to ${limit / 1024 / 1024} MB are read.`);
     }
     return new Uint8Array(await readFile(path));
   } catch (err) {
