@@ -76,6 +76,20 @@ const MUTATIONS = [
     replace: 'iterations: 0,',
     check: 'npx vitest run tests/unit/fabric/warp-knit/warp-clearance.test.ts',
   },
+  {
+    name: 'woven: Eq. 1 always starts a row at Qm',
+    file: 'src/fabric/woven/segment-filling.ts',
+    find: "return (xP - xQm) ** 2 - (xP - xQn) ** 2 <= 0 ? 'Qm' : 'Qn';",
+    replace: "return 'Qm';",
+    check: 'npx vitest run tests/unit/fabric/woven/segment-filling.test.ts',
+  },
+  {
+    name: 'woven: straight warps (the paper\'s shortcoming)',
+    file: 'src/fabric/woven/woven-geometry.ts',
+    find: 'export const WARP_CRIMP = 0.4;',
+    replace: 'export const WARP_CRIMP = 0;',
+    check: 'npx vitest run tests/unit/fabric/woven/woven-geometry.test.ts tests/unit/fabric/woven/woven-clearance.test.ts',
+  },
 ];
 
 const filter = process.argv.slice(2).filter((a) => a !== '--').join(' ');
