@@ -149,10 +149,14 @@ test('woven mode: weaves, size, threads, WIF drafts (warnings, a bad one kept ou
   await waitForState(page, 'error');
   await expect(message).toContainText('Warp sett must be 0.05–200 ends per cm');
   expect((await woven(page)).warp.spacing).toBe(autoSpacing);
-  await page.locator('#warp-sett').fill('5');
-  await expect.poll(async () => (await woven(page)).warp.spacing).toBe(2);
+  await page.locator('#warp-sett').fill('20'); // 0.5 mm: closer than round 0.6 mm yarns lie woven
+  await waitForState(page, 'error');
+  await expect(message).toContainText('closer than these round yarns lie woven');
+  expect((await woven(page)).warp.spacing).toBe(autoSpacing);
+  await page.locator('#warp-sett').fill('2.5');
+  await expect.poll(async () => (await woven(page)).warp.spacing).toBe(4);
   await expect(message).toBeHidden();
-  await expect(page.locator('#warp-sett-note')).toContainText('2 mm');
+  await expect(page.locator('#warp-sett-note')).toContainText('4 mm');
   await page.locator('#warp-sett-auto').click();
   await expect.poll(async () => (await woven(page)).warp.spacing).toBe(autoSpacing);
   await expect(page.locator('#warp-sett-auto')).toBeHidden();

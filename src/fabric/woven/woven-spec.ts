@@ -34,16 +34,27 @@ export function readWovenSection(top: JsonObject, common: CommonSpec): WovenSpec
   const weftYarns = regionWefts ?? readOrder(weftIn, 'weft', ids, [ids[1 % ids.length]]);
   const d = (list: string[]): number => Math.max(...list.map((id) => common.yarns.find((y) => y.id === id)!.coreDiameter));
   const spacing = defaultSpacing(d(warpYarns), d(weftYarns), regions !== undefined);
-  const { min, max } = SPEC_LIMITS.loopSize;
-  const warp = { yarns: warpYarns, spacing: readNumber(warpIn, 'spacing', 'warp', min, max, spacing.warp) };
+  const warp = { yarns: warpYarns, spacing: readSpacing(warpIn, 'warp', spacing.warp) };
   const distinctWefts = new Set(weftYarns).size;
   const selvedge = readEnum(weftIn, 'selvedge', 'weft', ['turn', 'cut'] as const, distinctWefts > 1 && !regions ? 'cut' : 'turn');
   if (regions && weftIn.selvedge !== undefined && weftIn.selvedge !== 'turn') throw new SpecError('weft.selvedge', 'weft.selvedge is for an ordinary cloth; a region pattern\'s wefts always turn back at their regions\' edges.');
-  const weft = { yarns: weftYarns, spacing: readNumber(weftIn, 'spacing', 'weft', min, max, spacing.weft), selvedge };
+  const weft = { yarns: weftYarns, spacing: readSpacing(weftIn, 'weft', spacing.weft), selvedge };
   const spec: WovenSpec = { ...common, kind: 'woven', ends: common.wales, picks: common.courses, weave, warp, weft };
   if (regions) spec.regions = regions;
   checkSize(spec);
   return spec;
+}
+
+/**
+ * A spacing, never closer than round yarns of these diameters lie woven (the default: the crimp
+ * wave clears the threads it passes there, woven-geometry.ts) — closer, they would run through
+ * each other.
+ */
+function readSpacing(o: JsonObject, side: 'warp' | 'weft', least: number): number {
+  const { max } = SPEC_LIMITS.loopSize;
+  const v = readNumber(o, 'spacing', side, SPEC_LIMITS.loopSize.min, max, least);
+  if (v < least) throw new SpecError(`${side}.spacing`, `${side}.spacing ${v} mm is closer than these round yarns lie woven; it must be at least ${least} mm (or thinner yarns).`);
+  return v;
 }
 
 /** A weave: a built-in name, or { "rows": [...] } (or { "preset": name }), normalized to both. */
@@ -68,6 +79,7 @@ export function readWeave(raw: unknown, path: string, fallback?: string): WeaveS
   }
   const w = weaveFromRows(rows as Array<string | number[]>);
   if (typeof w === 'string') throw new SpecError(join(path, 'rows'), `${join(path, 'rows')}: ${w}.`);
+  if (w.cells.every((c) => c === w.cells[0])) throw new SpecError(join(path, 'rows'), `${join(path, 'rows')}: every cell is "${w.cells[0] > 0 ? '+' : '-'}", so nothing interlaces and the threads would lie loose on two faces; a weave needs both "+" and "-".`);
   if (w.cells.includes(0)) throw new SpecError(join(path, 'rows'), `${join(path, 'rows')}: a weave crosses every end on every pick, so "." (absent) has no place in it; a region pattern leaves a weft out where its region ends.`);
   const preset = typeof o.preset === 'string' ? o.preset : null;
   return { preset, rows: weaveRows(w) };
