@@ -12,6 +12,18 @@ export function hermiteSampleCount(pointCount: number, samplesPerSegment: number
   return pointCount < 2 ? 0 : (pointCount - 1) * samplesPerSegment + 1;
 }
 
+/** The point at u of segment a → a + 1 of the spline through `points` with `tangents`, into out[o…o+2]. */
+export function hermitePoint(points: Float64Array, tangents: Float64Array, a: number, u: number, out: Float64Array, o = 0): void {
+  const b = Math.min(a + 1, points.length / 3 - 1);
+  const u2 = u * u;
+  const u3 = u2 * u;
+  const h00 = 2 * u3 - 3 * u2 + 1;
+  const h10 = u3 - 2 * u2 + u;
+  const h01 = -2 * u3 + 3 * u2;
+  const h11 = u3 - u2;
+  for (let c = 0; c < 3; c++) out[o + c] = h00 * points[3 * a + c] + h10 * tangents[3 * a + c] + h01 * points[3 * b + c] + h11 * tangents[3 * b + c];
+}
+
 /**
  * Samples the spline through `points` (xyz triples) with `tangents` (xyz per point, per unit of
  * u) into outPositions/outTangents from sample `offset`: S samples per segment at u = j/S, the

@@ -1,3 +1,4 @@
+import { hermitePoint } from '../../loops/hermite';
 import { SpatialHash } from '../spatial-hash';
 import type { WeftTrajectory } from './segment-filling';
 import type { WovenCells } from './woven-cells';
@@ -72,7 +73,7 @@ export function relaxAuxiliaryPoints(trajectories: WeftTrajectory[], cells: Wove
   const near = new Int32Array(27);
   for (let it = 0; it < ITERATIONS; it++) {
     const arrays = trajectories.map((t) => weftKeyArrays(t.keys, dims, t.cls));
-    for (let i = 0; i < moving0; i++) evaluate(arrays[samples[i].weft], samples[i].a, samples[i].u, pos, i);
+    for (let i = 0; i < moving0; i++) hermitePoint(arrays[samples[i].weft].points, arrays[samples[i].weft].tangents, samples[i].a, samples[i].u, pos, 3 * i);
     hash.build(pos, cell);
     const push = trajectories.map((t) => new Float64Array(t.keys.length));
     const pushZ = trajectories.map((t) => new Float64Array(t.keys.length));
@@ -136,21 +137,8 @@ function spread(s: Sample, amountY: number, amountZ: number, trajectories: WeftT
 
 function evaluateInto(arrays: { points: Float64Array; tangents: Float64Array }, a: number, u: number, out: number[], at: number): void {
   const tmp = new Float64Array(3);
-  evaluate(arrays, a, u, tmp, 0);
+  hermitePoint(arrays.points, arrays.tangents, a, u, tmp);
   out[at] = tmp[0];
   out[at + 1] = tmp[1];
   out[at + 2] = tmp[2];
-}
-
-/** The Hermite segment a → a+1 of a key arrays' line at u, into pos at sample i. */
-function evaluate(arrays: { points: Float64Array; tangents: Float64Array }, a: number, u: number, pos: Float64Array, i: number): void {
-  const { points: p, tangents: m } = arrays;
-  const b = Math.min(a + 1, p.length / 3 - 1);
-  const u2 = u * u;
-  const u3 = u2 * u;
-  const h00 = 2 * u3 - 3 * u2 + 1;
-  const h10 = u3 - 2 * u2 + u;
-  const h01 = -2 * u3 + 3 * u2;
-  const h11 = u3 - u2;
-  for (let c = 0; c < 3; c++) pos[3 * i + c] = h00 * p[3 * a + c] + h10 * m[3 * a + c] + h01 * p[3 * b + c] + h11 * m[3 * b + c];
 }

@@ -21,20 +21,7 @@ import { wovenPlan } from '../../../../src/fabric/woven/woven-plan';
 import { samplesPerCrossing } from '../../../../src/fabric/woven/woven-strands';
 import { REGISTERED_APPEARANCES, appearanceById } from '../../../../src/image/appearance-registry';
 import { buildFabric, releaseFabric } from '../../../../src/image/registered-build';
-
-/** A region pattern (rows top row first) with a yarn of its own per symbol ("y-" + symbol) and one warp. */
-function patternDoc(rows: string[], weaves: Record<string, string> = {}): Record<string, unknown> {
-  const symbols = [...new Set(rows.join(''))];
-  return {
-    version: 1,
-    kind: 'woven',
-    ends: rows[0].length,
-    picks: rows.length,
-    yarns: [{ id: 'warp', model: 'tube', coreDiameter: 0.5 }, ...symbols.map((s) => ({ id: `y-${s}`, model: 'tube', coreDiameter: 0.5 }))],
-    warp: { yarns: ['warp'] },
-    regions: { rows, key: Object.fromEntries(symbols.map((s) => [s, { yarn: `y-${s}`, weave: weaves[s] ?? 'plain' }])) },
-  };
-}
+import { patternDoc } from './woven-docs';
 
 const specOf = (doc: Record<string, unknown>): WovenSpec => parseSpec(doc, REGISTERED_APPEARANCES) as WovenSpec;
 const trajectoriesOf = (spec: WovenSpec): WeftTrajectory[] => wovenPlan(spec).trajectories!;

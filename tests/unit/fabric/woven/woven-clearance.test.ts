@@ -20,7 +20,7 @@ import { readWif } from '../../../../src/fabric/woven/wif/wif-draft';
 import { REGISTERED_APPEARANCES, appearanceById } from '../../../../src/image/appearance-registry';
 import { buildFabric, releaseFabric } from '../../../../src/image/registered-build';
 import { minClearance } from '../yarn-clearance';
-import { presetsDoc } from './woven-docs';
+import { presetsDoc, patternDoc } from './woven-docs';
 
 const mesh = { samplesPerLoop: 96, radialSegments: 3 };
 const MIN_RATIO = 0.9;
@@ -38,20 +38,6 @@ function clearanceOf(doc: Record<string, unknown>): { ratio: number; where: stri
 function expectClear(doc: Record<string, unknown>): void {
   const c = clearanceOf(doc);
   expect(c.ratio, `clearance ${c.ratio.toFixed(4)} at ${c.where}`).toBeGreaterThanOrEqual(MIN_RATIO);
-}
-
-/** A region pattern (rows top row first), one 0.5 mm tube per symbol and one for the warp. */
-function patternDoc(rows: string[]): Record<string, unknown> {
-  const symbols = [...new Set(rows.join(''))];
-  return {
-    version: 1,
-    kind: 'woven',
-    ends: rows[0].length,
-    picks: rows.length,
-    yarns: [{ id: 'warp', model: 'tube', coreDiameter: 0.5 }, ...symbols.map((s) => ({ id: `y-${s}`, model: 'tube', coreDiameter: 0.5 }))],
-    warp: { yarns: ['warp'] },
-    regions: { rows, key: Object.fromEntries(symbols.map((s) => [s, { yarn: `y-${s}`, weave: 'plain' }])) },
-  };
 }
 
 describe('every built-in weave, 30 × 30, default spacing', () => {

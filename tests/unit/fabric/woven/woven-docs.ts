@@ -14,3 +14,17 @@ export function presetsDoc(weave: string, ends: number, picks: number, warpMm: n
     weft: { yarns: ['b'] },
   };
 }
+
+/** A region pattern (rows top row first) with a yarn of its own per symbol ("y-" + symbol) and one warp, 0.5 mm tubes. */
+export function patternDoc(rows: string[], weaves: Record<string, string> = {}): Record<string, unknown> {
+  const symbols = [...new Set(rows.join(''))];
+  return {
+    version: 1,
+    kind: 'woven',
+    ends: rows[0].length,
+    picks: rows.length,
+    yarns: [{ id: 'warp', model: 'tube', coreDiameter: 0.5 }, ...symbols.map((s) => ({ id: `y-${s}`, model: 'tube', coreDiameter: 0.5 }))],
+    warp: { yarns: ['warp'] },
+    regions: { rows, key: Object.fromEntries(symbols.map((s) => [s, { yarn: `y-${s}`, weave: weaves[s] ?? 'plain' }])) },
+  };
+}
