@@ -49,4 +49,17 @@ export class SpatialHash {
     }
     return count;
   }
+
+  /**
+   * The table slots of the 27 cells around (x, y, z), into keys (27 of them), without removing
+   * repeats: cheaper where a slot shared by two of those cells (rare: the table has 2n + 1 slots)
+   * may be visited twice.
+   */
+  nearCells(x: number, y: number, z: number, cell: number, keys: Int32Array): void {
+    const ix = Math.floor(x / cell);
+    const iy = Math.floor(y / cell);
+    const iz = Math.floor(z / cell);
+    let count = 0;
+    for (let a = -1; a <= 1; a++) for (let b = -1; b <= 1; b++) for (let c = -1; c <= 1; c++) keys[count++] = this.key(ix + a, iy + b, iz + c);
+  }
 }

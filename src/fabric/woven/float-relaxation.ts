@@ -20,10 +20,12 @@ const ITERATIONS = 40;
 const U = [0.125, 0.25, 0.375, 0.5, 0.625, 0.75, 0.875];
 /** an auxiliary point stays within this many picks of where the layout put it (between its rows). */
 export const MAX_SHIFT = 0.45;
+/** Patterns up to this many cells (48 × 48) are relaxed, the warps standing as obstacles. */
+export const RELAXED_CELLS = 2304;
 /** how much further off the cloth than its plane a float point may go, in float-plane steps. */
-const MAX_DEPTH = 1;
-/** samples of one weft this many key points apart or fewer are neighbours along it, not contacts. */
-const ALONG = 3;
+const MAX_DEPTH = 2;
+/** samples of one weft closer than this along it, in (r1 + r2), are neighbours along it, never a contact. */
+const ALONG = 2.5;
 
 interface Sample {
   /** the weft (trajectory index), or −1 for a warp's sample (it never moves). */
@@ -38,6 +40,8 @@ interface Sample {
 }
 
 export function relaxAuxiliaryPoints(trajectories: WeftTrajectory[], cells: WovenCells, dims: WovenDims): void {
+  // (a known gap, issue 10: beyond RELAXED_CELLS the cost is seconds a build, and the cloth is laid out unrelaxed)
+  if (cells.ends * cells.picks > RELAXED_CELLS) return;
   const home = trajectories.map((t) => t.keys.map((k) => k.y));
   const moving = trajectories.map((t) => t.keys.map((k) => k.kind !== 'crossing'));
   const samples: Sample[] = [];
@@ -51,59 +55,91 @@ export function relaxAuxiliaryPoints(trajectories: WeftTrajectory[], cells: Wove
   });
   if (samples.length === 0) return;
   const radius = trajectories.map((t) => dims.classRadius[t.cls]);
-  // the warps stand still: their samples come after the wefts' (weft −1 − e: never "along" a weft)
-  const moving0 = samples.length;
+  // the warps stand still: their samples are hashed once
+  const warpSamples: Sample[] = [];
   const warpPos: number[] = [];
   for (let e = 0; e < cells.ends; e++) {
     const arrays = warpKeyArrays(cells.interlacement, cells.classOf, cells.ends, e, 0, cells.picks, dims);
     const rw = dims.warpRadius[e % dims.warpRadius.length];
     for (let k = 0; k + 1 < cells.picks; k++) {
       for (const u of [0, ...U]) {
-        samples.push({ weft: -1, key: k + u, a: k, b: k + 1, u, radius: rw });
+        warpSamples.push({ weft: -1, key: k + u, a: k, b: k + 1, u, radius: rw });
         const at = warpPos.length;
         warpPos.push(0, 0, 0);
         evaluateInto(arrays, k, u, warpPos, at);
       }
     }
   }
-  const pos = new Float64Array(3 * samples.length);
-  pos.set(warpPos, 3 * moving0);
-  const hash = new SpatialHash(samples.length);
-  const cell = 2 * Math.max(...radius) * CLEARANCE;
+  const cell = 2 * Math.max(...radius, ...dims.warpRadius) * CLEARANCE;
+  const fixedPos = Float64Array.from(warpPos);
+  const fixed = new SpatialHash(warpSamples.length);
+  fixed.build(fixedPos, cell);
+  const moving0 = samples.length;
+  const pos = new Float64Array(3 * moving0);
+  const hash = new SpatialHash(moving0);
   const near = new Int32Array(27);
+  // each sample's place along its weft (key chords summed, as laid out: the moves are small), for
+  // the neighbours-along test
+  const chords = trajectories.map((t) => {
+    const { points } = weftKeyArrays(t.keys, dims, t.cls);
+    const cum = new Float64Array(points.length / 3);
+    for (let k = 1; k < cum.length; k++) cum[k] = cum[k - 1] + Math.hypot(points[3 * k] - points[3 * k - 3], points[3 * k + 1] - points[3 * k - 2], points[3 * k + 2] - points[3 * k - 1]);
+    return cum;
+  });
+  const along = (x: Sample): number => chords[x.weft][x.a] + x.u * (chords[x.weft][x.b] - chords[x.weft][x.a]);
+  // the key ranges the samples lie on, per weft: only those are laid out again each pass
+  const ranges = trajectories.map((t, w) => keyRanges(samples.filter((x) => x.weft === w)));
+  // each sample's range, found once
+  const rangeOf = Int32Array.from(samples, (x) => ranges[x.weft].findIndex(([lo, hi]) => x.a >= lo && x.b <= hi));
   for (let it = 0; it < ITERATIONS; it++) {
-    const arrays = trajectories.map((t) => weftKeyArrays(t.keys, dims, t.cls));
-    for (let i = 0; i < moving0; i++) hermitePoint(arrays[samples[i].weft].points, arrays[samples[i].weft].tangents, samples[i].a, samples[i].u, pos, 3 * i);
+    const local = trajectories.map((t, w) => ranges[w].map(([lo, hi]) => ({ lo, ...weftKeyArrays(t.keys, dims, t.cls, lo, hi + 1) })));
+    for (let i = 0; i < moving0; i++) {
+      const x = samples[i];
+      const r = local[x.weft][rangeOf[i]];
+      hermitePoint(r.points, r.tangents, x.a - r.lo, x.u, pos, 3 * i);
+    }
     hash.build(pos, cell);
     const push = trajectories.map((t) => new Float64Array(t.keys.length));
     const pushZ = trajectories.map((t) => new Float64Array(t.keys.length));
     const hits = trajectories.map((t) => new Float64Array(t.keys.length));
     let moved = false;
+    const contact = (s: Sample, o: Sample, px: number, py: number, pz: number, qx: number, qy: number, qz: number): void => {
+      const dx = px - qx;
+      const dy = py - qy;
+      const dz = pz - qz;
+      const target = CLEARANCE * (radius[s.weft] + (o.weft < 0 ? o.radius! : radius[o.weft]));
+      const d = Math.hypot(dx, dy, dz);
+      if (d >= target) return;
+      // apart along the picks and, behind the cloth, in depth: the way they already differ (by
+      // weft order when level)
+      const l = Math.hypot(dy, dz);
+      const ny = l > 1e-9 ? dy / l : s.weft < o.weft ? -1 : 1;
+      const nz = l > 1e-9 ? dz / l : 0;
+      const need = Math.min(target - d, target);
+      moved = true;
+      // against a warp the weft moves the whole way
+      const share = o.weft < 0 ? 2 : 1;
+      spread(s, (share * ny * need) / dims.sy, (share * nz * need) / dims.zBackStep, trajectories, moving, push, pushZ, hits);
+      if (o.weft >= 0) spread(o, (-ny * need) / dims.sy, (-nz * need) / dims.zBackStep, trajectories, moving, push, pushZ, hits);
+    };
     for (let i = 0; i < moving0; i++) {
       const s = samples[i];
-      const count = hash.nearKeys(pos[3 * i], pos[3 * i + 1], pos[3 * i + 2], cell, near);
-      for (let q = 0; q < count; q++) {
+      const [px, py, pz] = [pos[3 * i], pos[3 * i + 1], pos[3 * i + 2]];
+      // (a slot two of the 27 cells share is seen twice: the push there counts double, harmlessly)
+      hash.nearCells(px, py, pz, cell, near);
+      for (let q = 0; q < 27; q++) {
         for (let e = hash.start[near[q]]; e < hash.start[near[q] + 1]; e++) {
           const j = hash.entries[e];
           const o = samples[j];
-          if ((j <= i && j < moving0) || (o.weft === s.weft && Math.abs(o.key - s.key) <= ALONG)) continue;
-          const dx = pos[3 * i] - pos[3 * j];
-          const dy = pos[3 * i + 1] - pos[3 * j + 1];
-          const dz = pos[3 * i + 2] - pos[3 * j + 2];
-          const target = CLEARANCE * (radius[s.weft] + (o.weft < 0 ? o.radius! : radius[o.weft]));
-          const d = Math.hypot(dx, dy, dz);
-          if (d >= target) continue;
-          // apart along the picks and, behind the cloth, in depth: the way they already differ (by
-          // weft order when level)
-          const l = Math.hypot(dy, dz);
-          const ny = l > 1e-9 ? dy / l : s.weft < o.weft ? -1 : 1;
-          const nz = l > 1e-9 ? dz / l : 0;
-          const need = Math.min(target - d, target);
-          moved = true;
-          // against a warp the weft moves the whole way
-          const share = o.weft < 0 ? 2 : 1;
-          spread(s, (share * ny * need) / dims.sy, (share * nz * need) / dims.zBackStep, trajectories, moving, push, pushZ, hits);
-          if (o.weft >= 0) spread(o, (-ny * need) / dims.sy, (-nz * need) / dims.zBackStep, trajectories, moving, push, pushZ, hits);
+          if (j <= i || (o.weft === s.weft && Math.abs(along(o) - along(s)) <= ALONG * 2 * radius[s.weft])) continue;
+          contact(s, o, px, py, pz, pos[3 * j], pos[3 * j + 1], pos[3 * j + 2]);
+        }
+      }
+      fixed.nearCells(px, py, pz, cell, near);
+      for (let q = 0; q < 27; q++) {
+        for (let e = fixed.start[near[q]]; e < fixed.start[near[q] + 1]; e++) {
+          const j = fixed.entries[e];
+          contact(s, warpSamples[j], px, py, pz, fixedPos[3 * j], fixedPos[3 * j + 1], fixedPos[3 * j + 2]);
         }
       }
     }
@@ -133,6 +169,18 @@ function spread(s: Sample, amountY: number, amountZ: number, trajectories: WeftT
     if (trajectories[s.weft].keys[k].back) pushZ[s.weft][k] += (0.5 * amountZ * w) / total;
     hits[s.weft][k] += w / total;
   }
+}
+
+/** The merged key ranges [lo, hi] covering each sample's segment a…b. */
+function keyRanges(samples: readonly Sample[]): Array<[number, number]> {
+  const spans = samples.map((x) => [x.a, x.b] as [number, number]).sort((p, q) => p[0] - q[0]);
+  const out: Array<[number, number]> = [];
+  for (const [a, b] of spans) {
+    const last = out[out.length - 1];
+    if (last && a <= last[1]) last[1] = Math.max(last[1], b);
+    else out.push([a, b]);
+  }
+  return out;
 }
 
 function evaluateInto(arrays: { points: Float64Array; tangents: Float64Array }, a: number, u: number, out: number[], at: number): void {

@@ -158,7 +158,15 @@ function connect(P: KeyPoint, Q: KeyPoint, sameRow: boolean, layer: number, ends
     }
     if (Q.dir !== P.dir) {
       // the weft reverses: it turns round Q's end from the side it was travelling to
-      if (Math.abs(dx) <= 1 && Math.sign(dx) !== P.dir) return [{ kind: 'return', x: past(Q.x, P.dir, turn), y: n.y, z: n.z, back: false, dir: P.dir }];
+      if (Math.abs(dx) <= 1 && Math.sign(dx) !== P.dir) {
+        // Eq. 2 is the paper's return at the cloth's edge: there its flip to the other face wraps
+        // the selvedge end. Inside the cloth — a region's edge, two regions' returns in one gap, or
+        // a row stepping in — N stays on the face P and Q share: a flip would take the yarn round
+        // through its neighbour's turn, or down past the end P has just crossed.
+        const atSelvedge = dx === 0 && (Q.x + P.dir < 0 || Q.x + P.dir > ends - 1);
+        const z = atSelvedge || P.z * Q.z < 0 ? n.z : P.z;
+        return [{ kind: 'return', x: past(Q.x, P.dir, atSelvedge ? turn : options.turnOut), y: n.y, z, back: false, dir: P.dir }];
+      }
       if (Math.sign(dx) === P.dir) {
         // Q further out: along the back under the ends up to Q, and up round its end from outside
         return [

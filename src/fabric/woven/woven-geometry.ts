@@ -57,12 +57,14 @@ export function threadDiameters(spec: Pick<WovenSpec, 'yarns' | 'warp' | 'weft' 
 /**
  * Default spacings (mm). A segment filling fabric's neighbouring regions turn back around
  * neighbouring ends, their two wefts side by side in one gap: the ends then sit at least a warp
- * and two weft diameters apart (with 5% to spare).
+ * and two weft diameters apart, with REGION_TURN_ROOM to spare (a one-end region between two
+ * others needs it: tests/unit/fabric/woven/woven-clearance.test.ts).
  */
+export const REGION_TURN_ROOM = 1.25;
 export function defaultSpacing(warp: number, weft: number, regions: boolean): { warp: number; weft: number } {
   const wave = SPACING_OVER_DIAMETERS * (warp + weft);
   const round = (x: number): number => Math.round(x * 1000) / 1000;
-  return { warp: round(regions ? Math.max(wave, 1.05 * (warp + 2 * weft)) : wave), weft: round(wave) };
+  return { warp: round(regions ? Math.max(wave, REGION_TURN_ROOM * (warp + 2 * weft)) : wave), weft: round(wave) };
 }
 
 export function wovenDims(spec: WovenSpec, classYarn: readonly number[]): WovenDims {
@@ -89,13 +91,12 @@ export function wovenDims(spec: WovenSpec, classYarn: readonly number[]): WovenD
 
 /**
  * A weft's key points in mm with their Hermite tangents; its floats run `layer` steps behind the
- * first weft's (the class index: no two wefts' floats share a plane). Crossings lie level on the end they
+ * first weft's (the class index: no two wefts' long floats share a plane). Crossings lie level on the end they
  * cross (tangent along x); auxiliary points (returns, floats) take the direction from the point
  * before to the point after. Tangent lengths are the shorter neighbouring chord, so short
  * segments next to long floats do not overshoot.
  */
 export function weftKeyArrays(keys: readonly KeyPoint[], dims: WovenDims, layer = 0, from = 0, to = keys.length): { points: Float64Array; tangents: Float64Array } {
-  const zFloat = dims.zBack - layer * dims.zBackStep;
   const rf = dims.classRadius[layer];
   // a crossing lies on its end's warp; an auxiliary point between the ends, at the thickest warp's crimp
   const hWeft = (k: KeyPoint): number => crimp(k.kind === 'crossing' ? dims.warpRadius[k.x % dims.warpRadius.length] : dims.rWarp, rf).hWeft;
@@ -106,8 +107,14 @@ export function weftKeyArrays(keys: readonly KeyPoint[], dims: WovenDims, layer 
     const k = keys[i];
     out[o] = k.x * dims.sx;
     out[o + 1] = k.y * dims.sy;
-    out[o + 2] = k.back ? Math.sign(k.z) * (-zFloat + (Math.abs(k.z) - 1) * dims.zBackStep) : k.z * hWeft(k);
+    out[o + 2] = k.back ? Math.sign(k.z) * (-dims.zBack + plane(i) * dims.zBackStep + (Math.abs(k.z) - 1) * dims.zBackStep) : k.z * hWeft(k);
   };
+
+  // A float dives only just behind the cloth beside the crossing it leaves or reaches (under the
+  // next end: a steep dive to a deep plane would graze the end it leaves) and sinks to its own
+  // weft's plane between.
+  const besideCrossing = (i: number): boolean => (i > 0 && keys[i - 1].kind === 'crossing') || (i + 1 < keys.length && keys[i + 1].kind === 'crossing');
+  const plane = (i: number): number => (besideCrossing(i) ? 0 : layer);
   const prev = new Float64Array(3);
   const next = new Float64Array(3);
   for (let i = 0; i < n; i++) {

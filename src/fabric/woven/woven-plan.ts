@@ -25,7 +25,8 @@ export interface WovenPlan extends FamilyPlan {
   trajectories: WeftTrajectory[] | null;
 }
 
-export function wovenPlan(spec: WovenSpec): WovenPlan {
+/** `relax`: whether a pattern's wefts are relaxed (float-relaxation.ts); the spec's checks need only the counts. */
+export function wovenPlan(spec: WovenSpec, relax = true): WovenPlan {
   const cells = wovenCells(spec);
   const dims = wovenDims(spec, cells.classYarn);
   const mode: WeftMode = spec.regions || spec.weft.selvedge === 'turn' ? 'trajectories' : 'cut';
@@ -34,7 +35,7 @@ export function wovenPlan(spec: WovenSpec): WovenPlan {
   if (spec.regions) {
     // a pattern's wefts wander over the whole cloth: nothing repeats, it is built whole
     const trajectories = weftTrajectories(cells, dims);
-    relaxAuxiliaryPoints(trajectories, cells, dims);
+    if (relax) relaxAuxiliaryPoints(trajectories, cells, dims);
     const keys = trajectories.reduce((n, t) => n + t.keys.length, 0);
     return { cells, dims, mode, trajectories, period: null, tiles: null, replicated: false, loops: crossings, controlPoints: keys + crossings, yarnPieces: trajectories.length + spec.ends, grid };
   }

@@ -128,7 +128,7 @@ function readRegions(raw: unknown, ids: string[], fallbackWeave: WeaveSpec): Reg
 
 /** Whole builds (a pattern never replicates) must fit a browser tab. */
 function checkSize(spec: WovenSpec): void {
-  const plan = wovenPlan(spec);
+  const plan = wovenPlan(spec, false);
   if (spec.replicate === 'always' && !plan.replicated) {
     const why = spec.regions ? ': a region pattern\'s wefts wander over the whole cloth, so nothing repeats' : `: its weave and yarn orders repeat every ${plan.period!.wales} ends × ${plan.period!.courses} picks, and a tile needs a border thread on each side`;
     throw new SpecError('replicate', `replicate "always" cannot tile this ${spec.ends} × ${spec.picks} cloth${why}; use "auto".`);

@@ -62,7 +62,7 @@ describe('segment filling', () => {
   // preset's disc); a region with two segments a row floats over its own float (0.33, the diagonal
   // band). `it.fails` keeps measuring: it turns red the day the geometry clears, and then the
   // marker goes.
-  it.fails('the preset (ground, disc, and a band in two places)', () => {
+  it('the preset (ground, disc, and a band in two places)', () => {
     expectClear(segmentFillingDocument());
   });
 
@@ -70,8 +70,30 @@ describe('segment filling', () => {
     expectClear(patternDoc([...Array(4).fill('aaaa'), ...Array(3).fill('bbbb'), ...Array(4).fill('aaaa')]));
   });
 
-  it.fails('a diagonal band, the ground on both sides of it', () => {
+  it('a diagonal band, the ground on both sides of it', () => {
     expectClear(patternDoc(['ooooaaaa', 'oooaaaao', 'ooaaaaoo', 'oaaaaooo']));
+  });
+
+  // KNOWN DEFECT, issue 10 open: on patterns of overlapping rectangles some returns and float
+  // dives still come within 0.48–0.89 × (r1 + r2) of a neighbour (6 of these 12), and patterns over
+  // RELAXED_CELLS are not relaxed at all. `it.fails` keeps measuring: it turns red the day they
+  // all clear, and then the marker goes.
+  it.fails('12 patterns of overlapping rectangles (seeded)', () => {
+    let seed = 5;
+    const rnd = (): number => (seed = (seed * 1103515245 + 12345) % 2147483648) / 2147483648;
+    for (let n = 0; n < 12; n++) {
+      const W = 8 + Math.floor(rnd() * 10);
+      const H = 6 + Math.floor(rnd() * 8);
+      const k = 2 + Math.floor(rnd() * 3);
+      const g = Array.from({ length: H }, () => Array<string>(W).fill('a'));
+      for (let r = 0; r < 4; r++) {
+        const [x0, y0] = [Math.floor(rnd() * W), Math.floor(rnd() * H)];
+        const [w, h] = [1 + Math.floor((rnd() * W) / 2), 1 + Math.floor((rnd() * H) / 2)];
+        const c = 'abcd'[1 + Math.floor(rnd() * (k - 1))];
+        for (let y = y0; y < Math.min(H, y0 + h); y++) for (let x = x0; x < Math.min(W, x0 + w); x++) g[y][x] = c;
+      }
+      expectClear(patternDoc(g.map((row) => row.join(''))));
+    }
   });
 
   it('two regions side by side, turning in one gap between ends', () => {
