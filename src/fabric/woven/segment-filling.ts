@@ -84,6 +84,9 @@ export interface TrajectoryOptions {
   selvedgeStep: number;
 }
 
+/** Inside the cloth a return turns this much further out than just clear of the end (room for its curl; a one-end region between two others needs it). */
+export const INNER_TURN = 1.2;
+
 /** How far a float's first and last points move off their pick, in picks: the float leaving a gap passes the one arriving in it. */
 export const FLOAT_OFFSET = 0.35;
 
@@ -165,39 +168,46 @@ function connect(P: KeyPoint, Q: KeyPoint, sameRow: boolean, layer: number, ends
         // through its neighbour's turn, or down past the end P has just crossed.
         const atSelvedge = dx === 0 && (Q.x + P.dir < 0 || Q.x + P.dir > ends - 1);
         const z = atSelvedge || P.z * Q.z < 0 ? n.z : P.z;
-        return [{ kind: 'return', x: past(Q.x, P.dir, atSelvedge ? turn : options.turnOut), y: n.y, z, back: false, dir: P.dir }];
+        return [{ kind: 'return', x: past(Q.x, P.dir, atSelvedge ? turn : INNER_TURN * options.turnOut), y: n.y, z, back: false, dir: P.dir }];
       }
-      if (Math.sign(dx) === P.dir) {
-        // Q further out: along the back under the ends up to Q, and up round its end from outside
-        return [
-          { kind: 'float', x: P.x + P.dir, y: P.y + FLOAT_OFFSET, z: -1, back: true, dir: P.dir },
-          { kind: 'float', x: past(Q.x, P.dir, 1.5 * options.turnOut), y: n.y, z: -1, back: true, dir: P.dir },
-        ];
-      }
-      // Q further in: round P's own end to the back, then along the back to Q
+    }
+  }
+  const outsideCloth = (x: number): boolean => x < 0 || x > ends - 1;
+  if (Math.abs(dx) <= 1 && dy > 1) {
+    const edge = P.dir > 0 ? Math.max(P.x, Q.x) : Math.min(P.x, Q.x);
+    const x = edge + P.dir * 2 * options.turnOut;
+    if (outsideCloth(x)) {
+      // a carry beyond the selvedge, outside every weft's returns there (it passes them all):
+      // behind the cloth for the even layers, in front for the odd ones, off the cloth only
+      // between the two picks
+      const out = x + P.dir * (classes + layer) * options.selvedgeStep;
+      const z = layer % 2 === 0 ? -1 : 1;
       return [
-        { kind: 'float', x: past(P.x, P.dir, 1.5 * options.turnOut), y: P.y + 0.5 * FLOAT_OFFSET, z: -1, back: true, dir: P.dir },
-        { kind: 'float', x: (P.x + Q.x) / 2, y: n.y, z: -1, back: true, dir: -P.dir },
-        { kind: 'float', x: Q.x - Math.sign(dx), y: Q.y - FLOAT_OFFSET, z: -1, back: true, dir: -P.dir },
+        { kind: 'float', x: out, y: P.y + FLOAT_OFFSET, z, back: true, dir: P.dir },
+        { kind: 'float', x: out, y: Q.y - FLOAT_OFFSET, z, back: true, dir: P.dir },
       ];
     }
   }
-  if (Math.abs(dx) <= 1) {
-    // a carry: beyond the selvedge, outside every weft's returns there (it passes them all)
-    const edge = P.dir > 0 ? Math.max(P.x, Q.x) : Math.min(P.x, Q.x);
-    let x = edge + P.dir * 2 * options.turnOut;
-    if (x < 0 || x > ends - 1) x += P.dir * (classes + layer) * options.selvedgeStep;
-    return [{ kind: 'float', x, y: n.y, z: layer % 2 === 0 ? -1 : 1, back: true, dir: P.dir }];
-  }
-  const s = Math.sign(dx);
-  const mid: KeyPoint = { kind: 'float', x: n.x, y: n.y, z: -1, back: true, dir: s };
-  if (Math.abs(dx) <= 2) return [mid];
-  // between rows the float leaves toward Q's row and arrives from P's; within a row it leaves below
-  // its pick and arrives above it (away from a weft coming up from the row below into that gap)
+  return floatRoute(P, Q, dy, options, (x, side) => past(x, side, 1.5 * options.turnOut));
+}
+
+/**
+ * A float behind the cloth from P to Q (segment-filling paper, Fig. 6 and 8: floats lie at the back).
+ * It leaves P the way P was woven — under the next end — or, when the float runs back, round P's
+ * own end to the back; it comes up under the end before Q, so it reaches Q travelling Q's way; and
+ * between (when those two are more than an end apart, or rows apart) it runs through Eq. 2's N.
+ * Off the cloth only near its two picks (FLOAT_OFFSET towards the other), so it never crosses a
+ * pick between: within a row it leaves below its pick and arrives above it, away from a weft coming
+ * up from the row below into that gap.
+ */
+function floatRoute(P: KeyPoint, Q: KeyPoint, dy: number, options: TrajectoryOptions, roundP: (x: number, side: number) => number): KeyPoint[] {
   const off = dy === 0 ? -FLOAT_OFFSET : Math.sign(dy) * FLOAT_OFFSET;
-  return [
-    { kind: 'float', x: P.x + s, y: P.y + off, z: -1, back: true, dir: s },
-    mid,
-    { kind: 'float', x: Q.x - s, y: Q.y - off, z: -1, back: true, dir: s },
-  ];
+  const arrive = Q.x - Q.dir;
+  const forward = Math.sign(arrive - P.x) === P.dir || arrive === P.x + P.dir;
+  const leave = forward ? P.x + P.dir : roundP(P.x, P.dir);
+  const first: KeyPoint = { kind: 'float', x: leave, y: P.y + off, z: -1, back: true, dir: P.dir };
+  const last: KeyPoint = { kind: 'float', x: arrive, y: Q.y - off, z: -1, back: true, dir: Q.dir };
+  if (Math.abs(arrive - leave) <= 1 && Math.abs(dy) <= 1) return [first, last];
+  const n = auxiliaryPoint(P, Q);
+  return [first, { kind: 'float', x: n.x, y: n.y, z: -1, back: true, dir: Math.sign(arrive - leave) || P.dir }, last];
 }

@@ -86,6 +86,7 @@ export function wovenStrands(spec: WovenSpec, plan: WovenPlan, appearanceOf: (ya
     let pick = t.keys[0].y;
     let j = 0; // the pick's rank among this weft's picks
     let pickStart = 0;
+    const pickKeys = [0]; // each pick's first key, by rank
     for (let i = 1; i <= t.keys.length; i++) {
       const k = t.keys[i] as KeyPoint | undefined;
       const newPick = k !== undefined && k.kind === 'crossing' && k.y !== pick;
@@ -95,10 +96,11 @@ export function wovenStrands(spec: WovenSpec, plan: WovenPlan, appearanceOf: (ya
       // the piece ends on the next piece's first key (shared), or on the line's last sample
       const lastSample = k === undefined ? line.count - 1 : S * i;
       const e = first.x;
-      // the dump's order: a pick's samples in the whole cloth (trajectories: every pick's
-      // crossings and one return, so pick j of a weft starts at j · (ends + 1) keys)
+      // the dump's order: a key's place along the whole cloth's weft (a pattern is built whole: the
+      // key's own). An ordinary pick holds a crossing per end, so pick j starts (ends − E)·j keys
+      // later in the whole cloth than in a proxy E ends wide.
       const along = first.dir > 0 ? e : spec.ends - 1 - e;
-      const firstSample = plan.mode === 'cut' ? S * e : plan.trajectories ? S * start : S * (j * (spec.ends + 1) + along);
+      const firstSample = plan.mode === 'cut' ? S * e : plan.trajectories ? S * start : S * (pickKeys[j] + j * (spec.ends - E) + along);
       pieces.push({
         line, first: S * start, last: lastSample, yarn, role: 'weft', row: plan.mode === 'cut' ? pick : w, firstSample, thread: pick, threadStart: S * pickStart,
         endBand: endBand(e), pickBand: pickBand(pick), cls: t.cls, dir: first.dir,
@@ -107,6 +109,7 @@ export function wovenStrands(spec: WovenSpec, plan: WovenPlan, appearanceOf: (ya
         j++;
         pick = k!.y;
         pickStart = i;
+        pickKeys.push(i);
       }
       start = i;
     }
@@ -143,7 +146,7 @@ export function wovenStrands(spec: WovenSpec, plan: WovenPlan, appearanceOf: (ya
   else {
     const endSteps = axisBands(tiles.wales);
     const pickSteps = axisBands(tiles.courses);
-    const perTile = classPicksPerTile(cells, tiles.courses);
+    const perTile = keysPerTile(trajectories, tiles.courses, spec.ends - E);
     const groups = new Map<string, Piece[]>();
     for (const p of pieces) {
       // a patch per band of ends and picks, and per weft class and direction: its pieces move alike in the dump
@@ -157,7 +160,7 @@ export function wovenStrands(spec: WovenSpec, plan: WovenPlan, appearanceOf: (ya
       const instances = [];
       for (const dg of endSteps[p0.endBand].steps) {
         for (const dc of pickSteps[p0.pickBand].steps) {
-          instances.push({ ...dumpStep(p0, plan, dg, dc, S, perTile, spec.ends, tiles.courses.tile), x: dg * dims.sx, y: dc * dims.sy });
+          instances.push({ ...dumpStep(p0, plan, dg, dc, S, perTile, tiles.courses.tile), x: dg * dims.sx, y: dc * dims.sy });
         }
       }
       patches.push({ strands: list.map(strand), instances });
@@ -167,17 +170,28 @@ export function wovenStrands(spec: WovenSpec, plan: WovenPlan, appearanceOf: (ya
 }
 
 /** How a piece's place in the dump moves when it is drawn dg ends and dc picks on. */
-function dumpStep(p: Piece, plan: WovenPlan, dg: number, dc: number, S: number, perTile: number[], ends: number, tile: number): { row: number; sample: number } {
+function dumpStep(p: Piece, plan: WovenPlan, dg: number, dc: number, S: number, perTile: Map<number, number>, tile: number): { row: number; sample: number } {
   if (p.role === 'warp') return { row: dg, sample: S * dc };
   if (plan.mode === 'cut') return { row: dc, sample: S * dg };
-  return { row: 0, sample: S * ((dc / tile) * perTile[p.cls] * (ends + 1) + p.dir * dg) };
+  return { row: 0, sample: S * ((dc / tile) * perTile.get(p.cls)! + p.dir * dg) };
 }
 
-/** Picks of each class in one tile of picks (the same in every tile: it is a multiple of the period). */
-function classPicksPerTile(cells: WovenCells, axis: AxisSplit): number[] {
-  const counts = new Array<number>(cells.classes).fill(0);
-  for (let p = axis.low; p < axis.low + axis.tile; p++) counts[cells.classOf[p * cells.ends]]++;
-  return counts;
+/**
+ * Keys a tile of picks adds to each class's weft in the whole cloth (the same for every tile: it is
+ * a multiple of the period): its picks' crossings, `extra` more per pick than the proxy's, and the
+ * returns and carries between them.
+ */
+function keysPerTile(trajectories: readonly WeftTrajectory[], axis: AxisSplit, extra: number): Map<number, number> {
+  const out = new Map<number, number>();
+  for (const t of trajectories) {
+    const firstCrossingAt = (pick: number): number => t.keys.findIndex((k) => k.kind === 'crossing' && k.y >= pick);
+    const a = firstCrossingAt(axis.low);
+    const b = firstCrossingAt(axis.low + axis.tile);
+    let picks = 0;
+    for (let p = axis.low; p < axis.low + axis.tile; p++) if (t.keys.some((k) => k.kind === 'crossing' && k.y === p)) picks++;
+    out.set(t.cls, b - a + picks * extra);
+  }
+  return out;
 }
 
 /** The band (0 low, 1 tile, 2 high — as axisBands lists them) of a position on an axis. */

@@ -75,8 +75,8 @@ describe('segment filling', () => {
   });
 
   // KNOWN DEFECT, issue 10 open: on patterns of overlapping rectangles some returns and float
-  // dives still come within 0.48–0.89 × (r1 + r2) of a neighbour (6 of these 12), and patterns over
-  // RELAXED_CELLS are not relaxed at all. `it.fails` keeps measuring: it turns red the day they
+  // dives still come within 0.85–0.89 × (r1 + r2) of a warp or another weft where several regions
+  // meet in a few ends (5 of these 12), and patterns over RELAXED_CELLS are not relaxed at all. `it.fails` keeps measuring: it turns red the day they
   // all clear, and then the marker goes.
   it.fails('12 patterns of overlapping rectangles (seeded)', () => {
     let seed = 5;
