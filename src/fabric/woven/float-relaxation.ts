@@ -32,7 +32,6 @@ interface Sample {
   weft: number;
   /** a warp sample's yarn radius. */
   radius?: number;
-  key: number;
   /** the segment's two key points, and the sample's weight on each. */
   a: number;
   b: number;
@@ -48,10 +47,10 @@ export function relaxAuxiliaryPoints(trajectories: WeftTrajectory[], cells: Wove
   trajectories.forEach((t, w) => {
     for (let k = 0; k + 1 < t.keys.length; k++) {
       if (!moving[w][k] && !moving[w][k + 1]) continue;
-      for (const u of [0, ...U]) samples.push({ weft: w, key: k + u, a: k, b: k + 1, u });
+      for (const u of [0, ...U]) samples.push({ weft: w, a: k, b: k + 1, u });
     }
     const last = t.keys.length - 1;
-    if (last > 0 && moving[w][last]) samples.push({ weft: w, key: last, a: last - 1, b: last, u: 1 });
+    if (last > 0 && moving[w][last]) samples.push({ weft: w, a: last - 1, b: last, u: 1 });
   });
   if (samples.length === 0) return;
   const radius = trajectories.map((t) => dims.classRadius[t.cls]);
@@ -63,7 +62,7 @@ export function relaxAuxiliaryPoints(trajectories: WeftTrajectory[], cells: Wove
     const rw = dims.warpRadius[e % dims.warpRadius.length];
     for (let k = 0; k + 1 < cells.picks; k++) {
       for (const u of [0, ...U]) {
-        warpSamples.push({ weft: -1, key: k + u, a: k, b: k + 1, u, radius: rw });
+        warpSamples.push({ weft: -1, a: k, b: k + 1, u, radius: rw });
         const at = warpPos.length;
         warpPos.push(0, 0, 0);
         evaluateInto(arrays, k, u, warpPos, at);

@@ -132,16 +132,14 @@ function classTrajectory(cells: WovenCells, cls: number, options: TrajectoryOpti
 
 /**
  * The auxiliary points between the last crossing P and the next Q (Eq. 2's N and the float's).
- *  - A return (Q in the next row, the weft reversing, Q within an end of P): N pushed out past
- *    the edge on the side the weft was travelling — past the edge of the row that reaches less
- *    far, so that on a stepped edge two regions' returns between the same rows keep a gap apart.
+ *  - A return (Q in the next row, the weft reversing, Q within an end of P, not further out):
+ *    N past Q's end on the side the weft was travelling — INNER_TURN × clear of it inside the
+ *    cloth, on the face P and Q share; at the selvedge Eq. 2 as the paper has it.
  *  - A step (the next row, within an end, the same direction): N as Eq. 2 gives it, in the gap
  *    between the ends (or, on the same end, round it).
- *  - A carry (Q in the same column further up): N out past the edge end, off the cloth — behind
- *    it for the even layers, in front for the odd ones, so two shuttles' carries at a selvedge pass.
- *  - A float (to a distant cell, or another segment of the row): behind the cloth, down under
- *    the end next to P, through N, and up under the end next to Q, off its pick by FLOAT_OFFSET so
- *    that one weft's float leaving a gap passes another's arriving in it.
+ *  - A carry beyond the selvedge (Q in the same column further up): off the cloth outside every
+ *    return there, behind it for the even layers, in front for the odd ones.
+ *  - Anything else floats behind the cloth (floatRoute).
  */
 function connect(P: KeyPoint, Q: KeyPoint, sameRow: boolean, layer: number, ends: number, classes: number, options: TrajectoryOptions): KeyPoint[] {
   const dx = Q.x - P.x;
@@ -188,7 +186,7 @@ function connect(P: KeyPoint, Q: KeyPoint, sameRow: boolean, layer: number, ends
       ];
     }
   }
-  return floatRoute(P, Q, dy, options, (x, side) => past(x, side, 1.5 * options.turnOut));
+  return floatRoute(P, Q, dy, (x, side) => past(x, side, 1.5 * options.turnOut));
 }
 
 /**
@@ -200,7 +198,7 @@ function connect(P: KeyPoint, Q: KeyPoint, sameRow: boolean, layer: number, ends
  * pick between: within a row it leaves below its pick and arrives above it, away from a weft coming
  * up from the row below into that gap.
  */
-function floatRoute(P: KeyPoint, Q: KeyPoint, dy: number, options: TrajectoryOptions, roundP: (x: number, side: number) => number): KeyPoint[] {
+function floatRoute(P: KeyPoint, Q: KeyPoint, dy: number, roundP: (x: number, side: number) => number): KeyPoint[] {
   const off = dy === 0 ? -FLOAT_OFFSET : Math.sign(dy) * FLOAT_OFFSET;
   const arrive = Q.x - Q.dir;
   const forward = Math.sign(arrive - P.x) === P.dir || arrive === P.x + P.dir;
