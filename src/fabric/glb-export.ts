@@ -1,4 +1,5 @@
 import { Document, WebIO, type Material } from '@gltf-transform/core';
+import { srgbToLinear } from '../math/srgb';
 import type { BuiltFabric, BuiltYarn } from './built-fabric';
 import { tintedHex } from './centerline-dump';
 import { SPEC_LIMITS } from './spec-limits';
@@ -67,8 +68,4 @@ export async function glbBytes(fabric: BuiltFabric, meanColorOf: (appearanceId: 
     }
   });
   return new WebIO().writeBinary(doc); // WebIO: no file system needed, so fabric/ stays platform-neutral
-}
-
-function srgbToLinear(c: number): number {
-  return c <= 0.04045 ? c / 12.92 : ((c + 0.055) / 1.055) ** 2.4;
 }
