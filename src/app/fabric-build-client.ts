@@ -10,6 +10,7 @@ import type { BuiltFabric } from '../fabric/built-fabric';
 import type { FabricSpec } from '../fabric/spec-types';
 import { fabricBuffers } from './fabric-build-protocol';
 import type { BuildRequest, BuildWorkerReply, RecycleRequest } from './fabric-build-protocol';
+import { WorkerSlot } from './worker-slot';
 
 /** The build in flight was stopped by a newer one (or cancel()). */
 export class BuildCancelledError extends Error {
@@ -30,8 +31,18 @@ interface Active {
 }
 
 export class FabricBuildClient {
-  private worker: Worker | null = null;
   private active: Active | null = null;
+  private readonly slot = new WorkerSlot<BuildWorkerReply>({
+    create: () => new Worker(new URL('./fabric-build-worker.ts', import.meta.url), { type: 'module', name: 'yarnlab-build' }),
+    onReply: (reply) => this.onReply(reply),
+    takeActive: () => {
+      const a = this.active;
+      this.active = null;
+      return a;
+    },
+    crashed: () => new Error('The fabric could not be built: the build worker stopped unexpectedly (out of memory?).'),
+    unreadable: () => new Error('The fabric could not be built: its geometry could not be read from the build worker.'),
+  });
   private nextJob = 1;
 
   get busy(): boolean {
@@ -45,7 +56,7 @@ export class FabricBuildClient {
    */
   build(spec: FabricSpec, appearances: BuildRequest['appearances'], onProgress?: (fraction: number) => void): Promise<BuiltFabric> {
     this.cancel();
-    const worker = this.ensureWorker();
+    const worker = this.slot.get();
     return new Promise<BuiltFabric>((resolve, reject) => {
       const job = this.nextJob++;
       this.active = { job, resolve, reject, onProgress };
@@ -59,8 +70,7 @@ export class FabricBuildClient {
     const a = this.active;
     if (!a) return;
     this.active = null;
-    this.worker?.terminate();
-    this.worker = null;
+    this.slot.terminate();
     a.reject(new BuildCancelledError());
   }
 
@@ -73,7 +83,7 @@ export class FabricBuildClient {
     if (buffers.length === 0) return;
     let worker: Worker;
     try {
-      worker = this.ensureWorker();
+      worker = this.slot.get();
     } catch {
       return; // no worker: the GC takes them
     }
@@ -87,31 +97,10 @@ export class FabricBuildClient {
 
   dispose(): void {
     this.cancel();
-    this.worker?.terminate();
-    this.worker = null;
+    this.slot.terminate();
   }
 
-  private ensureWorker(): Worker {
-    if (this.worker) return this.worker;
-    const worker = new Worker(new URL('./fabric-build-worker.ts', import.meta.url), { type: 'module', name: 'yarnlab-build' });
-    worker.onmessage = (event: MessageEvent<BuildWorkerReply>) => this.onReply(event.data);
-    worker.onerror = (event: ErrorEvent) => {
-      event.preventDefault();
-      this.fail(worker, new Error('The fabric could not be built: the build worker stopped unexpectedly (out of memory?).'));
-    };
-    worker.onmessageerror = () => this.fail(worker, new Error('The fabric could not be built: its geometry could not be read from the build worker.'));
-    this.worker = worker;
-    return worker;
-  }
 
-  private fail(worker: Worker, error: Error): void {
-    if (worker !== this.worker) return;
-    worker.terminate();
-    this.worker = null;
-    const a = this.active;
-    this.active = null;
-    a?.reject(error);
-  }
 
   private onReply(msg: BuildWorkerReply): void {
     const a = this.active;

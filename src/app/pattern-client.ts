@@ -6,6 +6,7 @@
  */
 import { PatternError, type PatternRegions } from '../image/pattern-image';
 import { DESIGNER_PATTERN_COLORS, readPatternImage } from './pattern-decode';
+import { WorkerSlot } from './worker-slot';
 
 export interface PatternRequest {
   type: 'pattern';
@@ -32,8 +33,18 @@ interface Active {
 }
 
 export class PatternClient {
-  private worker: Worker | null = null;
   private active: Active | null = null;
+  private readonly slot = new WorkerSlot<PatternReply>({
+    create: () => new Worker(new URL('./pattern-worker.ts', import.meta.url), { type: 'module', name: 'yarnlab-pattern' }),
+    onReply: (reply) => this.onReply(reply),
+    takeActive: () => {
+      const a = this.active;
+      this.active = null;
+      return a;
+    },
+    crashed: () => new PatternError('The pattern image could not be read: the pattern worker stopped unexpectedly.'),
+    unreadable: () => new PatternError('The pattern image could not be read: its regions could not be passed back.'),
+  });
   private nextJob = 1;
   private noWorker = typeof Worker === 'undefined';
 
@@ -44,7 +55,7 @@ export class PatternClient {
     if (this.noWorker) return this.readHere(blob, name, maxColors, job);
     let worker: Worker;
     try {
-      worker = this.ensureWorker();
+      worker = this.slot.get();
     } catch {
       this.noWorker = true; // e.g. a policy forbids workers: read on the page from now on
       return this.readHere(blob, name, maxColors, job);
@@ -60,8 +71,7 @@ export class PatternClient {
     const a = this.active;
     if (!a) return;
     this.active = null;
-    this.worker?.terminate();
-    this.worker = null;
+    this.slot.terminate();
     a.reject(new PatternCancelledError());
   }
 
@@ -71,32 +81,11 @@ export class PatternClient {
     return regions;
   }
 
-  private ensureWorker(): Worker {
-    if (this.worker) return this.worker;
-    const worker = new Worker(new URL('./pattern-worker.ts', import.meta.url), { type: 'module', name: 'yarnlab-pattern' });
-    worker.onmessage = (event: MessageEvent<PatternReply>) => {
-      const a = this.active;
-      const msg = event.data;
-      if (!a || msg.job !== a.job) return; // a cancelled read's late reply
-      this.active = null;
-      if (msg.type === 'result') a.resolve(msg.regions);
-      else a.reject(new PatternError(msg.message));
-    };
-    worker.onerror = (event: ErrorEvent) => {
-      event.preventDefault();
-      this.fail(worker, new PatternError('The pattern image could not be read: the pattern worker stopped unexpectedly.'));
-    };
-    worker.onmessageerror = () => this.fail(worker, new PatternError('The pattern image could not be read: its regions could not be passed back.'));
-    this.worker = worker;
-    return worker;
-  }
-
-  private fail(worker: Worker, error: Error): void {
-    if (worker !== this.worker) return;
-    worker.terminate();
-    this.worker = null;
+  private onReply(msg: PatternReply): void {
     const a = this.active;
+    if (!a || msg.job !== a.job) return; // a cancelled read's late reply
     this.active = null;
-    a?.reject(error);
+    if (msg.type === 'result') a.resolve(msg.regions);
+    else a.reject(new PatternError(msg.message));
   }
 }

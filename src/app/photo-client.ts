@@ -8,6 +8,7 @@ import type { YarnPhotoResult } from '../image/analyze-yarn-photo';
 import { PhotoCancelledError, PhotoError } from '../image/photo-error';
 import type { RgbaImage } from '../yarn/appearance';
 import type { AnalyzeRequest, PhotoOptions, WorkerReply } from './photo-protocol';
+import { WorkerSlot } from './worker-slot';
 
 export interface PhotoJob {
   key: string;
@@ -38,8 +39,18 @@ interface Active {
 }
 
 export class PhotoClient {
-  private worker: Worker | null = null;
   private active: Active | null = null;
+  private readonly slot = new WorkerSlot<WorkerReply>({
+    create: () => new Worker(new URL('./photo-worker.ts', import.meta.url), { type: 'module', name: 'yarnlab-photo' }),
+    onReply: (reply) => this.onReply(reply),
+    takeActive: () => {
+      const a = this.active;
+      this.active = null;
+      return a;
+    },
+    crashed: () => new PhotoError('The photo could not be analysed: the photo worker stopped unexpectedly.'),
+    unreadable: () => new PhotoError('The photo could not be analysed: its result could not be read.'),
+  });
   private nextJob = 1;
 
   get busy(): boolean {
@@ -49,7 +60,7 @@ export class PhotoClient {
   /** Analyses `job` in the worker; a later call (or cancel()) rejects this one with PhotoCancelledError. */
   analyze(job: PhotoJob): Promise<AnalyzedPhoto> {
     this.cancel();
-    const worker = this.ensureWorker();
+    const worker = this.slot.get();
     return new Promise<AnalyzedPhoto>((resolve, reject) => {
       const id = this.nextJob++;
       this.active = { job: id, spec: job, decodeMs: null, postedAt: performance.now(), resolve, reject };
@@ -63,38 +74,16 @@ export class PhotoClient {
     const a = this.active;
     if (!a) return;
     this.active = null;
-    this.worker?.terminate();
-    this.worker = null;
+    this.slot.terminate();
     a.reject(new PhotoCancelledError());
   }
 
   dispose(): void {
     this.cancel();
-    this.worker?.terminate();
-    this.worker = null;
+    this.slot.terminate();
   }
 
-  private ensureWorker(): Worker {
-    if (this.worker) return this.worker;
-    const worker = new Worker(new URL('./photo-worker.ts', import.meta.url), { type: 'module', name: 'yarnlab-photo' });
-    worker.onmessage = (event: MessageEvent<WorkerReply>) => this.onReply(event.data);
-    worker.onerror = (event: ErrorEvent) => {
-      event.preventDefault();
-      this.fail(worker, new PhotoError('The photo could not be analysed: the photo worker stopped unexpectedly.'));
-    };
-    worker.onmessageerror = () => this.fail(worker, new PhotoError('The photo could not be analysed: its result could not be read.'));
-    this.worker = worker;
-    return worker;
-  }
 
-  private fail(worker: Worker, error: Error): void {
-    if (worker !== this.worker) return;
-    worker.terminate();
-    this.worker = null;
-    const a = this.active;
-    this.active = null;
-    a?.reject(error);
-  }
 
   private onReply(msg: WorkerReply): void {
     const a = this.active;
