@@ -1,191 +1,302 @@
 import { hermitePoint } from '../../loops/hermite';
 import { SpatialHash } from '../spatial-hash';
-import type { WeftTrajectory } from './segment-filling';
+import type { KeyPoint, WeftTrajectory } from './segment-filling';
 import type { WovenCells } from './woven-cells';
-import { warpKeyArrays, weftKeyArrays, type WovenDims } from './woven-geometry';
+import { atLevel, relaxationSamples, type FixedSamples, type MovingSamples } from './relaxation-samples';
+import { crimp, weftKeyArrays, type WovenDims } from './woven-geometry';
 
 /**
  * Where two region wefts pass through one gap between ends at one pick — one diving to a float,
- * the other coming up from its own, or turning back at a stepped region edge — the layout of
- * segment-filling.ts can lay them through each other. Real yarns push each other aside along
- * the warp there. So the auxiliary points (returns, steps, floats; the crossings stay where the
- * weave puts them) are moved along the picks, and floats further off the cloth, a little at a
- * time, until every weft's curve keeps
- * CLEARANCE × (r1 + r2) from every other's — as the warp knit's contact relaxation does, on the
- * few segments that touch an auxiliary point.
+ * the other coming up from its own, or turning back at a stepped region edge — or a return turns
+ * tight round its edge end, the layout of segment-filling.ts can lay yarns through each other.
+ * Real yarns push each other aside there. So the auxiliary points (returns, steps, floats; the
+ * crossings stay where the weave puts them) are moved a little at a time — along the picks, out
+ * from the end they turn at, and floats further off the cloth — until every weft's curve keeps
+ * CLEARANCE × (r1 + r2) from every other's and from the warps, as the warp knit's contact
+ * relaxation does (contact-relaxation.ts: position-based, Jacobi, candidate pairs found again every
+ * REFRESH passes), on the segments that touch an auxiliary point.
  */
 const CLEARANCE = 1.04;
-const ITERATIONS = 40;
-/** samples per segment the contacts are checked at (besides its ends). */
-const U = [0.125, 0.25, 0.375, 0.5, 0.625, 0.75, 0.875];
-/** an auxiliary point stays within this many picks of where the layout put it (between its rows). */
+const ITERATIONS = 150;
+/**
+ * Closer than this × (r1 + r2) is a contact still to part, and keeps its samples active. (A
+ * crossing's weft lies on its warp, d = r1 + r2 up to rounding: that is no contact.)
+ */
+const TOUCHING = 0.95;
+/** candidate pairs are found again every REFRESH passes, out to REACH × the target distance. */
+const REFRESH = 8;
+const REACH = 1.6;
+/** searches without progress after which the relaxation stops. */
+const STALL = 4;
+/** each pass moves a point this many times its averaged push (over-relaxation). */
+const STEP = 1.5;
+/** how far an auxiliary point may move from where the layout put it: picks, ends, and (on the cloth) crimp heights. */
 export const MAX_SHIFT = 0.45;
-/** Patterns up to this many cells (48 × 48) are relaxed, the warps standing as obstacles. */
-export const RELAXED_CELLS = 2304;
-/** how much further off the cloth than its plane a float point may go, in float-plane steps. */
+const MAX_SHIFT_X = 0.4;
+const MAX_SHIFT_Z = 0.5;
+/** how much further off the cloth than its level a float point may go, in float levels. */
 const MAX_DEPTH = 2;
 /** samples of one weft closer than this along it, in (r1 + r2), are neighbours along it, never a contact. */
 const ALONG = 2.5;
+/** a key that moves less than this (threads, or crimp heights) in a pass stands still: its samples rest. */
+const STILL = 1e-4;
 
-interface Sample {
-  /** the weft (trajectory index), or −1 for a warp's sample (it never moves). */
-  weft: number;
-  /** a warp sample's yarn radius. */
-  radius?: number;
-  /** the segment's two key points, and the sample's weight on each. */
-  a: number;
-  b: number;
-  u: number;
-}
 
 export function relaxAuxiliaryPoints(trajectories: WeftTrajectory[], cells: WovenCells, dims: WovenDims): void {
-  // (a known gap, issue 10: beyond RELAXED_CELLS the cost is seconds a build, and the cloth is laid out unrelaxed)
-  if (cells.ends * cells.picks > RELAXED_CELLS) return;
-  const home = trajectories.map((t) => t.keys.map((k) => k.y));
-  const moving = trajectories.map((t) => t.keys.map((k) => k.kind !== 'crossing'));
-  const samples: Sample[] = [];
-  trajectories.forEach((t, w) => {
-    for (let k = 0; k + 1 < t.keys.length; k++) {
-      if (!moving[w][k] && !moving[w][k + 1]) continue;
-      for (const u of [0, ...U]) samples.push({ weft: w, a: k, b: k + 1, u });
-    }
-    const last = t.keys.length - 1;
-    if (last > 0 && moving[w][last]) samples.push({ weft: w, a: last - 1, b: last, u: 1 });
-  });
-  if (samples.length === 0) return;
+  // a float's run at its level stays put (float-levels.ts has laid it clear of the others): its dives move
+  const movable = trajectories.map((t) => t.keys.map((k, i) => k.kind !== 'crossing' && !atLevel(t.keys, i)));
   const radius = trajectories.map((t) => dims.classRadius[t.cls]);
-  // the warps stand still: their samples are hashed once
-  const warpSamples: Sample[] = [];
-  const warpPos: number[] = [];
-  for (let e = 0; e < cells.ends; e++) {
-    const arrays = warpKeyArrays(cells.interlacement, cells.classOf, cells.ends, e, 0, cells.picks, dims);
-    const rw = dims.warpRadius[e % dims.warpRadius.length];
-    for (let k = 0; k + 1 < cells.picks; k++) {
-      for (const u of [0, ...U]) {
-        warpSamples.push({ weft: -1, a: k, b: k + 1, u, radius: rw });
-        const at = warpPos.length;
-        warpPos.push(0, 0, 0);
-        evaluateInto(arrays, k, u, warpPos, at);
-      }
-    }
+  const rMax = Math.max(...radius, ...dims.warpRadius);
+  const reach = REACH * CLEARANCE * 2 * rMax;
+  const maxMove = Math.hypot(MAX_SHIFT_X * dims.sx, MAX_SHIFT * dims.sy);
+  const { moving: samples, fixed } = relaxationSamples(trajectories, movable, cells, dims, reach, maxMove);
+  const n = samples.weft.length;
+  if (n === 0) return;
+  const home = trajectories.map((t) => t.keys.map((k) => ({ x: k.x, y: k.y, z: k.z })));
+  const fixedHash = new SpatialHash(Math.max(1, fixed.radius.length));
+  fixedHash.build(fixed.pos, reach);
+  const ranges = trajectories.map((t, w) => keyRanges(samples, w));
+  const rangeOf = new Int32Array(n);
+  // (samples run weft by weft, along it: so do their ranges)
+  for (let i = 0, r = 0; i < n; i++) {
+    if (i > 0 && samples.weft[i] !== samples.weft[i - 1]) r = 0;
+    while (samples.key[i] >= ranges[samples.weft[i]][r][1]) r++;
+    rangeOf[i] = r;
   }
-  const cell = 2 * Math.max(...radius, ...dims.warpRadius) * CLEARANCE;
-  const fixedPos = Float64Array.from(warpPos);
-  const fixed = new SpatialHash(warpSamples.length);
-  fixed.build(fixedPos, cell);
-  const moving0 = samples.length;
-  const pos = new Float64Array(3 * moving0);
-  const hash = new SpatialHash(moving0);
-  const near = new Int32Array(27);
-  // each sample's place along its weft (key chords summed, as laid out: the moves are small), for
-  // the neighbours-along test
-  const chords = trajectories.map((t) => {
-    const { points } = weftKeyArrays(t.keys, dims, t.cls);
-    const cum = new Float64Array(points.length / 3);
-    for (let k = 1; k < cum.length; k++) cum[k] = cum[k - 1] + Math.hypot(points[3 * k] - points[3 * k - 3], points[3 * k + 1] - points[3 * k - 2], points[3 * k + 2] - points[3 * k - 1]);
-    return cum;
-  });
-  const along = (x: Sample): number => chords[x.weft][x.a] + x.u * (chords[x.weft][x.b] - chords[x.weft][x.a]);
-  // the key ranges the samples lie on, per weft: only those are laid out again each pass
-  const ranges = trajectories.map((t, w) => keyRanges(samples.filter((x) => x.weft === w)));
-  // each sample's range, found once
-  const rangeOf = Int32Array.from(samples, (x) => ranges[x.weft].findIndex(([lo, hi]) => x.a >= lo && x.b <= hi));
+  const offsets = new Int32Array(trajectories.length + 1);
+  trajectories.forEach((t, w) => (offsets[w + 1] = offsets[w] + t.keys.length));
+  const keyCount = offsets[trajectories.length];
+  const pos = new Float64Array(3 * n);
+  const hash = new SpatialHash(n);
+  const push = new Float64Array(3 * keyCount);
+  const hits = new Float64Array(keyCount);
+  // Active set: a pass searches pairs only for samples that were in contact, or whose curve
+  // moved (a key within one of its segment's: the Hermite tangents look one key further), since
+  // the last search; the rest stand where they were and clear all they are near.
+  const moved = new Uint8Array(keyCount);
+  const movedSince = new Uint8Array(keyCount).fill(1);
+  const touched = new Uint8Array(n);
+  const active = new Uint8Array(n);
+  const layout = new Layout(trajectories, dims, samples, ranges, rangeOf, offsets);
+  layout.evaluate(pos, movedSince);
+  let pairs: Uint32Array = new Uint32Array(0);
+  let fixedNear: Uint32Array = new Uint32Array(0);
+  let recheck = false;
+  // the worst contact at each search: when it has not got better for STALL searches, what is left is held by the bounds
+  let best = 0;
+  let stalled = 0;
   for (let it = 0; it < ITERATIONS; it++) {
-    const local = trajectories.map((t, w) => ranges[w].map(([lo, hi]) => ({ lo, ...weftKeyArrays(t.keys, dims, t.cls, lo, hi + 1) })));
-    for (let i = 0; i < moving0; i++) {
-      const x = samples[i];
-      const r = local[x.weft][rangeOf[i]];
-      hermitePoint(r.points, r.tangents, x.a - r.lo, x.u, pos, 3 * i);
+    const fresh = it % REFRESH === 0 || recheck;
+    recheck = false;
+    if (fresh) {
+      for (let i = 0; i < n; i++) active[i] = touched[i] || curveMoved(samples, i, offsets, movedSince);
+      touched.fill(0);
+      movedSince.fill(0);
+      hash.build(pos, reach);
+      pairs = weftPairs(samples, pos, hash, reach, radius, active);
+      fixedNear = fixedPairs(samples, pos, fixed, fixedHash, reach, radius, active);
     }
-    hash.build(pos, cell);
-    const push = trajectories.map((t) => new Float64Array(t.keys.length));
-    const pushZ = trajectories.map((t) => new Float64Array(t.keys.length));
-    const hits = trajectories.map((t) => new Float64Array(t.keys.length));
-    let moved = false;
-    const contact = (s: Sample, o: Sample, px: number, py: number, pz: number, qx: number, qy: number, qz: number): void => {
-      const dx = px - qx;
-      const dy = py - qy;
-      const dz = pz - qz;
-      const target = CLEARANCE * (radius[s.weft] + (o.weft < 0 ? o.radius! : radius[o.weft]));
-      const d = Math.hypot(dx, dy, dz);
-      if (d >= target) return;
-      // apart along the picks and, behind the cloth, in depth: the way they already differ (by
-      // weft order when level)
-      const l = Math.hypot(dy, dz);
-      const ny = l > 1e-9 ? dy / l : s.weft < o.weft ? -1 : 1;
-      const nz = l > 1e-9 ? dz / l : 0;
-      const need = Math.min(target - d, target);
-      moved = true;
-      // against a warp the weft moves the whole way
-      const share = o.weft < 0 ? 2 : 1;
-      spread(s, (share * ny * need) / dims.sy, (share * nz * need) / dims.zBackStep, trajectories, moving, push, pushZ, hits);
-      if (o.weft >= 0) spread(o, (-ny * need) / dims.sy, (-nz * need) / dims.zBackStep, trajectories, moving, push, pushZ, hits);
+    push.fill(0);
+    hits.fill(0);
+    let worst = Infinity;
+    const contact = (i: number, qx: number, qy: number, qz: number, sum: number, share: number, clearance: number): void => {
+      const dx = pos[3 * i] - qx;
+      const dy = pos[3 * i + 1] - qy;
+      const dz = pos[3 * i + 2] - qz;
+      const target = clearance * sum;
+      const d2 = dx * dx + dy * dy + dz * dz;
+      if (d2 >= target * target) return;
+      const d = Math.sqrt(d2);
+      worst = Math.min(worst, d / sum);
+      if (d < TOUCHING * sum) touched[i] = 1;
+      if (d < 1e-9) return; // coincident: no direction to push in (the neighbours' pushes part them)
+      const k = (share * (target - d)) / d;
+      spread(samples, i, offsets, movable, k * dx, k * dy, k * dz, push, hits);
     };
-    for (let i = 0; i < moving0; i++) {
-      const s = samples[i];
-      const [px, py, pz] = [pos[3 * i], pos[3 * i + 1], pos[3 * i + 2]];
-      // (a slot two of the 27 cells share is seen twice: the push there counts double, harmlessly)
-      hash.nearCells(px, py, pz, cell, near);
-      for (let q = 0; q < 27; q++) {
-        for (let e = hash.start[near[q]]; e < hash.start[near[q] + 1]; e++) {
-          const j = hash.entries[e];
-          const o = samples[j];
-          if (j <= i || (o.weft === s.weft && Math.abs(along(o) - along(s)) <= ALONG * 2 * radius[s.weft])) continue;
-          contact(s, o, px, py, pz, pos[3 * j], pos[3 * j + 1], pos[3 * j + 2]);
-        }
-      }
-      fixed.nearCells(px, py, pz, cell, near);
-      for (let q = 0; q < 27; q++) {
-        for (let e = fixed.start[near[q]]; e < fixed.start[near[q] + 1]; e++) {
-          const j = fixed.entries[e];
-          contact(s, warpSamples[j], px, py, pz, fixedPos[3 * j], fixedPos[3 * j + 1], fixedPos[3 * j + 2]);
-        }
-      }
+    for (let e = 0; e < pairs.length; e += 2) {
+      const i = pairs[e];
+      const j = pairs[e + 1];
+      const sum = radius[samples.weft[i]] + radius[samples.weft[j]];
+      contact(i, pos[3 * j], pos[3 * j + 1], pos[3 * j + 2], sum, 0.5, CLEARANCE);
+      contact(j, pos[3 * i], pos[3 * i + 1], pos[3 * i + 2], sum, 0.5, CLEARANCE);
     }
-    if (!moved) return;
+    // against what stands still (a warp, a weft between two crossings) the weft moves the whole
+    // way, to touching: next to a crossing it lies on that warp, and a margin would push for ever
+    for (let e = 0; e < fixedNear.length; e += 2) {
+      const i = fixedNear[e];
+      const j = fixedNear[e + 1];
+      contact(i, fixed.pos[3 * j], fixed.pos[3 * j + 1], fixed.pos[3 * j + 2], radius[samples.weft[i]] + fixed.radius[j], 1, 1);
+    }
+    if (fresh) {
+      stalled = worst > best + 0.002 ? 0 : stalled + 1;
+      best = Math.max(best, worst);
+      if (stalled >= STALL) return;
+    }
+    if (worst >= TOUCHING) {
+      // every listed contact cleared: done once a fresh search agrees
+      if (fresh) return;
+      recheck = true;
+      continue;
+    }
+    moved.fill(0);
+    let anyMoved = false;
     trajectories.forEach((t, w) => {
       for (let k = 0; k < t.keys.length; k++) {
-        if (hits[w][k] === 0) continue;
-        const key = t.keys[k];
-        const y = key.y + push[w][k] / hits[w][k];
-        key.y = Math.min(home[w][k] + MAX_SHIFT, Math.max(home[w][k] - MAX_SHIFT, y));
-        // a point behind (or in front of) the cloth may only go further off it, by up to MAX_DEPTH steps
-        if (key.back) key.z = Math.sign(key.z) * Math.min(1 + MAX_DEPTH, Math.max(1, Math.abs(key.z) + Math.sign(key.z) * (pushZ[w][k] / hits[w][k])));
+        const p = offsets[w] + k;
+        if (hits[p] === 0) continue;
+        if (moveKey(t.keys[k], home[w][k], push.subarray(3 * p, 3 * p + 3), STEP / hits[p], dims, t.cls) < STILL) continue;
+        moved[p] = 1;
+        movedSince[p] = 1;
+        anyMoved = true;
       }
     });
+    // what is left is held by the bounds: the next pass would be this one again
+    if (!anyMoved) return;
+    layout.evaluate(pos, moved);
   }
 }
 
-/** Half the move, shared between the sample's segment ends that may move, by their weights. */
-function spread(s: Sample, amountY: number, amountZ: number, trajectories: WeftTrajectory[], moving: boolean[][], push: Float64Array[], pushZ: Float64Array[], hits: Float64Array[]): void {
-  const wa = moving[s.weft][s.a] ? 1 - s.u : 0;
-  const wb = moving[s.weft][s.b] ? s.u : 0;
-  const total = wa + wb;
-  if (total === 0) return;
-  for (const [k, w] of [[s.a, wa], [s.b, wb]] as const) {
-    if (w === 0) continue;
-    push[s.weft][k] += (0.5 * amountY * w) / total;
-    if (trajectories[s.weft].keys[k].back) pushZ[s.weft][k] += (0.5 * amountZ * w) / total;
-    hits[s.weft][k] += w / total;
+/** Whether any key sample i's curve depends on (its segment's two and one beyond each) moved. */
+function curveMoved(samples: MovingSamples, i: number, offsets: Int32Array, moved: Uint8Array): 0 | 1 {
+  const w = samples.weft[i];
+  const lo = Math.max(offsets[w], offsets[w] + samples.key[i] - 1);
+  const hi = Math.min(offsets[w + 1] - 1, offsets[w] + samples.key[i] + 2);
+  for (let p = lo; p <= hi; p++) if (moved[p]) return 1;
+  return 0;
+}
+
+/** The sampled key ranges laid out (weftKeyArrays), laid out again only where a key moved. */
+class Layout {
+  private readonly local: Array<Array<{ lo: number; points: Float64Array; tangents: Float64Array }>>;
+
+  constructor(
+    private readonly trajectories: readonly WeftTrajectory[],
+    private readonly dims: WovenDims,
+    private readonly samples: MovingSamples,
+    private readonly ranges: Array<Array<[number, number]>>,
+    private readonly rangeOf: Int32Array,
+    private readonly offsets: Int32Array,
+  ) {
+    this.local = ranges.map((r) => r.map(([lo]) => ({ lo, points: new Float64Array(0), tangents: new Float64Array(0) })));
+  }
+
+  /** Lay out again the ranges a moved key touches (its tangents reach one key beyond), and evaluate their samples. */
+  evaluate(pos: Float64Array, moved: Uint8Array): void {
+    const dirty = this.ranges.map((r, w) =>
+      r.map(([lo, hi]) => {
+        const a = Math.max(0, lo - 1) + this.offsets[w];
+        const b = Math.min(this.trajectories[w].keys.length - 1, hi + 1) + this.offsets[w];
+        for (let p = a; p <= b; p++) if (moved[p]) return true;
+        return false;
+      }),
+    );
+    this.trajectories.forEach((t, w) =>
+      this.ranges[w].forEach(([lo, hi], r) => {
+        if (dirty[w][r]) this.local[w][r] = { lo, ...weftKeyArrays(t.keys, this.dims, t.cls, lo, hi + 1) };
+      }),
+    );
+    const { samples } = this;
+    for (let i = 0; i < samples.weft.length; i++) {
+      const w = samples.weft[i];
+      if (!dirty[w][this.rangeOf[i]]) continue;
+      const r = this.local[w][this.rangeOf[i]];
+      hermitePoint(r.points, r.tangents, samples.key[i] - r.lo, samples.u[i], pos, 3 * i);
+    }
   }
 }
 
-/** The merged key ranges [lo, hi] covering each sample's segment a…b. */
-function keyRanges(samples: readonly Sample[]): Array<[number, number]> {
-  const spans = samples.map((x) => [x.a, x.b] as [number, number]).sort((p, q) => p[0] - q[0]);
+/** Move a key by a push in mm, within its bounds (MAX_SHIFT…): a float point only further off the cloth. Returns how far it moved, in threads. */
+function moveKey(key: KeyPoint, home: { x: number; y: number; z: number }, push: Float64Array, scale: number, dims: WovenDims, cls: number): number {
+  const clamp = (v: number, lo: number, hi: number): number => Math.min(hi, Math.max(lo, v));
+  const [x, y, z] = [key.x, key.y, key.z];
+  key.x = clamp(key.x + (scale * push[0]) / dims.sx, home.x - MAX_SHIFT_X, home.x + MAX_SHIFT_X);
+  key.y = clamp(key.y + (scale * push[1]) / dims.sy, home.y - MAX_SHIFT, home.y + MAX_SHIFT);
+  if (key.back) {
+    const side = Math.sign(key.z);
+    const depth = Math.abs(key.z) + (side * scale * push[2]) / dims.zBackStep;
+    key.z = side * clamp(depth, Math.abs(home.z), Math.abs(home.z) + MAX_DEPTH);
+  } else {
+    const h = crimp(dims.rWarp, dims.classRadius[cls]).hWeft;
+    key.z = clamp(key.z + (scale * push[2]) / h, home.z - MAX_SHIFT_Z, home.z + MAX_SHIFT_Z);
+  }
+  return Math.max(Math.abs(key.x - x), Math.abs(key.y - y), Math.abs(key.z - z));
+}
+
+/** Pairs of weft samples within `reach`, one of them active: of different wefts, or of one weft far apart along it. */
+function weftPairs(samples: MovingSamples, pos: Float64Array, hash: SpatialHash, reach: number, radius: readonly number[], active: Uint8Array): Uint32Array {
+  const out: number[] = [];
+  const keys = new Int32Array(27);
+  for (let i = 0; i < samples.weft.length; i++) {
+    if (!active[i]) continue;
+    const w = samples.weft[i];
+    const count = hash.nearKeys(pos[3 * i], pos[3 * i + 1], pos[3 * i + 2], reach, keys);
+    for (let c = 0; c < count; c++) {
+      for (let e = hash.start[keys[c]]; e < hash.start[keys[c] + 1]; e++) {
+        const j = hash.entries[e];
+        if ((active[j] && j <= i) || (samples.weft[j] === w && Math.abs(samples.along[j] - samples.along[i]) <= ALONG * 2 * radius[w])) continue;
+        if (within(pos, i, pos, j, reach)) out.push(i, j);
+      }
+    }
+  }
+  return Uint32Array.from(out);
+}
+
+/** Pairs (active weft sample, fixed sample) within `reach`, but for a weft's own samples near it along it. */
+function fixedPairs(samples: MovingSamples, pos: Float64Array, fixed: FixedSamples, hash: SpatialHash, reach: number, radius: readonly number[], active: Uint8Array): Uint32Array {
+  const out: number[] = [];
+  const keys = new Int32Array(27);
+  for (let i = 0; i < samples.weft.length; i++) {
+    if (!active[i]) continue;
+    const w = samples.weft[i];
+    const count = hash.nearKeys(pos[3 * i], pos[3 * i + 1], pos[3 * i + 2], reach, keys);
+    for (let c = 0; c < count; c++) {
+      for (let e = hash.start[keys[c]]; e < hash.start[keys[c] + 1]; e++) {
+        const j = hash.entries[e];
+        if (fixed.weft[j] === w && Math.abs(fixed.along[j] - samples.along[i]) <= ALONG * 2 * radius[w]) continue;
+        if (within(pos, i, fixed.pos, j, reach)) out.push(i, j);
+      }
+    }
+  }
+  return Uint32Array.from(out);
+}
+
+function within(a: Float64Array, i: number, b: Float64Array, j: number, reach: number): boolean {
+  const dx = a[3 * i] - b[3 * j];
+  const dy = a[3 * i + 1] - b[3 * j + 1];
+  const dz = a[3 * i + 2] - b[3 * j + 2];
+  return dx * dx + dy * dy + dz * dz < reach * reach;
+}
+
+/** A sample's move shared between its segment's ends that may move, by their weights (the least-squares split, bounded). */
+function spread(samples: MovingSamples, i: number, offsets: Int32Array, movable: boolean[][], dx: number, dy: number, dz: number, push: Float64Array, hits: Float64Array): void {
+  const w = samples.weft[i];
+  const a = samples.key[i];
+  const u = samples.u[i];
+  const wa = movable[w][a] ? 1 - u : 0;
+  const wb = movable[w][a + 1] ? u : 0;
+  if (wa === 0 && wb === 0) return;
+  // (near a crossing, which stands still, the key moves at most twice the sample's move)
+  const total = Math.max(wa * wa + wb * wb, 0.25);
+  for (const [k, weight] of [[a, wa], [a + 1, wb]] as const) {
+    if (weight === 0) continue;
+    const p = offsets[w] + k;
+    const f = weight / total;
+    push[3 * p] += f * dx;
+    push[3 * p + 1] += f * dy;
+    push[3 * p + 2] += f * dz;
+    hits[p] += 1;
+  }
+}
+
+/** The merged key ranges [lo, hi] (inclusive) covering weft w's sampled segments. */
+function keyRanges(samples: MovingSamples, w: number): Array<[number, number]> {
   const out: Array<[number, number]> = [];
-  for (const [a, b] of spans) {
+  for (let i = 0; i < samples.weft.length; i++) {
+    if (samples.weft[i] !== w) continue;
+    const [a, b] = [samples.key[i], samples.key[i] + 1];
     const last = out[out.length - 1];
     if (last && a <= last[1]) last[1] = Math.max(last[1], b);
     else out.push([a, b]);
   }
   return out;
-}
-
-function evaluateInto(arrays: { points: Float64Array; tangents: Float64Array }, a: number, u: number, out: number[], at: number): void {
-  const tmp = new Float64Array(3);
-  hermitePoint(arrays.points, arrays.tangents, a, u, tmp);
-  out[at] = tmp[0];
-  out[at + 1] = tmp[1];
-  out[at + 2] = tmp[2];
 }

@@ -87,6 +87,9 @@ export interface TrajectoryOptions {
 /** Inside the cloth a return turns this much further out than just clear of the end (room for its curl; a one-end region between two others needs it). */
 export const INNER_TURN = 1.2;
 
+/** A float that runs back from P goes round P's own end this much further out than just clear of it (it dives there to the back). */
+const ROUND_P = 1.5;
+
 /** How far a float's first and last points move off their pick, in picks: the float leaving a gap passes the one arriving in it. */
 export const FLOAT_OFFSET = 0.35;
 
@@ -135,8 +138,8 @@ function classTrajectory(cells: WovenCells, cls: number, options: TrajectoryOpti
  *  - A return (Q in the next row, the weft reversing, Q within an end of P, not further out):
  *    N past Q's end on the side the weft was travelling — INNER_TURN × clear of it inside the
  *    cloth, on the face P and Q share; at the selvedge Eq. 2 as the paper has it.
- *  - A step (the next row, within an end, the same direction): N as Eq. 2 gives it, in the gap
- *    between the ends (or, on the same end, round it).
+ *  - A step (the next row, the same direction, on the next end ahead, or on P's end on its other
+ *    face): N as Eq. 2 gives it, in the gap between the ends (or, on the same end, round it).
  *  - A carry beyond the selvedge (Q in the same column further up): off the cloth outside every
  *    return there, behind it for the even layers, in front for the odd ones.
  *  - Anything else floats behind the cloth (floatRoute).
@@ -153,8 +156,11 @@ function connect(P: KeyPoint, Q: KeyPoint, sameRow: boolean, layer: number, ends
   // round to the other face and back sweeps a wider arc, and turns half as far out again
   const turn = (n.z === 0 ? 1 : 1.5) * options.turnOut;
   if (!sameRow && dy === 1) {
-    if (Q.dir === P.dir && Math.abs(dx) <= 1) {
-      const x = dx === 0 ? past(P.x, -P.dir, options.turnOut) : n.x;
+    // (Q an end behind P travelling P's way — Eq. 1 starts the row at the end nearer P — or on
+    // P's end and face is no step: the weft turns back past P's end and again before Q's, a
+    // short float behind the cloth)
+    if (Q.dir === P.dir && (dx === P.dir || (dx === 0 && P.z !== Q.z))) {
+      const x = dx === 0 ? past(P.x, -P.dir, INNER_TURN * options.turnOut) : n.x;
       return [{ kind: 'step', x, y: n.y, z: n.z, back: false, dir: P.dir }];
     }
     if (Q.dir !== P.dir) {
@@ -171,7 +177,8 @@ function connect(P: KeyPoint, Q: KeyPoint, sameRow: boolean, layer: number, ends
     }
   }
   const outsideCloth = (x: number): boolean => x < 0 || x > ends - 1;
-  if (Math.abs(dx) <= 1 && dy > 1) {
+  // (from the selvedge end only: from an end inside, the weft would pass over the next end's crossing)
+  if (Math.abs(dx) <= 1 && dy > 1 && outsideCloth(P.x + P.dir)) {
     const edge = P.dir > 0 ? Math.max(P.x, Q.x) : Math.min(P.x, Q.x);
     const x = edge + P.dir * 2 * options.turnOut;
     if (outsideCloth(x)) {
@@ -186,14 +193,17 @@ function connect(P: KeyPoint, Q: KeyPoint, sameRow: boolean, layer: number, ends
       ];
     }
   }
-  return floatRoute(P, Q, dy, (x, side) => past(x, side, 1.5 * options.turnOut));
+  return floatRoute(P, Q, dy, (x, side) => past(x, side, ROUND_P * options.turnOut));
 }
 
 /**
  * A float behind the cloth from P to Q (segment-filling paper, Fig. 6 and 8: floats lie at the back).
  * It leaves P the way P was woven — under the next end — or, when the float runs back, round P's
  * own end to the back; it comes up under the end before Q, so it reaches Q travelling Q's way; and
- * between (when those two are more than an end apart, or rows apart) it runs through Eq. 2's N.
+ * between it runs straight, with a key a thread in from each end — an end across or a pick along,
+ * whichever comes first; there it has sunk to its level (float-levels.ts: a float that passes
+ * behind a shorter one lies further back) — or, when it is shorter than two threads but rows
+ * apart, through Eq. 2's N, midway (taken between the float's two ends, so the run stays straight).
  * Off the cloth only near its two picks (FLOAT_OFFSET towards the other), so it never crosses a
  * pick between: within a row it leaves below its pick and arrives above it, away from a weft coming
  * up from the row below into that gap.
@@ -205,7 +215,12 @@ function floatRoute(P: KeyPoint, Q: KeyPoint, dy: number, roundP: (x: number, si
   const leave = forward ? P.x + P.dir : roundP(P.x, P.dir);
   const first: KeyPoint = { kind: 'float', x: leave, y: P.y + off, z: -1, back: true, dir: P.dir };
   const last: KeyPoint = { kind: 'float', x: arrive, y: Q.y - off, z: -1, back: true, dir: Q.dir };
-  if (Math.abs(arrive - leave) <= 1 && Math.abs(dy) <= 1) return [first, last];
-  const n = auxiliaryPoint(P, Q);
-  return [first, { kind: 'float', x: n.x, y: n.y, z: -1, back: true, dir: Math.sign(arrive - leave) || P.dir }, last];
+  const span = arrive - leave;
+  const dir = Math.sign(span) || P.dir;
+  const inner = (t: number): KeyPoint => ({ kind: 'float', x: leave + t * span, y: first.y + t * (last.y - first.y), z: -1, back: true, dir });
+  // a thread in from each end (an end across, or a pick along, whichever comes first)
+  const threads = Math.max(Math.abs(span), Math.abs(last.y - first.y));
+  if (threads >= 2) return threads === 2 ? [first, inner(0.5), last] : [first, inner(1 / threads), inner(1 - 1 / threads), last];
+  if (Math.abs(span) <= 1 && Math.abs(dy) <= 1) return [first, last];
+  return [first, inner(0.5), last];
 }

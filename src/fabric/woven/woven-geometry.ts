@@ -31,9 +31,9 @@ export interface WovenDims {
   /** per end of the warp order and per weft class, the yarn's radius (a crossing's crimp is its two yarns'). */
   warpRadius: number[];
   classRadius: number[];
-  /** the plane the first weft's floats run in, behind every thread of the cloth, mm (negative). */
+  /** the plane floats run in, behind every thread of the cloth, mm (negative). */
   zBack: number;
-  /** how much further back each next weft's floats run (their floats cross behind the cloth), mm. */
+  /** how much further back each next float level lies (float-levels.ts: a float passing behind another), mm. */
   zBackStep: number;
   /** how far outside the edge end a return turns, in ends (clear of the edge warp). */
   turnOut: number;
@@ -90,14 +90,14 @@ export function wovenDims(spec: WovenSpec, classYarn: readonly number[]): WovenD
 }
 
 /**
- * A weft's key points in mm with their Hermite tangents; its floats run `layer` steps behind the
- * first weft's (the class index: no two wefts' long floats share a plane). Crossings lie level on the end they
+ * A weft's key points in mm with their Hermite tangents (`cls`: its class, for its radius); a key
+ * off the cloth lies |z| − 1 float levels beyond zBack. Crossings lie level on the end they
  * cross (tangent along x); auxiliary points (returns, floats) take the direction from the point
  * before to the point after. Tangent lengths are the shorter neighbouring chord, so short
  * segments next to long floats do not overshoot.
  */
-export function weftKeyArrays(keys: readonly KeyPoint[], dims: WovenDims, layer = 0, from = 0, to = keys.length): { points: Float64Array; tangents: Float64Array } {
-  const rf = dims.classRadius[layer];
+export function weftKeyArrays(keys: readonly KeyPoint[], dims: WovenDims, cls = 0, from = 0, to = keys.length): { points: Float64Array; tangents: Float64Array } {
+  const rf = dims.classRadius[cls];
   // a crossing lies on its end's warp; an auxiliary point between the ends, at the thickest warp's crimp
   const hWeft = (k: KeyPoint): number => crimp(k.kind === 'crossing' ? dims.warpRadius[k.x % dims.warpRadius.length] : dims.rWarp, rf).hWeft;
   const n = to - from;
@@ -107,14 +107,8 @@ export function weftKeyArrays(keys: readonly KeyPoint[], dims: WovenDims, layer 
     const k = keys[i];
     out[o] = k.x * dims.sx;
     out[o + 1] = k.y * dims.sy;
-    out[o + 2] = k.back ? Math.sign(k.z) * (-dims.zBack + plane(i) * dims.zBackStep + (Math.abs(k.z) - 1) * dims.zBackStep) : k.z * hWeft(k);
+    out[o + 2] = k.back ? Math.sign(k.z) * (-dims.zBack + (Math.abs(k.z) - 1) * dims.zBackStep) : k.z * hWeft(k);
   };
-
-  // A float dives only just behind the cloth beside the crossing it leaves or reaches (under the
-  // next end: a steep dive to a deep plane would graze the end it leaves) and sinks to its own
-  // weft's plane between.
-  const besideCrossing = (i: number): boolean => (i > 0 && keys[i - 1].kind === 'crossing') || (i + 1 < keys.length && keys[i + 1].kind === 'crossing');
-  const plane = (i: number): number => (besideCrossing(i) ? 0 : layer);
   const prev = new Float64Array(3);
   const next = new Float64Array(3);
   for (let i = 0; i < n; i++) {
@@ -148,7 +142,10 @@ export function weftKeyArrays(keys: readonly KeyPoint[], dims: WovenDims, layer 
     const l = Math.hypot(dx, dy, dz) || 1;
     tangents[o] = (dx / l) * len;
     tangents[o + 1] = (dy / l) * len;
-    tangents[o + 2] = (dz / l) * len;
+    // a float passes under the end beside its crossing level with the cloth, and dives or rises
+    // in the gap: tilted there, it would cut through what lies on that end's back
+    const besideCrossing = k.back && ((hasPrev && keys[g - 1].kind === 'crossing') || (hasNext && keys[g + 1].kind === 'crossing'));
+    tangents[o + 2] = besideCrossing ? 0 : (dz / l) * len;
   }
   return { points, tangents };
 }
@@ -167,4 +164,20 @@ export function warpKeyArrays(interlacement: Int8Array, classOf: Uint8Array, end
     tangents[3 * i + 1] = dims.sy;
   }
   return { points, tangents };
+}
+
+/**
+ * A line of one key point (a region of one cell, a cloth one pick long or one end wide) as half a
+ * thread's length of yarn centred on it, along its tangent: a single point cannot be swept.
+ */
+export function singleKeyStub(point: Float64Array, tangent: Float64Array): [Float64Array, Float64Array] {
+  const l = Math.hypot(tangent[0], tangent[1], tangent[2]) || 1;
+  const half = 0.25 * l;
+  const points = new Float64Array(6);
+  for (let c = 0; c < 3; c++) {
+    points[c] = point[c] - (half * tangent[c]) / l;
+    points[3 + c] = point[c] + (half * tangent[c]) / l;
+  }
+  const scaled = Float64Array.from(tangent, (t) => (t / l) * 2 * half);
+  return [points, Float64Array.of(...scaled, ...scaled)];
 }

@@ -2,6 +2,8 @@ import type { FamilyPlan } from '../family';
 import { lcm, type Period } from '../period/minimal-period';
 import { planTiles } from '../period/tile-plan';
 import type { WovenSpec } from '../spec-types';
+import { dodgeTurns } from './float-ends';
+import { assignFloatLevels } from './float-levels';
 import { relaxAuxiliaryPoints } from './float-relaxation';
 import { weftTrajectories, type WeftTrajectory } from './segment-filling';
 import { specWeave, wovenCells, type WovenCells } from './woven-cells';
@@ -34,8 +36,7 @@ export function wovenPlan(spec: WovenSpec, relax = true): WovenPlan {
   const grid = { wales: spec.ends, courses: spec.picks };
   if (spec.regions) {
     // a pattern's wefts wander over the whole cloth: nothing repeats, it is built whole
-    const trajectories = weftTrajectories(cells, dims);
-    if (relax) relaxAuxiliaryPoints(trajectories, cells, dims);
+    const trajectories = relax ? laidOutPattern(spec, cells, dims) : weftTrajectories(cells, dims);
     const keys = trajectories.reduce((n, t) => n + t.keys.length, 0);
     return { cells, dims, mode, trajectories, period: null, tiles: null, replicated: false, loops: crossings, controlPoints: keys + crossings, yarnPieces: trajectories.length + spec.ends, grid };
   }
@@ -49,6 +50,27 @@ export function wovenPlan(spec: WovenSpec, relax = true): WovenPlan {
   const returns = mode === 'cut' ? 0 : spec.picks - cells.classes;
   const wefts = mode === 'cut' ? spec.picks : cells.classes;
   return { cells, dims, mode, trajectories: null, period, tiles, replicated: wanted && tiles !== null, loops: crossings, controlPoints: 2 * crossings + returns, yarnPieces: wefts + spec.ends, grid };
+}
+
+/**
+ * A pattern's wefts laid out (segment-filling.ts), their float ends moved clear of other wefts'
+ * turns (float-ends.ts), floats put on levels (float-levels.ts) and contacts relaxed
+ * (float-relaxation.ts: a second or so for a 200 × 200 pattern). The last layout is kept: a
+ * rebuild that changes nothing it depends on — colours, appearance, fuzz, the mesh — reuses it.
+ */
+let lastLayout: { key: string; trajectories: WeftTrajectory[] } | null = null;
+
+function laidOutPattern(spec: WovenSpec, cells: WovenCells, dims: WovenDims): WeftTrajectory[] {
+  const { ends, picks, weave, warp, weft, regions } = spec;
+  const diameters = spec.yarns.map((y) => [y.id, y.coreDiameter]);
+  const key = JSON.stringify({ ends, picks, weave, warp, weft, regions, diameters });
+  if (lastLayout?.key === key) return lastLayout.trajectories;
+  const trajectories = weftTrajectories(cells, dims);
+  dodgeTurns(trajectories);
+  assignFloatLevels(trajectories, dims);
+  relaxAuxiliaryPoints(trajectories, cells, dims);
+  lastLayout = { key, trajectories };
+  return trajectories;
 }
 
 /**

@@ -6,7 +6,7 @@ import type { WovenSpec, YarnSpec } from '../spec-types';
 import { baseRepeatLength } from '../sweep-strands';
 import { weftTrajectories, type KeyPoint, type WeftTrajectory } from './segment-filling';
 import type { WovenCells } from './woven-cells';
-import { warpKeyArrays, weftKeyArrays } from './woven-geometry';
+import { singleKeyStub, warpKeyArrays, weftKeyArrays } from './woven-geometry';
 import type { WovenPlan } from './woven-plan';
 
 /** Samples per key-point segment (a crossing to the next): the knits' samples per loop over 6. */
@@ -64,7 +64,7 @@ export function wovenStrands(spec: WovenSpec, plan: WovenPlan, appearanceOf: (ya
   const storage: Float64Array[] = [];
   const scratch: Float64Array[] = [];
   const sample = (points: Float64Array, tangents: Float64Array): Sampled => {
-    if (points.length === 3) [points, tangents] = stub(points, tangents);
+    if (points.length === 3) [points, tangents] = singleKeyStub(points, tangents);
     const count = hermiteSampleCount(points.length / 3, S);
     const positions = takeFloat64(3 * count);
     const outTangents = takeFloat64(3 * count);
@@ -258,22 +258,6 @@ function cutTrajectories(cells: WovenCells): WeftTrajectory[] {
     out.push({ cls: cells.classOf[p * cells.ends], keys });
   }
   return out;
-}
-
-/**
- * A line of one key point (a region of one cell, a cloth one pick long or one end wide) as half a
- * thread's length of yarn centred on it, along its tangent: a single point cannot be swept.
- */
-function stub(point: Float64Array, tangent: Float64Array): [Float64Array, Float64Array] {
-  const l = Math.hypot(tangent[0], tangent[1], tangent[2]) || 1;
-  const half = 0.25 * l;
-  const points = new Float64Array(6);
-  for (let c = 0; c < 3; c++) {
-    points[c] = point[c] - (half * tangent[c]) / l;
-    points[3 + c] = point[c] + (half * tangent[c]) / l;
-  }
-  const scaled = Float64Array.from(tangent, (t) => (t / l) * 2 * half);
-  return [points, Float64Array.of(...scaled, ...scaled)];
 }
 
 function arcLengths(p: Float64Array, count: number): Float64Array {

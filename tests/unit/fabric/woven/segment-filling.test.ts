@@ -216,6 +216,30 @@ describe('floats behind the cloth', () => {
   });
 });
 
+describe('row changes that are neither a return nor a step', () => {
+  it('a row Eq. 1 starts an end behind P, travelling P\'s way: a short float behind the cloth, not a step through the end', () => {
+    // b: pick 0 on ends 6–7 (rightward), pick 1 on ends 6–11 — Eq. 1 starts it at 6 (nearer 7), rightward again
+    const s = specOf(patternDoc(['aaaaaabbbbbba', 'aaaaaabbaaaaa']));
+    const b = trajectoriesOf(s).find((t) => symbolOf(s, t) === 'b')!;
+    const [change] = rowChanges(b);
+    expect([change.P.x, change.P.dir, change.Q.x, change.Q.dir]).toEqual([7, 1, 6, 1]);
+    expect(change.between.length).toBeGreaterThan(0);
+    for (const k of change.between) expect([k.kind, k.back]).toEqual(['float', true]);
+  });
+
+  it('a weft carried to a row far up goes beyond the selvedge only from the edge end', () => {
+    // b ends pick 0 one end short of the right edge (c holds the edge end), and comes back on pick 4
+    const rows = ['aaaaabbbbb', 'aaaaaaaaaa', 'aaaaaaaaaa', 'aaaaaaaaaa', 'aaaaabbbbc'];
+    const s = specOf(patternDoc(rows));
+    const b = trajectoriesOf(s).find((t) => symbolOf(s, t) === 'b')!;
+    const jump = rowChanges(b).find(({ P, Q }) => Q.y - P.y > 1)!;
+    expect(jump.P.x).toBe(8);
+    // it leaves under the edge end (behind c's crossing there), not out past it over c's cell
+    expect(jump.between[0].x).toBeLessThanOrEqual(9);
+    for (const k of jump.between) expect(k.back).toBe(true);
+  });
+});
+
 /**
  * The trajectory invariants on any pattern: every cell is crossed once, by its own class's weft,
  * with its weave's interlacement; rows bottom to top, each row in one direction; the next row

@@ -5,8 +5,9 @@
  * their radii apart (tests/unit/fabric/yarn-clearance.ts: 1 = touching). The samples are dense
  * (mesh.samplesPerLoop 96: 16 per crossing) so that a pass between samples is not missed.
  * Cases: every built-in weave at the default spacing with equal and with unequal yarns, the
- * segment filling preset, the three WIF fixtures as the CLI reads them, two weft yarns turning at
- * the selvedges or cut there, and the small region patterns that put wefts in each other's way.
+ * segment filling preset (24 and 60 square), the three WIF fixtures as the CLI reads them, two
+ * weft yarns turning at the selvedges or cut there, the small region patterns that put wefts in
+ * each other's way, and 28 seeded patterns of overlapping rectangles.
  */
 import { readFileSync } from 'node:fs';
 import { join } from 'node:path';
@@ -56,14 +57,33 @@ describe('two weft yarns (1 mm tubes) in stripes', () => {
   });
 });
 
+/** Seeded patterns of overlapping rectangles: `count` of them, W × H up to the given sizes, regions b… taking `weaves`. */
+function rectanglePatterns(seed: number, count: number, maxW: number, maxH: number, rectangles: number): string[][] {
+  const rnd = (): number => (seed = (seed * 1103515245 + 12345) % 2147483648) / 2147483648;
+  const out: string[][] = [];
+  for (let n = 0; n < count; n++) {
+    const W = 8 + Math.floor(rnd() * (maxW - 7));
+    const H = 6 + Math.floor(rnd() * (maxH - 5));
+    const k = 2 + Math.floor(rnd() * 3);
+    const g = Array.from({ length: H }, () => Array<string>(W).fill('a'));
+    for (let r = 0; r < rectangles; r++) {
+      const [x0, y0] = [Math.floor(rnd() * W), Math.floor(rnd() * H)];
+      const [w, h] = [1 + Math.floor((rnd() * W) / 2), 1 + Math.floor((rnd() * H) / 2)];
+      const c = 'abcd'[1 + Math.floor(rnd() * (k - 1))];
+      for (let y = y0; y < Math.min(H, y0 + h); y++) for (let x = x0; x < Math.min(W, x0 + w); x++) g[y][x] = c;
+    }
+    out.push(g.map((row) => row.join('')));
+  }
+  return out;
+}
+
 describe('segment filling', () => {
-  // KNOWN DEFECTS, issue 10 open: where a region's edge steps by an end from one pick to the next,
-  // its weft curls round the end it turns at and comes within 0.62 × (r1 + r2) of that warp (the
-  // preset's disc); a region with two segments a row floats over its own float (0.33, the diagonal
-  // band). `it.fails` keeps measuring: it turns red the day the geometry clears, and then the
-  // marker goes.
   it('the preset (ground, disc, and a band in two places)', () => {
     expectClear(segmentFillingDocument());
+  });
+
+  it('the preset at 60 × 60 (long floats of three wefts over each other)', () => {
+    expectClear({ ...segmentFillingDocument(60), mesh: { samplesPerLoop: 48, radialSegments: 3 } });
   });
 
   it('a region woven in two bands of rows, another between them', () => {
@@ -74,30 +94,27 @@ describe('segment filling', () => {
     expectClear(patternDoc(['ooooaaaa', 'oooaaaao', 'ooaaaaoo', 'oaaaaooo']));
   });
 
-  // KNOWN DEFECT, issue 10 open: on patterns of overlapping rectangles some returns and float
-  // dives still come within 0.85–0.89 × (r1 + r2) of a warp or another weft where several regions
-  // meet in a few ends (5 of these 12), and patterns over RELAXED_CELLS are not relaxed at all. `it.fails` keeps measuring: it turns red the day they
-  // all clear, and then the marker goes.
-  it.fails('12 patterns of overlapping rectangles (seeded)', () => {
-    let seed = 5;
-    const rnd = (): number => (seed = (seed * 1103515245 + 12345) % 2147483648) / 2147483648;
-    for (let n = 0; n < 12; n++) {
-      const W = 8 + Math.floor(rnd() * 10);
-      const H = 6 + Math.floor(rnd() * 8);
-      const k = 2 + Math.floor(rnd() * 3);
-      const g = Array.from({ length: H }, () => Array<string>(W).fill('a'));
-      for (let r = 0; r < 4; r++) {
-        const [x0, y0] = [Math.floor(rnd() * W), Math.floor(rnd() * H)];
-        const [w, h] = [1 + Math.floor((rnd() * W) / 2), 1 + Math.floor((rnd() * H) / 2)];
-        const c = 'abcd'[1 + Math.floor(rnd() * (k - 1))];
-        for (let y = y0; y < Math.min(H, y0 + h); y++) for (let x = x0; x < Math.min(W, x0 + w); x++) g[y][x] = c;
-      }
-      expectClear(patternDoc(g.map((row) => row.join(''))));
-    }
-  });
-
   it('two regions side by side, turning in one gap between ends', () => {
     expectClear(patternDoc(Array(6).fill('aaaabbbb')));
+  });
+
+  it.each(rectanglePatterns(5, 12, 17, 13, 4).map((rows, i) => [i, rows]))('overlapping rectangles, plain, seeded %i', (_i, rows) => {
+    expectClear(patternDoc(rows as string[]));
+  });
+
+  it.each(rectanglePatterns(77, 16, 23, 19, 5).map((rows, i) => [i, rows]))('overlapping rectangles, plain, twill and satin regions, seeded %i', (i, rows) => {
+    expectClear(patternDoc(rows as string[], (i as number) % 2 === 0 ? {} : { b: 'twill 2/1', c: 'satin 5/2' }));
+  });
+
+  // KNOWN DEFECTS, issue 10: about one seeded rectangle pattern in a hundred still comes to
+  // 0.85–0.9 × (r1 + r2) after the relaxation, where a float of one weft and the dive of another
+  // (or its own next float) meet within an end of a region's corner. Two of them, kept measuring:
+  // `it.fails` turns red the day they clear, and then the marker goes.
+  it.fails.each([
+    ['a column of the ground between two stacked rectangles', ['aaaaaaaaa', 'aaaaaaaaa', 'aaaaaaaaa', 'aaaaaaaaa', 'aabbbbaaa', 'aabbbbaaa', 'aaaaaaaaa', 'aaaaaabbb', 'aaaaaabbb', 'aaaaaabbb', 'aaaaaabbb', 'aaaaaabbb', 'aaaaaabbb', 'aaaaaabbb', 'bbbaaabbb', 'bbbaaabbb'], {}],
+    ['a two-end column beside a one-end column, twill and satin', ['aaaaddddddaaaaa', 'bbbaaaaaaaaaaaa', 'aaaaaaaaaaaaccc', 'aaaaaaaaaaaaccc', 'aaaaaaaaaaaaccc', 'aaaaaaaaaaaaaaa', 'aaaaaaaaaaaaaaa', 'aaaaaaaaaaabbcc', 'aaaaaaaaaaabbcc', 'aaaaaaaaaaaaaaa'], { b: 'twill 2/1', c: 'satin 5/2' }],
+  ])('%s', (_name, rows, weaves) => {
+    expectClear(patternDoc(rows as string[], weaves as Record<string, string>));
   });
 });
 

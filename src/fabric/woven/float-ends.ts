@@ -1,0 +1,68 @@
+import { FLOAT_OFFSET, type KeyPoint, type WeftTrajectory } from './segment-filling';
+
+/**
+ * A float leaves its pick below it and arrives above it (segment-filling.ts floatRoute), so that
+ * within a row the float leaving a gap passes the one arriving in it; a float between rows leaves
+ * and arrives towards the other row. But another weft may pass through that same gap on that same
+ * side of the pick — turning back there (a return or step), or diving to or rising from its own
+ * float: then the float's end moves to the other side of its pick, when nothing lies there, and
+ * the keys between its ends follow (they stay on the straight run from end to end).
+ */
+export function dodgeTurns(trajectories: readonly WeftTrajectory[]): void {
+  // what passes through each gap between picks, by weft and where across (ends)
+  const gaps = new Map<number, Array<{ weft: number; x: number; key: KeyPoint }>>();
+  const add = (weft: number, x: number, y: number, key: KeyPoint): void => {
+    const list = gaps.get(Math.floor(y));
+    if (list) list.push({ weft, x, key });
+    else gaps.set(Math.floor(y), [{ weft, x, key }]);
+  };
+  const remove = (key: KeyPoint, y: number): void => {
+    const list = gaps.get(Math.floor(y)) ?? [];
+    list.splice(list.findIndex((o) => o.key === key), 1);
+  };
+  const floatEnds: Array<{ weft: number; end: KeyPoint; crossing: KeyPoint }> = [];
+  trajectories.forEach((t, weft) => {
+    t.keys.forEach((k, i) => {
+      if (k.kind === 'return' || k.kind === 'step') add(weft, k.x, k.y, k);
+      const crossing = [t.keys[i - 1], t.keys[i + 1]].find((q): q is KeyPoint => q !== undefined && q.kind === 'crossing');
+      if (!k.back || k.z > 0 || crossing === undefined || Math.abs(Math.abs(k.y - crossing.y) - FLOAT_OFFSET) > 1e-9) return;
+      add(weft, (k.x + crossing.x) / 2, k.y, k);
+      floatEnds.push({ weft, end: k, crossing });
+    });
+  });
+  // something of another weft in the gap between these two ends, at pick y
+  const taken = (weft: number, x: number, y: number, self: KeyPoint): boolean => (gaps.get(Math.floor(y)) ?? []).some((o) => o.weft !== weft && o.key !== self && Math.abs(o.x - x) < 0.6);
+  const target = new Map<KeyPoint, number>();
+  for (const { weft, end, crossing } of floatEnds) {
+    const x = (end.x + crossing.x) / 2;
+    const other = 2 * crossing.y - end.y;
+    if (!taken(weft, x, end.y, end) || taken(weft, x, other, end)) continue;
+    remove(end, end.y);
+    add(weft, x, other, end);
+    target.set(end, other);
+  }
+  trajectories.forEach((t) => {
+    const keys = t.keys;
+    for (let a = 1; a < keys.length; a++) {
+      if (!keys[a].back || keys[a].z > 0 || keys[a - 1].kind !== 'crossing') continue;
+      let b = a;
+      while (b + 1 < keys.length && keys[b + 1].back) b++;
+      const [first, last] = [keys[a], keys[b]];
+      const yFirst = target.get(first) ?? first.y;
+      const yLast = target.get(last) ?? last.y;
+      // (a float straight down one end keeps its two ends apart)
+      if ((yFirst !== first.y || yLast !== last.y) && !(first.x === last.x && Math.abs(yFirst - yLast) < 1e-9)) moveEnds(keys, a, b, yFirst, yLast);
+      a = b;
+    }
+  });
+}
+
+/** Give a float's first and last keys new picks, the keys between keeping their place on the run between. */
+function moveEnds(keys: KeyPoint[], a: number, b: number, yFirst: number, yLast: number): void {
+  const [first, last] = [keys[a], keys[b]];
+  const along = (k: KeyPoint): number => (last.x !== first.x ? (k.x - first.x) / (last.x - first.x) : last.y !== first.y ? (k.y - first.y) / (last.y - first.y) : 0.5);
+  const t = keys.slice(a + 1, b).map(along);
+  first.y = yFirst;
+  last.y = yLast;
+  t.forEach((f, i) => (keys[a + 1 + i].y = yFirst + f * (yLast - yFirst)));
+}
