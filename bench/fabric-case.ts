@@ -39,12 +39,17 @@ export function timedFirstBuild(spec: FabricSpec, warmUp: FabricSpec): number {
   return performance.now() - t0;
 }
 
-/** Median warm rebuild of `spec` (the previous fabric released first, as the page does), and the stats. */
-export function warmRebuild(spec: FabricSpec, runs: number): { warmMs: number; stats: FabricStats } {
+/**
+ * Median warm rebuild of `spec` (the previous fabric released first, as the page does), and the
+ * stats. With `alternate`, the runs build it and `spec` by turns (a slider moved back and forth:
+ * nothing kept from the last build fits).
+ */
+export function warmRebuild(spec: FabricSpec, runs: number, alternate?: FabricSpec): { warmMs: number; stats: FabricStats } {
   let built = buildFabric(spec);
+  let turn = 0;
   const warmMs = medianMs(runs, () => {
     releaseFabric(built);
-    built = buildFabric(spec);
+    built = buildFabric(alternate && turn++ % 2 === 0 ? alternate : spec);
   });
   const stats = built.stats;
   releaseFabric(built);

@@ -3,7 +3,10 @@
  * by its minimal period (replicate "auto") and built whole (replicate "never"), and a segment
  * filling fabric from a 200 × 200 pattern (presets.ts's disc and bands: not periodic, always
  * whole). Tubes, 24 samples a loop (4 per crossing), 8 radial segments. First build in a fresh
- * process and warm rebuild, as fabric-case.ts measures them. Target: warm ≤ 250 ms.
+ * process and warm rebuild, as fabric-case.ts measures them. Target: warm ≤ 250 ms. A pattern's
+ * relaxed layout is kept for a rebuild that changes no geometry (woven-plan.ts): the plain warm
+ * rebuild measures that (a colour or fuzz slider); the sett case changes the ends' spacing every
+ * rebuild, so its layout is relaxed afresh each time.
  */
 import { parseSpec } from '../src/fabric/spec';
 import type { FabricSpec } from '../src/fabric/spec-types';
@@ -14,12 +17,12 @@ import { childFirstBuildMs, timedFirstBuild, warmRebuild, type FabricBenchResult
 export const WOVEN_BENCH_TARGET_MS = 250;
 const MESH = { samplesPerLoop: 24, radialSegments: 8 };
 
-export type WovenCase = 'twill-auto' | 'twill-never' | 'segment-filling';
+export type WovenCase = 'twill-auto' | 'twill-never' | 'segment-filling' | 'segment-filling-sett';
 
 export type WovenBenchResult = FabricBenchResult;
 
 export function wovenBenchSpec(which: WovenCase, size = 200): FabricSpec {
-  if (which === 'segment-filling') return parseSpec({ ...segmentFillingDocument(size), mesh: MESH }, REGISTERED_APPEARANCES);
+  if (which === 'segment-filling' || which === 'segment-filling-sett') return parseSpec({ ...segmentFillingDocument(size), mesh: MESH }, REGISTERED_APPEARANCES);
   const yarns = [
     { id: 'warp', model: 'tube', coreDiameter: 0.5, appearance: 'builtin:cotton' },
     { id: 'weft', model: 'tube', coreDiameter: 0.5, appearance: 'builtin:red' },
@@ -36,13 +39,21 @@ const LABEL: Record<WovenCase, string> = {
   'twill-auto': '200 × 200 twill 2/2, replicated',
   'twill-never': '200 × 200 twill 2/2, whole',
   'segment-filling': '200 × 200 segment filling (3 regions, floats), whole',
+  'segment-filling-sett': '200 × 200 segment filling, the sett changed every rebuild (the layout relaxed again)',
 };
+
+/** The segment filling bench fabric with its ends 5 % further apart (a sett slider moved). */
+function widerSett(spec: FabricSpec): FabricSpec {
+  const woven = spec as FabricSpec & { warp: { spacing: number } };
+  return { ...woven, warp: { ...woven.warp, spacing: woven.warp.spacing * 1.05 } } as FabricSpec;
+}
 
 export function runWovenBench(options: { runs?: number } = {}): WovenBenchResult[] {
   const runs = options.runs ?? 5;
   return (Object.keys(LABEL) as WovenCase[]).map((which) => {
     const firstBuild = childFirstBuildMs('bench/woven-bench.ts', 'firstBuildMs', which);
-    const { warmMs, stats } = warmRebuild(wovenBenchSpec(which), runs);
+    const spec = wovenBenchSpec(which);
+    const { warmMs, stats } = warmRebuild(spec, runs, which === 'segment-filling-sett' ? widerSett(spec) : undefined);
     return { fabric: LABEL[which], replicated: stats.replicated, instances: stats.instances, storedVertices: stats.storedVertices, vertices: stats.vertices, controlPoints: stats.controlPoints, firstBuildMs: Math.round(firstBuild), warmMs, runs, targetMs: WOVEN_BENCH_TARGET_MS };
   });
 }

@@ -94,20 +94,20 @@ function levelFor(f: Float, deeperThan: readonly number[], differ: readonly numb
 /** Pairs of floats (i < j) whose paths pass through neighbouring cells of a grid. */
 function nearPairs(floats: readonly Float[], cell: number): Array<[number, number]> {
   const grid = new Map<number, number[]>();
-  const cellKey = (cx: number, cy: number): number => cx * 100003 + cy;
   const cellsOf = floats.map((f) => coveredCells(f.xy, cell));
   cellsOf.forEach((cells, i) => {
-    for (const [cx, cy] of cells) {
-      const k = cellKey(cx, cy);
+    for (const k of cells) {
       const list = grid.get(k);
       if (list) list.push(i);
       else grid.set(k, [i]);
     }
   });
   const out: Array<[number, number]> = [];
+  const met = new Set<number>();
   cellsOf.forEach((cells, i) => {
-    const met = new Set<number>();
-    for (const [cx, cy] of cells) for (let a = -1; a <= 1; a++) for (let b = -1; b <= 1; b++) for (const j of grid.get(cellKey(cx + a, cy + b)) ?? []) if (j > i) met.add(j);
+    met.clear();
+    // (neighbouring cells: keys one apart in y, 100,003 apart in x)
+    for (const k of cells) for (let a = -1; a <= 1; a++) for (let b = -1; b <= 1; b++) for (const j of grid.get(k + a * 100_003 + b) ?? []) if (j > i) met.add(j);
     for (const j of met) out.push([i, j]);
   });
   return out;
@@ -142,24 +142,21 @@ function backFloats(trajectories: readonly WeftTrajectory[], dims: WovenDims): F
   return out;
 }
 
-/** The grid cells a polyline passes through (sampled at half a cell). */
-function coveredCells(xy: Float64Array, cell: number): Array<[number, number]> {
-  const seen = new Set<string>();
-  const out: Array<[number, number]> = [];
-  const add = (x: number, y: number): void => {
-    const c: [number, number] = [Math.floor(x / cell), Math.floor(y / cell)];
-    const k = `${c[0]},${c[1]}`;
-    if (!seen.has(k)) {
-      seen.add(k);
-      out.push(c);
-    }
-  };
+/** The grid cells a polyline passes through (sampled at half a cell), as cellKey numbers. */
+function coveredCells(xy: Float64Array, cell: number): number[] {
+  const out = new Set<number>();
+  const add = (x: number, y: number): void => void out.add(cellKey(Math.floor(x / cell), Math.floor(y / cell)));
   add(xy[0], xy[1]);
   for (let i = 2; i < xy.length; i += 2) {
     const steps = Math.ceil(Math.hypot(xy[i] - xy[i - 2], xy[i + 1] - xy[i - 1]) / (cell / 2));
     for (let s = 1; s <= steps; s++) add(xy[i - 2] + ((xy[i] - xy[i - 2]) * s) / steps, xy[i - 1] + ((xy[i + 1] - xy[i - 1]) * s) / steps);
   }
-  return out;
+  return [...out];
+}
+
+/** A grid cell as one number (cells within ±50,000 of the origin). */
+function cellKey(cx: number, cy: number): number {
+  return (cx + 50_000) * 100_003 + (cy + 50_000);
 }
 
 /** The least distance between two polylines in the plane (0 where they cross); a polyline of one point is that point. */
