@@ -90,6 +90,20 @@ const MUTATIONS = [
     replace: 'export const WARP_CRIMP = 0;',
     check: 'npx vitest run tests/unit/fabric/woven/woven-geometry.test.ts tests/unit/fabric/woven/woven-clearance.test.ts',
   },
+  {
+    name: 'woven: every float at the cloth (no float levels)',
+    file: 'src/fabric/woven/float-levels.ts',
+    find: '    for (let k = f.from + 1; k < f.to; k++) keys[k].z = -(1 + level[i]);',
+    replace: '    for (let k = f.from + 1; k < f.to; k++) keys[k].z = -1;',
+    check: 'npx vitest run tests/unit/fabric/woven/float-layout.test.ts tests/unit/fabric/woven/woven-clearance.test.ts',
+  },
+  {
+    name: 'woven: no contact relaxation of a pattern\'s wefts',
+    file: 'src/fabric/woven/float-relaxation.ts',
+    find: '  const n = samples.weft.length;\n  if (n === 0) return;',
+    replace: '  const n = samples.weft.length;\n  if (n >= 0) return;',
+    check: 'npx vitest run tests/unit/fabric/woven/woven-clearance.test.ts',
+  },
 ];
 
 const filter = process.argv.slice(2).filter((a) => a !== '--').join(' ');
