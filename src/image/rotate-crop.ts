@@ -38,7 +38,13 @@ export interface Band {
   model: BackgroundModel;
   /** yarn score 0..255 of each sample. */
   score: Float32Array;
-  /** columns whose every sample lies inside the photo: [validStart, validEnd). */
+  /**
+   * 1 where the sample lies inside the photo (or crop). Outside it the background model stands in
+   * (its colour, score 0): a yarn that fills the frame or runs off its edge keeps every column
+   * whose axis is in the photo, measured with the part that is.
+   */
+  inside: Uint8Array;
+  /** the longest run of columns whose axis sample lies inside the photo: [validStart, validEnd). */
   validStart: number;
   validEnd: number;
 }
@@ -71,7 +77,9 @@ export function resampleBand(src: PhotoSource, geometry: BandGeometry, model: Ba
   const gg = new Float32Array(keepColour ? n : 0);
   const b = new Float32Array(keepColour ? n : 0);
   const score = new Float32Array(n);
-  const valid = new Uint8Array(width).fill(1);
+  const inside = new Uint8Array(n);
+  const valid = new Uint8Array(width);
+  const axisRow = Math.min(height - 1, Math.floor(height / 2));
   const t = (g.angleDeg * Math.PI) / 180;
   const ux = Math.cos(t);
   const uy = -Math.sin(t);
@@ -82,18 +90,33 @@ export function resampleBand(src: PhotoSource, geometry: BandGeometry, model: Ba
   const h = planes ? planes.height : (src as { image: RgbaImage }).image.height;
   const lut = SRGB8_TO_LINEAR;
   const bgc = new Float64Array(3);
+  const outside = new Float64Array(3);
   // plane coordinates of a photo point P: P/f − ½ (plane pixel k is centred on photo (k + ½)·f)
   const stepU = 1 / g.scale;
   for (let j = 0; j < height; j++) {
     const v = -g.halfHeight + (j + 0.5) * stepU;
     const px0 = g.centerX + (g.u0 + 0.5 * stepU) * ux - v * uy;
     const py0 = g.centerY + (g.u0 + 0.5 * stepU) * uy + v * ux;
+    let bgAt = -8;
     for (let i = 0; i < width; i++) {
       const px = px0 + i * stepU * ux;
       const py = py0 + i * stepU * uy;
       let qx = px / f - 0.5;
       let qy = py / f - 0.5;
-      if (qx < -0.5 || qy < -0.5 || qx > w - 0.5 || qy > h - 0.5) valid[i] = 0;
+      const o = j * width + i;
+      if (qx < -0.5 || qy < -0.5 || qx > w - 0.5 || qy > h - 0.5) {
+        // outside the photo: the background model's colour, no yarn
+        if (keepColour) {
+          backgroundAt(model, px, py, outside);
+          r[o] = outside[0];
+          gg[o] = outside[1];
+          b[o] = outside[2];
+        }
+        score[o] = 0;
+        continue;
+      }
+      inside[o] = 1;
+      if (j === axisRow) valid[i] = 1;
       qx = qx < 0 ? 0 : qx > w - 1 ? w - 1 : qx;
       qy = qy < 0 ? 0 : qy > h - 1 ? h - 1 : qy;
       const x0 = Math.min(w - 2, Math.floor(qx));
@@ -108,7 +131,6 @@ export function resampleBand(src: PhotoSource, geometry: BandGeometry, model: Ba
       const w10 = fx * (1 - fy);
       const w01 = (1 - fx) * fy;
       const w11 = fx * fy;
-      const o = j * width + i;
       let sr: number;
       let sg: number;
       let sb: number;
@@ -135,11 +157,14 @@ export function resampleBand(src: PhotoSource, geometry: BandGeometry, model: Ba
         b[o] = sb;
       }
       // the background model is smooth: evaluate it every 8 samples and hold it in between
-      if ((i & 7) === 0) backgroundAt(model, px, py, bgc);
+      if (i - bgAt >= 8) {
+        backgroundAt(model, px, py, bgc);
+        bgAt = i;
+      }
       score[o] = scoreOf(model.kind, sr, sg, sb, sa, bgc[0], bgc[1], bgc[2]);
     }
   }
-  // longest run of columns lying wholly inside the photo
+  // longest run of columns whose axis lies inside the photo
   let bestStart = 0;
   let bestLen = 0;
   for (let i = 0; i < width; ) {
@@ -155,7 +180,7 @@ export function resampleBand(src: PhotoSource, geometry: BandGeometry, model: Ba
     }
     i = k;
   }
-  return { geometry: g, model, width, height, r, g: gg, b, score, validStart: bestStart, validEnd: bestStart + bestLen };
+  return { geometry: g, model, width, height, r, g: gg, b, score, inside, validStart: bestStart, validEnd: bestStart + bestLen };
 }
 
 /** Background colours (linear light 0..255) under band row j, 3 per column, into out. */

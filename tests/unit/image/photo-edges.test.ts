@@ -1,0 +1,33 @@
+/**
+ * Issue 11, item 1: a yarn that fills the frame or runs off its edge. The band across the yarn
+ * may reach past the photo (or the crop): the background model stands in for what lies outside,
+ * and every column whose axis is in the photo counts. Generated photos a little taller than the
+ * yarn and its fuzz (the fuzz cut off by the long edges), and crops that cut through the fuzz:
+ * core diameter and period within ±10 % (the issue's limit where the yarn fills the frame). Before
+ * this, only the few columns wholly inside the photo were kept, and the period came out wrong
+ * (strength 0) on the first two cases.
+ */
+import { describe, expect, it } from 'vitest';
+import { analyzeYarnPhoto } from '../../../src/image/analyze-yarn-photo';
+import { syntheticYarnPhoto, type SyntheticYarnPhotoOptions } from '../../../src/image/synthetic-yarn-photo';
+
+type Case = Partial<SyntheticYarnPhotoOptions> & { id: string; crop?: { x: number; y: number; width: number; height: number } };
+
+const CASES: Case[] = [
+  { id: 'core 100 px in a 200 px tall photo, fuzz cut off', seed: 31, width: 900, height: 200, coreDiameterPx: 100, twistPeriodPx: 110, fuzzLength: 0.6, angleDeg: 2 },
+  { id: 'core 75 px in a 150 px tall photo, fuzz cut off', seed: 32, width: 900, height: 150, coreDiameterPx: 75, twistPeriodPx: 110, fuzzLength: 0.6, angleDeg: 1 },
+  { id: 'core 70 px in 150 px, tilted 3°, the yarn leaving through the long edges', seed: 33, width: 900, height: 150, coreDiameterPx: 70, twistPeriodPx: 90, fuzzLength: 0.8, angleDeg: 3 },
+  { id: 'a crop through the fuzz, 40 px beyond the core each side', seed: 34, width: 1200, height: 900, coreDiameterPx: 80, twistPeriodPx: 100, fuzzLength: 1, angleDeg: 0, crop: { x: 100, y: 450 - 80, width: 1000, height: 160 } },
+];
+
+describe('a yarn that fills the frame or runs off the crop', () => {
+  it.each(CASES.map((c) => [c.id, c]))('%s', (_id, c) => {
+    const { crop, ...options } = c as Case;
+    const photo = syntheticYarnPhoto(options);
+    const r = analyzeYarnPhoto(photo.image, { name: c.id, crop });
+    const coreError = r.report.coreDiameterPx / photo.truth.coreDiameterPx - 1;
+    const periodError = r.report.periodPx / photo.truth.periodPx - 1;
+    expect(Math.abs(coreError), `core ${r.report.coreDiameterPx.toFixed(1)} px, truth ${photo.truth.coreDiameterPx}`).toBeLessThanOrEqual(0.1);
+    expect(Math.abs(periodError), `period ${r.report.periodPx.toFixed(1)} px (strength ${r.report.periodStrength.toFixed(2)}), truth ${photo.truth.periodPx}`).toBeLessThanOrEqual(0.1);
+  });
+});
