@@ -332,6 +332,7 @@ export function analyzeYarnPhoto(image: RgbaImage, options: AnalyzeYarnPhotoOpti
   const length = Math.min(L2 - 4, periods * P);
   const fade = Math.max(0, Math.min(0.35 * length, L2 - length - 4));
   const alpha = softOpacity(band2, levels2, T);
+  opaqueCore(alpha, band2, d2);
   const halfRows = Math.min(d2.centerRow, band2.height - d2.centerRow, halfCrop * s2);
   const rowTop = d2.centerRow - halfRows;
   const visible = new Float32Array(alpha.length);
@@ -401,6 +402,18 @@ export function analyzeYarnPhoto(image: RgbaImage, options: AnalyzeYarnPhotoOpti
   for (let i = 0; i < W * H; i++) tile.data[i * 4 + 3] = maps.opacity.data[i * 4];
   progress(1, 'done');
   return { appearance, report, binarized, tile };
+}
+
+/**
+ * Grooves are not holes (issue 11, item 3): the shaded groove between two plies of a rope or the
+ * strands of a braid can be as dark as a dark background and fall under T, but it lies inside
+ * the yarn. Every row between the core's two silhouette edges is opaque; the groove's darkness
+ * stays in the albedo, the height and the AO, which are read from the colour.
+ */
+function opaqueCore(alpha: Float32Array, band: Band, core: CoreDiameter): void {
+  for (let r = Math.max(0, Math.ceil(core.topEdge)); r < Math.min(band.height, Math.floor(core.bottomEdge)); r++) {
+    alpha.fill(1, r * band.width + band.validStart, r * band.width + band.validEnd);
+  }
 }
 
 /** Automatic T: Otsu on the band's score histogram (yarn vs background in the band). */

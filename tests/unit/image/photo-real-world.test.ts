@@ -1,11 +1,17 @@
 /**
- * Issue 11, item 1: a yarn that fills the frame or runs off its edge. The band across the yarn
+ * What real yarn photos do to the pipeline (issue 11), on generated photos with known truth.
+ *
+ * Item 1: a yarn that fills the frame or runs off its edge. The band across the yarn
  * may reach past the photo (or the crop): the background model stands in for what lies outside,
  * and every column whose axis is in the photo counts. Generated photos a little taller than the
  * yarn and its fuzz (the fuzz cut off by the long edges), and crops that cut through the fuzz:
  * core diameter and period within ±10 % (the issue's limit where the yarn fills the frame). Before
  * this, only the few columns wholly inside the photo were kept, and the period came out wrong
  * (strength 0) on the first two cases.
+ *
+ * Item 3: grooves are not holes. On a dark background the shaded groove between plies is as dark
+ * as the background and falls under T; the opacity map is still opaque everywhere inside the
+ * core (before: 6–11 % of the core's texels were see-through, down to alpha 0).
  */
 import { describe, expect, it } from 'vitest';
 import { analyzeYarnPhoto } from '../../../src/image/analyze-yarn-photo';
@@ -29,5 +35,23 @@ describe('a yarn that fills the frame or runs off the crop', () => {
     const periodError = r.report.periodPx / photo.truth.periodPx - 1;
     expect(Math.abs(coreError), `core ${r.report.coreDiameterPx.toFixed(1)} px, truth ${photo.truth.coreDiameterPx}`).toBeLessThanOrEqual(0.1);
     expect(Math.abs(periodError), `period ${r.report.periodPx.toFixed(1)} px (strength ${r.report.periodStrength.toFixed(2)}), truth ${photo.truth.periodPx}`).toBeLessThanOrEqual(0.1);
+  });
+});
+
+describe('the grooves between plies on a dark background', () => {
+  it.each([
+    ['two plies, fuzz 0.6', 2, 0.6],
+    ['three plies, nearly bare', 3, 0.2],
+    ['four plies, fuzz 0.4', 4, 0.4],
+  ] as const)('%s: the core is opaque in the opacity map', (_name, plies, fuzzLength) => {
+    const photo = syntheticYarnPhoto({ seed: 3, width: 900, height: 600, coreDiameterPx: 80, plies, twistPeriodPx: 100, fuzzLength, angleDeg: 5, background: 'dark', yarnColor: [0.8, 0.7, 0.5] });
+    const r = analyzeYarnPhoto(photo.image, {});
+    const { width, height, data } = r.tile;
+    const radius = (r.report.coreRatio * height) / 2;
+    let seeThrough = 0;
+    let rows = 0;
+    for (let y = Math.ceil(height / 2 - 0.9 * radius); y <= Math.floor(height / 2 + 0.9 * radius); y++, rows++) for (let x = 0; x < width; x++) if (data[(y * width + x) * 4 + 3] < 250) seeThrough++;
+    expect(rows).toBeGreaterThan(0.5 * height * r.report.coreRatio);
+    expect(seeThrough, `${seeThrough} see-through texels inside the core`).toBe(0);
   });
 });
