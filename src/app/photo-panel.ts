@@ -211,6 +211,13 @@ export class PhotoPanel {
     ];
     this.facts.replaceChildren();
     for (const [id, k, v] of rows) this.facts.append(el('dt', {}, k), el('dd', { id }, v));
+    // how far to trust it, and why (photo-quality.ts)
+    this.facts.append(el('dt', {}, 'Quality'), el('dd', { id: 'photo-quality', class: `quality-${r.quality.verdict}` }, r.quality.verdict));
+    if (r.quality.reasons.length > 0) {
+      const list = el('ul', { id: 'photo-quality-reasons' });
+      list.append(...r.quality.reasons.map((reason) => el('li', {}, reason)));
+      this.facts.append(list);
+    }
   }
 
   /** Records a settings change and re-analyses after `delay` ms (the latest change wins). */

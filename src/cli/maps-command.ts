@@ -121,6 +121,8 @@ export async function mapsCommand(args: string[]): Promise<number> {
   await Promise.all((Object.keys(MAP_FILES) as (keyof YarnMaps)[]).map((k) => writeFile(join(out, MAP_FILES[k]), encodePng(maps[k]))));
   const yarn = { source: basename(file), maps: MAP_FILES, ...result.report };
   await writeFile(join(out, 'yarn.json'), JSON.stringify(yarn, null, 2) + '\n');
+  // a poor result is still written (exit 0), with why on stderr
+  if (result.report.quality.verdict === 'poor') for (const reason of result.report.quality.reasons) process.stderr.write(`warning: ${basename(file)}: ${reason}\n`);
   process.stdout.write(JSON.stringify(yarn) + '\n');
   return 0;
 }

@@ -18,6 +18,7 @@ import { PhotoCancelledError, PhotoError } from './photo-error';
 import { powerOfTwo, premultipliedYarnColour, sampleTile, tileMaps, type TileLayout } from './photo-maps';
 import { cropImage, PhotoPyramid } from './photo-planes';
 import { findRepeatPeriod } from './repeat-period';
+import { photoQuality, type PhotoQuality } from './photo-quality';
 import { fittingHalfHeight, resampleBand, sourceFor, type Band, type BandGeometry } from './rotate-crop';
 import { planSeamlessTile } from './seamless-tile';
 import { binarize, coverage, opacityLevels, softOpacity } from './yarn-opacity';
@@ -92,6 +93,8 @@ export interface YarnPhotoReport {
   /** tile length / tile width, as YarnAppearance.aspect. */
   aspect: number;
   meanColor: [number, number, number];
+  /** how far to trust the result (photo-quality.ts): a verdict and one sentence per reason. */
+  quality: PhotoQuality;
 }
 
 export interface YarnPhotoResult {
@@ -358,6 +361,15 @@ export function analyzeYarnPhoto(image: RgbaImage, options: AnalyzeYarnPhotoOpti
   // mm: from the user's scale, else from the yarn count (a solid circle of that mass per length)
   const texMm = options.tex ? Math.sqrt((4 * options.tex) / (1000 * Math.PI * (options.yarnDensity ?? 0.6))) : null;
   const pxPerMm = options.pxPerMm ?? (texMm ? coreDiameterPx / texMm : null);
+  const quality = photoQuality({
+    corePx: coreDiameterPx,
+    periodStrength: per.strength,
+    textured: alongTexture(lum, band2, mid2, coreRows2) > TEXTURED,
+    seamMismatch: plan.mismatch,
+    coreWidthVariation: coreWidthVariation(cov2, band2, mid2, coreRows2),
+    // the room the photo (or crop) leaves beside the core, where its edge held the band in
+    roomBesideCorePx: half1 < wanted - 1 ? half1 - coreDiameterPx / 2 : null,
+  });
   const report: YarnPhotoReport = {
     width: W,
     height: H,
@@ -388,6 +400,7 @@ export function analyzeYarnPhoto(image: RgbaImage, options: AnalyzeYarnPhotoOpti
     seamMismatch: round(plan.mismatch, 4),
     aspect: round(aspect, 4),
     meanColor: fields.meanColor.map((c) => round(c, 4)) as [number, number, number],
+    quality,
   };
   const appearance: YarnAppearance = {
     id: `photo:${hashReport(report)}`,
@@ -414,6 +427,37 @@ function opaqueCore(alpha: Float32Array, band: Band, core: CoreDiameter): void {
   for (let r = Math.max(0, Math.ceil(core.topEdge)); r < Math.min(band.height, Math.floor(core.bottomEdge)); r++) {
     alpha.fill(1, r * band.width + band.validStart, r * band.width + band.validEnd);
   }
+}
+
+/** Relative spread of the core's brightness from column to column: below TEXTURED the core is plain (a monofilament: no repeat to find). */
+const TEXTURED = 0.02;
+function alongTexture(lum: Float32Array, band: Band, mid: number, coreRows: number): number {
+  const r0 = Math.max(0, Math.round(mid - 0.3 * coreRows));
+  const r1 = Math.min(band.height, Math.max(r0 + 1, Math.round(mid + 0.3 * coreRows)));
+  const means: number[] = [];
+  for (let c = band.validStart; c < band.validEnd; c++) {
+    let s = 0;
+    for (let r = r0; r < r1; r++) s += lum[r * band.width + c];
+    means.push(s / (r1 - r0));
+  }
+  const mean = means.reduce((a, b) => a + b, 0) / Math.max(1, means.length);
+  const sd = Math.sqrt(means.reduce((a, b) => a + (b - mean) ** 2, 0) / Math.max(1, means.length));
+  return sd / Math.max(1e-6, mean);
+}
+
+/** The core's width column by column (rows at least half covered within 0.75 core of the axis): its median absolute deviation over its median. */
+function coreWidthVariation(cov: Float32Array, band: Band, mid: number, coreRows: number): number {
+  const r0 = Math.max(0, Math.floor(mid - 0.75 * coreRows));
+  const r1 = Math.min(band.height, Math.ceil(mid + 0.75 * coreRows));
+  const widths: number[] = [];
+  for (let c = band.validStart; c < band.validEnd; c++) {
+    let n = 0;
+    for (let r = r0; r < r1; r++) if (cov[r * band.width + c] >= 0.5) n++;
+    widths.push(n);
+  }
+  const median = (v: number[]): number => [...v].sort((a, b) => a - b)[v.length >> 1] ?? 0;
+  const m = median(widths);
+  return m > 0 ? median(widths.map((w) => Math.abs(w - m))) / m : 1;
 }
 
 /** Automatic T: Otsu on the band's score histogram (yarn vs background in the band). */

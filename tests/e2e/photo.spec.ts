@@ -21,6 +21,7 @@ interface Report {
   coreDiameterPx: number;
   coreDiameterMm: number | null;
   meanColor: [number, number, number];
+  quality: { verdict: 'good' | 'usable' | 'poor'; reasons: string[] };
 }
 
 interface PhotoInfo {
@@ -83,6 +84,9 @@ test.describe('yarn photos in the designer', () => {
       expect(await panel.locator(id).evaluate((c: HTMLCanvasElement) => c.width * c.height)).toBeGreaterThan(0);
     }
     await expect(panel.locator('#photo-core')).toHaveText(/^\d+(\.\d)? px$/);
+    // how far to trust it: the verdict, and each reason as the page API reports them
+    await expect(panel.locator('#photo-quality')).toHaveClass(`quality-${info.report.quality.verdict}`);
+    await expect(panel.locator('#photo-quality-reasons li')).toHaveText(info.report.quality.reasons);
     await expect(panel.locator('#photo-threshold')).toHaveValue(String(info.report.autoThreshold));
 
     // live preview: a new threshold re-analyses the same photo into a new appearance

@@ -7,6 +7,7 @@ import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { PNG } from 'pngjs';
 import { describe, expect, it } from 'vitest';
+import { syntheticYarnPhoto } from '../../../src/image/synthetic-yarn-photo';
 import { yarnlabProcess } from './run-yarnlab';
 
 const ROOT = join(import.meta.dirname, '..', '..', '..');
@@ -28,11 +29,30 @@ describe('yarnlab maps', () => {
       expect(yarn, key).toHaveProperty(key);
     }
     expect(yarn.coreDiameterMm).toBeCloseTo(yarn.coreDiameterPx / 40, 3);
+    // how far to trust it: this photo is fit for use (no warning above)
+    expect(['good', 'usable']).toContain(yarn.quality.verdict);
+    expect(Array.isArray(yarn.quality.reasons)).toBe(true);
     expect(yarn.threshold).toBe(yarn.autoThreshold);
     for (const name of ['albedo', 'opacity', 'roughness', 'metalness', 'height', 'normal', 'ao']) {
       const png = PNG.sync.read(readFileSync(join(out, `${name}.png`)));
       expect([png.width, png.height], name).toEqual([yarn.width, yarn.height]);
     }
+  });
+
+  it('a poor photo is still written (exit 0), with a warning line per reason on stderr', async () => {
+    // a yarn only 10 px across
+    const { image } = syntheticYarnPhoto({ seed: 40, width: 600, height: 400, coreDiameterPx: 10, twistPeriodPx: 30, fuzzLength: 0.5, angleDeg: 4 });
+    const file = join(dir, 'thin.png');
+    const png = new PNG({ width: image.width, height: image.height });
+    png.data = Buffer.from(image.data);
+    writeFileSync(file, PNG.sync.write(png));
+    const out = join(dir, 'thin');
+    const { code, stderr } = await yarnlab('maps', file, '--out', out);
+    expect(code).toBe(0);
+    const yarn = JSON.parse(readFileSync(join(out, 'yarn.json'), 'utf8'));
+    expect(yarn.quality.verdict).toBe('poor');
+    expect(stderr.trimEnd().split('\n')).toEqual(yarn.quality.reasons.map((r: string) => `warning: thin.png: ${r}`));
+    expect(stderr).toMatch(/^warning: thin\.png: The core is only 10 px across: take the photo closer, or at a higher resolution\.$/m);
   });
 
   it('takes a manual threshold', async () => {

@@ -104,6 +104,8 @@ function check(c: Case): void {
   expect(Math.log2(report.width) % 1).toBe(0);
   expect(Math.log2(report.height) % 1).toBe(0);
   expect(Math.abs(report.angleDeg - photo.truth.angleDeg)).toBeLessThan(1);
+  // a clean photo of one strand measured this well is never judged poor (photo-quality.ts)
+  expect(report.quality.verdict, `${id}: ${report.quality.reasons.join(' ')}`).not.toBe('poor');
 }
 
 describe('yarn photo → core diameter, repeat period, seamless tile (generated photos)', () => {

@@ -35,6 +35,11 @@ describe('a yarn that fills the frame or runs off the crop', () => {
     const periodError = r.report.periodPx / photo.truth.periodPx - 1;
     expect(Math.abs(coreError), `core ${r.report.coreDiameterPx.toFixed(1)} px, truth ${photo.truth.coreDiameterPx}`).toBeLessThanOrEqual(0.1);
     expect(Math.abs(periodError), `period ${r.report.periodPx.toFixed(1)} px (strength ${r.report.periodStrength.toFixed(2)}), truth ${photo.truth.periodPx}`).toBeLessThanOrEqual(0.1);
+    // usable, and it says why when the photo's edge leaves little room beside the core
+    expect(r.report.quality.verdict, r.report.quality.reasons.join(' ')).not.toBe('poor');
+    if (options.height !== undefined && options.height < 2.5 * (options.coreDiameterPx ?? 0)) {
+      expect(r.report.quality.reasons.join(' ')).toMatch(/px beside the core: fuzz reaching farther is cut off/);
+    }
   });
 });
 

@@ -1,0 +1,56 @@
+/**
+ * How far to trust a yarn photo's result (issue 11, item 5; DESIGN.md: yarn.json's `quality`):
+ * a verdict from what the analysis measured, each reason one sentence with the measured value
+ * and what to do differently. "poor" when a measure says the maps cannot be right, "usable" when
+ * one says they are rougher than they could be, else "good". A smooth monofilament has no repeat
+ * to find: without texture along its core a missing period is no fault.
+ */
+export type PhotoVerdict = 'good' | 'usable' | 'poor';
+
+export interface PhotoQuality {
+  verdict: PhotoVerdict;
+  reasons: string[];
+}
+
+export interface QualityMeasures {
+  /** the core's diameter in photo pixels. */
+  corePx: number;
+  /** autocorrelation strength of the repeat found (0–1), and whether the core shows any texture along the yarn to repeat. */
+  periodStrength: number;
+  textured: boolean;
+  /** the tile's seam mismatch (seamless-tile.ts). */
+  seamMismatch: number;
+  /** how much the core's width varies along the yarn: median absolute deviation over the median width. */
+  coreWidthVariation: number;
+  /** photo px of room beside the core when the photo's (or crop's) edge limited the band, else null. */
+  roomBesideCorePx: number | null;
+}
+
+/** Below these the core has too few pixels for its maps (poor), or only just enough (usable). */
+const CORE_PX = { poor: 16, usable: 32 };
+const PERIOD_STRENGTH = { poor: 0.3, usable: 0.5 };
+/** seam mismatch (mean |Δopacity| × 255 of the blended strips): 1–18 on generated photos of every fuzz, 26–42 on photos of no single strand (issue 11). */
+const SEAM = { poor: 22, usable: 12 };
+const WIDTH_VARIATION = { poor: 0.2, usable: 0.1 };
+/** room beside the core, in core diameters, below which the fuzz is likely cut off. */
+const ROOM_BESIDE_CORE = 0.75;
+
+export function photoQuality(m: QualityMeasures): PhotoQuality {
+  const poor: string[] = [];
+  const usable: string[] = [];
+  const pct = (x: number): string => `${Math.round(100 * x)} %`;
+  const px = m.corePx.toFixed(0);
+  if (m.corePx < CORE_PX.poor) poor.push(`The core is only ${px} px across: take the photo closer, or at a higher resolution.`);
+  else if (m.corePx < CORE_PX.usable) usable.push(`The core is ${px} px across: a closer photo would give sharper maps.`);
+  if (m.textured && m.periodStrength < PERIOD_STRENGTH.poor) poor.push(`No repeat was found along the yarn (strength ${m.periodStrength.toFixed(2)}): photograph a longer, straight piece of one strand.`);
+  else if (m.textured && m.periodStrength < PERIOD_STRENGTH.usable) usable.push(`The repeat along the yarn is weak (strength ${m.periodStrength.toFixed(2)}): the tile is cross-faded over a few periods.`);
+  if (m.seamMismatch > SEAM.poor) poor.push(`The tile's seam does not match (mismatch ${m.seamMismatch.toFixed(1)}): the photo does not repeat along the yarn.`);
+  else if (m.seamMismatch > SEAM.usable) usable.push(`The tile's seam shows a little (mismatch ${m.seamMismatch.toFixed(1)}).`);
+  if (m.coreWidthVariation > WIDTH_VARIATION.poor) poor.push(`The core's width varies by ${pct(m.coreWidthVariation)} along the yarn: something touches it, or it is not one strand.`);
+  else if (m.coreWidthVariation > WIDTH_VARIATION.usable) usable.push(`The core's width varies by ${pct(m.coreWidthVariation)} along the yarn.`);
+  if (m.roomBesideCorePx !== null && m.roomBesideCorePx < ROOM_BESIDE_CORE * m.corePx) {
+    usable.push(`The photo leaves only ${Math.max(0, m.roomBesideCorePx).toFixed(0)} px beside the core: fuzz reaching farther is cut off, and the fuzz is measured from what is visible; leave more background around the yarn.`);
+  }
+  const verdict: PhotoVerdict = poor.length > 0 ? 'poor' : usable.length > 0 ? 'usable' : 'good';
+  return { verdict, reasons: [...poor, ...usable] };
+}

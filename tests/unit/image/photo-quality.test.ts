@@ -1,0 +1,47 @@
+/**
+ * The quality verdict of a yarn photo (issue 11, item 5; src/image/photo-quality.ts): every rule
+ * on its own, with its sentence, and the verdict they make together. A plain monofilament with
+ * no repeat is a good photo.
+ */
+import { describe, expect, it } from 'vitest';
+import { photoQuality, type QualityMeasures } from '../../../src/image/photo-quality';
+
+const CLEAN: QualityMeasures = { corePx: 80, periodStrength: 0.95, textured: true, seamMismatch: 3, coreWidthVariation: 0.02, roomBesideCorePx: null };
+
+describe('photo quality', () => {
+  it('a clean photo is good, with no reasons', () => {
+    expect(photoQuality(CLEAN)).toEqual({ verdict: 'good', reasons: [] });
+  });
+
+  it.each([
+    ['a core of 10 px', { corePx: 10 }, 'poor', /^The core is only 10 px across: take the photo closer/],
+    ['a core of 24 px', { corePx: 24 }, 'usable', /^The core is 24 px across: a closer photo/],
+    ['no repeat along a textured yarn', { periodStrength: 0.1 }, 'poor', /^No repeat was found along the yarn \(strength 0\.10\)/],
+    ['a weak repeat', { periodStrength: 0.4 }, 'usable', /^The repeat along the yarn is weak \(strength 0\.40\)/],
+    ['a seam that does not match', { seamMismatch: 30 }, 'poor', /^The tile's seam does not match \(mismatch 30\.0\)/],
+    ['a seam that shows a little', { seamMismatch: 15 }, 'usable', /^The tile's seam shows a little/],
+    ['a core width that varies by a third', { coreWidthVariation: 0.33 }, 'poor', /varies by 33 % along the yarn: something touches it, or it is not one strand/],
+    ['a core width that varies by 15 %', { coreWidthVariation: 0.15 }, 'usable', /varies by 15 % along the yarn\.$/],
+    ['20 px beside an 80 px core', { roomBesideCorePx: 20 }, 'usable', /^The photo leaves only 20 px beside the core: fuzz reaching farther is cut off/],
+  ] as const)('%s', (_name, change, verdict, sentence) => {
+    const q = photoQuality({ ...CLEAN, ...change });
+    expect(q.verdict).toBe(verdict);
+    expect(q.reasons).toHaveLength(1);
+    expect(q.reasons[0]).toMatch(sentence);
+  });
+
+  it('a plain monofilament with no repeat is good', () => {
+    expect(photoQuality({ ...CLEAN, textured: false, periodStrength: 0 })).toEqual({ verdict: 'good', reasons: [] });
+  });
+
+  it('poor wins over usable; the poor reasons come first', () => {
+    const q = photoQuality({ ...CLEAN, corePx: 24, seamMismatch: 30 });
+    expect(q.verdict).toBe('poor');
+    expect(q.reasons[0]).toMatch(/^The tile's seam does not match/);
+    expect(q.reasons[1]).toMatch(/^The core is 24 px across/);
+  });
+
+  it('ample room beside the core is no reason', () => {
+    expect(photoQuality({ ...CLEAN, roomBesideCorePx: 200 }).verdict).toBe('good');
+  });
+});
