@@ -93,8 +93,8 @@ export function relaxAuxiliaryPoints(trajectories: WeftTrajectory[], cells: Wove
       touched.fill(0);
       movedSince.fill(0);
       hash.build(pos, reach);
-      pairs = weftPairs(samples, pos, hash, reach, radius, active);
-      fixedNear = fixedPairs(samples, pos, fixed, fixedHash, reach, radius, active);
+      pairs = activePairs(samples, pos, { pos, weft: samples.weft, along: samples.along }, hash, reach, radius, active, true);
+      fixedNear = activePairs(samples, pos, fixed, fixedHash, reach, radius, active, false);
     }
     push.fill(0);
     hits.fill(0);
@@ -222,8 +222,12 @@ function moveKey(key: KeyPoint, home: { x: number; y: number; z: number }, push:
   return Math.max(Math.abs(key.x - x), Math.abs(key.y - y), Math.abs(key.z - z));
 }
 
-/** Pairs of weft samples within `reach`, one of them active: of different wefts, or of one weft far apart along it. */
-function weftPairs(samples: MovingSamples, pos: Float64Array, hash: SpatialHash, reach: number, radius: readonly number[], active: Uint8Array): Uint32Array {
+/**
+ * Pairs (active moving sample i, sample j of `other`) within `reach`, but for a weft's own
+ * samples near it along it; `other` being the moving samples themselves (`same`), a pair of two
+ * active samples is listed once.
+ */
+function activePairs(samples: MovingSamples, pos: Float64Array, other: Pick<FixedSamples, 'pos' | 'weft' | 'along'>, hash: SpatialHash, reach: number, radius: readonly number[], active: Uint8Array, same: boolean): Uint32Array {
   const out: number[] = [];
   const keys = new Int32Array(27);
   for (let i = 0; i < samples.weft.length; i++) {
@@ -233,27 +237,9 @@ function weftPairs(samples: MovingSamples, pos: Float64Array, hash: SpatialHash,
     for (let c = 0; c < count; c++) {
       for (let e = hash.start[keys[c]]; e < hash.start[keys[c] + 1]; e++) {
         const j = hash.entries[e];
-        if ((active[j] && j <= i) || (samples.weft[j] === w && Math.abs(samples.along[j] - samples.along[i]) <= ALONG * 2 * radius[w])) continue;
-        if (within(pos, i, pos, j, reach)) out.push(i, j);
-      }
-    }
-  }
-  return Uint32Array.from(out);
-}
-
-/** Pairs (active weft sample, fixed sample) within `reach`, but for a weft's own samples near it along it. */
-function fixedPairs(samples: MovingSamples, pos: Float64Array, fixed: FixedSamples, hash: SpatialHash, reach: number, radius: readonly number[], active: Uint8Array): Uint32Array {
-  const out: number[] = [];
-  const keys = new Int32Array(27);
-  for (let i = 0; i < samples.weft.length; i++) {
-    if (!active[i]) continue;
-    const w = samples.weft[i];
-    const count = hash.nearKeys(pos[3 * i], pos[3 * i + 1], pos[3 * i + 2], reach, keys);
-    for (let c = 0; c < count; c++) {
-      for (let e = hash.start[keys[c]]; e < hash.start[keys[c] + 1]; e++) {
-        const j = hash.entries[e];
-        if (fixed.weft[j] === w && Math.abs(fixed.along[j] - samples.along[i]) <= ALONG * 2 * radius[w]) continue;
-        if (within(pos, i, fixed.pos, j, reach)) out.push(i, j);
+        if (same && active[j] && j <= i) continue;
+        if (other.weft[j] === w && Math.abs(other.along[j] - samples.along[i]) <= ALONG * 2 * radius[w]) continue;
+        if (within(pos, i, other.pos, j, reach)) out.push(i, j);
       }
     }
   }
