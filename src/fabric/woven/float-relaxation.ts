@@ -12,9 +12,12 @@ import { crimp, weftKeyArrays, type WovenDims } from './woven-geometry';
  * Real yarns push each other aside there. So the auxiliary points (returns, steps, floats; the
  * crossings stay where the weave puts them) are moved a little at a time — along the picks, out
  * from the end they turn at, and floats further off the cloth — until every weft's curve keeps
- * CLEARANCE × (r1 + r2) from every other's and from the warps, as the warp knit's contact
+ * CLEARANCE × (r1 + r2) from every other's and r1 + r2 from what stands still (the warps, the
+ * wefts between two crossings, the floats' runs at their levels), as the warp knit's contact
  * relaxation does (contact-relaxation.ts: position-based, Jacobi, candidate pairs found again every
- * REFRESH passes), on the segments that touch an auxiliary point.
+ * REFRESH passes), on the segments that touch an auxiliary point. It stops when nothing is closer
+ * than TOUCHING, when no key moves, or when the closest contact has not improved for STALL searches
+ * (the bounds hold it).
  */
 const CLEARANCE = 1.04;
 const ITERATIONS = 150;
@@ -40,7 +43,6 @@ const MAX_DEPTH = 2;
 const ALONG = 2.5;
 /** a key that moves less than this (threads, or crimp heights) in a pass stands still: its samples rest. */
 const STILL = 1e-4;
-
 
 export function relaxAuxiliaryPoints(trajectories: WeftTrajectory[], cells: WovenCells, dims: WovenDims): void {
   // a float's run at its level stays put (float-levels.ts has laid it clear of the others): its dives move

@@ -27,7 +27,7 @@ export interface WovenPlan extends FamilyPlan {
   trajectories: WeftTrajectory[] | null;
 }
 
-/** `relax`: whether a pattern's wefts are relaxed (float-relaxation.ts); the spec's checks need only the counts. */
+/** `relax`: whether a pattern's wefts are laid out in full (float ends, levels, relaxation: laidOutPattern); the spec's checks need only the counts. */
 export function wovenPlan(spec: WovenSpec, relax = true): WovenPlan {
   const cells = wovenCells(spec);
   const dims = wovenDims(spec, cells.classYarn);
