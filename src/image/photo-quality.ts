@@ -29,7 +29,7 @@ export interface QualityMeasures {
 /** Below these the core has too few pixels for its maps (poor), or only just enough (usable). */
 const CORE_PX = { poor: 16, usable: 32 };
 const PERIOD_STRENGTH = { poor: 0.3, usable: 0.5 };
-/** seam mismatch (mean |Δopacity| × 255 of the blended strips): 1–18 on generated photos of every fuzz, 26–42 on photos of no single strand (issue 11). */
+/** seam mismatch (mean |Δ(opacity × luminance)| of the blended strips, luminance 0–255): 1–18 on generated photos of every fuzz, 26–42 on photos of no single strand (issue 11). */
 const SEAM = { poor: 22, usable: 12 };
 const WIDTH_VARIATION = { poor: 0.2, usable: 0.1 };
 /** room beside the core, in core diameters, below which the fuzz is likely cut off. */
