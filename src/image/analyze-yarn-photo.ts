@@ -18,10 +18,11 @@ import { PhotoCancelledError, PhotoError } from './photo-error';
 import { powerOfTwo, premultipliedYarnColour, sampleTile, tileMaps, type TileLayout } from './photo-maps';
 import { cropImage, PhotoPyramid } from './photo-planes';
 import { findRepeatPeriod } from './repeat-period';
+import { alongTexture, coreWidthVariation, TEXTURED } from './band-measures';
 import { photoQuality, type PhotoQuality } from './photo-quality';
 import { fittingHalfHeight, resampleBand, sourceFor, type Band, type BandGeometry } from './rotate-crop';
 import { planSeamlessTile } from './seamless-tile';
-import { binarize, coverage, opacityLevels, softOpacity } from './yarn-opacity';
+import { binarize, coverage, opacityLevels, opaqueCore, softOpacity } from './yarn-opacity';
 
 export interface AnalyzeYarnPhotoOptions {
   /** binarization threshold T on the yarn score, 0–255 (default: automatic, Otsu). */
@@ -415,49 +416,6 @@ export function analyzeYarnPhoto(image: RgbaImage, options: AnalyzeYarnPhotoOpti
   for (let i = 0; i < W * H; i++) tile.data[i * 4 + 3] = maps.opacity.data[i * 4];
   progress(1, 'done');
   return { appearance, report, binarized, tile };
-}
-
-/**
- * Grooves are not holes (issue 11, item 3): the shaded groove between two plies of a rope or the
- * strands of a braid can be as dark as a dark background and fall under T, but it lies inside
- * the yarn. Every row between the core's two silhouette edges is opaque; the groove's darkness
- * stays in the albedo, the height and the AO, which are read from the colour.
- */
-function opaqueCore(alpha: Float32Array, band: Band, core: CoreDiameter): void {
-  for (let r = Math.max(0, Math.ceil(core.topEdge)); r < Math.min(band.height, Math.floor(core.bottomEdge)); r++) {
-    alpha.fill(1, r * band.width + band.validStart, r * band.width + band.validEnd);
-  }
-}
-
-/** Relative spread of the core's brightness from column to column: below TEXTURED the core is plain (a monofilament: no repeat to find). */
-const TEXTURED = 0.02;
-function alongTexture(lum: Float32Array, band: Band, mid: number, coreRows: number): number {
-  const r0 = Math.max(0, Math.round(mid - 0.3 * coreRows));
-  const r1 = Math.min(band.height, Math.max(r0 + 1, Math.round(mid + 0.3 * coreRows)));
-  const means: number[] = [];
-  for (let c = band.validStart; c < band.validEnd; c++) {
-    let s = 0;
-    for (let r = r0; r < r1; r++) s += lum[r * band.width + c];
-    means.push(s / (r1 - r0));
-  }
-  const mean = means.reduce((a, b) => a + b, 0) / Math.max(1, means.length);
-  const sd = Math.sqrt(means.reduce((a, b) => a + (b - mean) ** 2, 0) / Math.max(1, means.length));
-  return sd / Math.max(1e-6, mean);
-}
-
-/** The core's width column by column (rows at least half covered within 0.75 core of the axis): its median absolute deviation over its median. */
-function coreWidthVariation(cov: Float32Array, band: Band, mid: number, coreRows: number): number {
-  const r0 = Math.max(0, Math.floor(mid - 0.75 * coreRows));
-  const r1 = Math.min(band.height, Math.ceil(mid + 0.75 * coreRows));
-  const widths: number[] = [];
-  for (let c = band.validStart; c < band.validEnd; c++) {
-    let n = 0;
-    for (let r = r0; r < r1; r++) if (cov[r * band.width + c] >= 0.5) n++;
-    widths.push(n);
-  }
-  const median = (v: number[]): number => [...v].sort((a, b) => a - b)[v.length >> 1] ?? 0;
-  const m = median(widths);
-  return m > 0 ? median(widths.map((w) => Math.abs(w - m))) / m : 1;
 }
 
 /** Automatic T: Otsu on the band's score histogram (yarn vs background in the band). */

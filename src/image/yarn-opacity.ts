@@ -5,6 +5,7 @@
  * anti-aliased at the core's silhouette and faint on a thin hair. The binarization of §3.1
  * ("values ≥ T set to 1") decides what counts as yarn at all: below T the opacity fades to 0.
  */
+import type { CoreDiameter } from './core-diameter';
 import type { Band } from './rotate-crop';
 
 export interface OpacityLevels {
@@ -150,4 +151,16 @@ export function softOpacity(band: Band, levels: OpacityLevels, threshold: number
     }
   }
   return out;
+}
+
+/**
+ * Grooves are not holes (issue 11, item 3): the shaded groove between two plies of a rope or the
+ * strands of a braid can be as dark as a dark background and fall under T, but it lies inside
+ * the yarn. Every row between the core's two silhouette edges is opaque; the groove's darkness
+ * stays in the albedo, the height and the AO, which are read from the colour.
+ */
+export function opaqueCore(alpha: Float32Array, band: Band, core: Pick<CoreDiameter, 'topEdge' | 'bottomEdge'>): void {
+  for (let r = Math.max(0, Math.ceil(core.topEdge)); r < Math.min(band.height, Math.floor(core.bottomEdge)); r++) {
+    alpha.fill(1, r * band.width + band.validStart, r * band.width + band.validEnd);
+  }
 }
