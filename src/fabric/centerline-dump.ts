@@ -3,7 +3,7 @@ import type { BuiltFabric, BuiltYarn, YarnRole } from './built-fabric';
 
 /** `--dump centerlines` (DESIGN.md "CLI"): every yarn piece of the whole fabric, mm. */
 export interface CenterlineDump {
-  yarns: Array<{ id: string; role: YarnRole; color: string; radius: number; points: Array<[number, number, number]> }>;
+  yarns: Array<{ id: string; role: YarnRole; color: string; radius: number; flatness?: number; points: Array<[number, number, number]> }>;
 }
 
 /** `--dump centerlines` prints at most this many points (about 600 MB of JSON); beyond it the CLI refuses up front. */
@@ -90,7 +90,9 @@ export function* centerlineEntries(fabric: BuiltFabric, meanColorOf: (appearance
     if (joins) points = prev.points;
     else {
       points = [];
-      pending.push({ id, role: part.yarn.role, color: colorOf(part.yarn), radius: part.yarn.radius, points });
+      const flat = part.yarn.yarn.flatness;
+      // a flattened yarn: radius is its half-width, radius × flatness its half-thickness
+      pending.push({ id, role: part.yarn.role, color: colorOf(part.yarn), radius: part.yarn.radius, ...(flat === undefined ? {} : { flatness: flat }), points });
     }
     for (let i = joins ? 1 : 0; i < samples; i++) {
       points.push([round(part.line[3 * i] + part.dx), round(part.line[3 * i + 1] + part.dy), round(part.line[3 * i + 2])]);

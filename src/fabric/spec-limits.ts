@@ -5,6 +5,7 @@ export const SPEC_LIMITS = {
   size: { min: 1, max: 2000 },
   yarns: { max: 16 },
   coreDiameter: { min: 0.05, max: 20 },
+  flatness: { min: 0.2, max: 1 },
   fuzzWidth: { min: 0, max: 40 },
   loopSize: { min: 0.05, max: 200 },
   samplesPerLoop: { min: 4, max: 128 },

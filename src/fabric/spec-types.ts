@@ -26,6 +26,11 @@ export interface YarnSpec {
   appearance: string;
   /** sRGB hex tint multiplied into the albedo ("#ffffff" keeps the photo's colour). */
   color: string;
+  /**
+   * models "tube" and "plied" only: the section's thickness over its width (0.2–1; absent, round).
+   * coreDiameter is then the width across; the yarn lies flat in the cloth (its frame's N is the cloth normal).
+   */
+  flatness?: number;
   /** model "plied" only: how many plies (circles around the axis, warp-knit paper Eq. 15), 2–8. */
   plies?: number;
 }

@@ -13,7 +13,7 @@ export { SPEC_LIMITS } from './spec-limits';
 
 /** Keys every family's spec has; each family adds its own (FAMILY_SECTIONS). */
 const COMMON_KEYS = ['version', 'kind', 'wales', 'courses', 'yarns', 'mesh', 'replicate', 'seed', 'render'] as const;
-const YARN_KEYS = ['id', 'model', 'coreDiameter', 'fuzzWidth', 'appearance', 'color', 'plies'] as const;
+const YARN_KEYS = ['id', 'model', 'coreDiameter', 'flatness', 'fuzzWidth', 'appearance', 'color', 'plies'] as const;
 /** Plies of a "plied" yarn: two to eight circles fit round an axis and still read as plies. */
 const PLIES = { min: 2, max: 8, fallback: 3 } as const;
 const MESH_KEYS = ['samplesPerLoop', 'radialSegments'] as const;
@@ -106,14 +106,25 @@ function readYarns(top: JsonObject, appearances: AppearanceCatalogue): YarnSpec[
         ? autoFuzzWidth(coreDiameter, ratio)
         : readNumber(o, 'fuzzWidth', path, SPEC_LIMITS.fuzzWidth.min, SPEC_LIMITS.fuzzWidth.max);
     const color = readString(o, 'color', path, HEX_COLOR, 'a hex colour like "#ffffff"', '#ffffff');
+    const flat = readFlatness(o, path, model);
     if (model !== 'plied') {
       if (o.plies !== undefined) throw new SpecError(join(path, 'plies'), `${join(path, 'plies')} is for "model": "plied" only; this yarn's model is "${model}".`);
-      return { id, model, coreDiameter, fuzzWidth, appearance, color };
+      return { id, model, coreDiameter, fuzzWidth, appearance, color, ...flat };
     }
     const plies = readNumber(o, 'plies', path, PLIES.min, PLIES.max, PLIES.fallback);
     if (!Number.isInteger(plies)) throw new SpecError(join(path, 'plies'), `${join(path, 'plies')} must be a whole number of plies ${PLIES.min}–${PLIES.max}, got ${plies}.`);
-    return { id, model, coreDiameter, fuzzWidth, appearance, color, plies };
+    return { id, model, coreDiameter, fuzzWidth, appearance, color, plies, ...flat };
   });
+}
+
+/** `flatness` (thickness over width of a round model's section; 1, round, when absent): a yarn pressed flat, as in a dense cloth. */
+function readFlatness(o: JsonObject, path: string, model: YarnModel): { flatness?: number } {
+  if (o.flatness === undefined) return {};
+  if (model !== 'tube' && model !== 'plied') {
+    throw new SpecError(join(path, 'flatness'), `${join(path, 'flatness')} is for "model": "tube" or "plied" only; this yarn's model is "${model}" (a ribbon is flat already).`);
+  }
+  const flatness = readNumber(o, 'flatness', path, SPEC_LIMITS.flatness.min, SPEC_LIMITS.flatness.max);
+  return flatness === 1 ? {} : { flatness };
 }
 
 function defaultYarn(appearances: AppearanceCatalogue): YarnSpec {

@@ -13,7 +13,7 @@ import type { FabricSpec, YarnSpec } from './spec-types';
 
 /** The section a yarn is swept with, its texture core band mapped onto its geometric core. */
 export function yarnSection(yarn: YarnSpec, radialSegments: number, appearance: AppearanceInfo): CrossSection {
-  const section = sectionForModel({ model: yarn.model, coreDiameter: yarn.coreDiameter, fuzzWidth: yarn.fuzzWidth, radialSegments, coreRatio: appearance.coreRatio, plies: yarn.plies });
+  const section = sectionForModel({ model: yarn.model, coreDiameter: yarn.coreDiameter, fuzzWidth: yarn.fuzzWidth, radialSegments, coreRatio: appearance.coreRatio, plies: yarn.plies, flatness: yarn.flatness });
   // tube and plied sections show only the core and map only its band already
   return yarn.model === 'tube' || yarn.model === 'plied' ? section : mapCoreBandToCore(section, yarn.coreDiameter, yarn.fuzzWidth, appearance.coreRatio);
 }

@@ -15,6 +15,8 @@ export interface SectionParams {
   fuzzWidth: number;
   /** segments around a tube section. */
   radialSegments: number;
+  /** tube and plied: thickness (along t) over width (along s); 1 or absent: round. */
+  flatness?: number;
   /** core ratio X/N of the appearance (Eq. 3–4); used by the tube's texture band. */
   coreRatio: number;
 }
@@ -29,14 +31,32 @@ export function sectionForModel(p: SectionParams): CrossSection {
   const H = p.coreDiameter + 2 * p.fuzzWidth;
   switch (p.model) {
     case 'tube':
-      return tubeSection(r, p.radialSegments, p.coreRatio);
+      return flattened(tubeSection(r, p.radialSegments, p.coreRatio), p.flatness ?? 1);
     case 'ribbon':
       return ribbonSection(H);
     case 'grooved-ribbon':
       return groovedRibbonSection(r, H);
     case 'plied':
-      return pliedSection(r, p.plies ?? 3, p.radialSegments, p.coreRatio);
+      return flattened(pliedSection(r, p.plies ?? 3, p.radialSegments, p.coreRatio), p.flatness ?? 1);
     default:
       throw new RangeError(`Unknown yarn model "${String(p.model as unknown)}" (expected tube, ribbon, grooved-ribbon or plied).`);
   }
+}
+
+/**
+ * A section pressed flat: t scaled by `f`, the width kept. Normals of the scaled shape are the
+ * old ones with their t scaled by 1/f (the inverse transpose of the scaling), renormalized.
+ */
+function flattened(sec: CrossSection, f: number): CrossSection {
+  if (f === 1) return sec;
+  if (!(Number.isFinite(f) && f > 0 && f <= 1)) throw new RangeError(`Yarn flatness must be in (0, 1], got ${String(f)}.`);
+  for (let i = 0; i < sec.pointCount; i++) {
+    sec.points[2 * i + 1] *= f;
+    const ns = sec.normals[2 * i];
+    const nt = sec.normals[2 * i + 1] / f;
+    const len = Math.hypot(ns, nt);
+    sec.normals[2 * i] = ns / len;
+    sec.normals[2 * i + 1] = nt / len;
+  }
+  return sec;
 }

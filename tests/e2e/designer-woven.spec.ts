@@ -151,7 +151,7 @@ test('woven mode: weaves, size, threads, WIF drafts (warnings, a bad one kept ou
   expect((await woven(page)).warp.spacing).toBe(autoSpacing);
   await page.locator('#warp-sett').fill('20'); // 0.5 mm: closer than round 0.6 mm yarns lie woven
   await waitForState(page, 'error');
-  await expect(message).toContainText('closer than these round yarns lie woven');
+  await expect(message).toContainText('closer than these yarns lie woven');
   expect((await woven(page)).warp.spacing).toBe(autoSpacing);
   await page.locator('#warp-sett').fill('2.5');
   await expect.poll(async () => (await woven(page)).warp.spacing).toBe(4);

@@ -12,6 +12,8 @@ import { WifError } from './wif/wif-sections';
 export const TINTED_BASE = 'builtin:cotton';
 /** A thread's diameter where the draft gives none, mm (a 20/2 cotton). */
 export const DEFAULT_THREAD_MM = 0.5;
+/** Thickness over width of the yarns of a draft set closer than round yarns lie: a dense cloth's pressed yarn (Peirce's racetrack sections run 0.3–0.6). */
+export const DRAFT_FLATNESS = 0.4;
 
 type Linear = [number, number, number];
 
@@ -29,6 +31,7 @@ interface YarnDoc {
   id: string;
   model: 'tube';
   coreDiameter: number;
+  flatness?: number;
   appearance: string;
   color: string;
 }
@@ -36,7 +39,8 @@ interface YarnDoc {
 /**
  * A WIF draft as a woven spec: its drawdown as the weave (the cloth is the draft, end for end),
  * a yarn per warp and per weft colour and thickness, spacing the mean of the draft's (or the
- * default, and never closer than round yarns lie: a note goes to `warnings`). Throws WifError when the draft is larger than a spec builds or has too many colours.
+ * default). A draft set closer than round yarns lie is woven at its sett in flattened yarns,
+ * narrowed if need be (a note goes to `warnings`). Throws WifError when the draft is larger than a spec builds or has too many colours.
  */
 export function wifSpecDocument(d: WifDraft, name: string, baseMean: Linear, warnings?: string[]): Record<string, unknown> {
   const { max } = SPEC_LIMITS.size;
@@ -74,17 +78,28 @@ export function wifSpecDocument(d: WifDraft, name: string, baseMean: Linear, war
   };
   const ws = mean(d.warpSpacing);
   const fs = mean(d.weftSpacing);
-  // round yarns cannot lie closer than the default spacing for their diameters (the draft's may
-  // assume flattened ones): the cloth is spaced out to that, and the weaver told
+  // round yarns cannot lie closer than the default spacing for their diameters. A draft set
+  // closer assumes yarns pressed flat, as they are in a dense cloth: they are woven flattened,
+  // narrowed where even flat ones would not fit, and the weaver told — the draft's sett is kept
   const dia = (ids: string[]): number => Math.max(...ids.map((id) => yarns.find((y) => y.id === id)!.coreDiameter));
-  const least = defaultSpacing(dia(warp), dia(weft), false);
-  const spaced = (side: 'warp' | 'weft', given: number | undefined, min: number): void => {
-    if (given === undefined) return;
-    if (given < min) warnings?.push(`[${side.toUpperCase()}] Spacing: ${given} mm is closer than round ${side} yarns of these thicknesses lie; spaced at ${min} mm.`);
-    (doc[side] as Record<string, unknown>).spacing = clampSpacing(Math.max(given, min));
-  };
-  spaced('warp', ws, least.warp);
-  spaced('weft', fs, least.weft);
+  const round = defaultSpacing(dia(warp), dia(weft), false);
+  if ((ws ?? Infinity) >= round.warp && (fs ?? Infinity) >= round.weft) {
+    if (ws !== undefined) (doc.warp as Record<string, unknown>).spacing = clampSpacing(ws);
+    if (fs !== undefined) (doc.weft as Record<string, unknown>).spacing = clampSpacing(fs);
+    return doc;
+  }
+  const flat = defaultSpacing(dia(warp), dia(weft), false, DRAFT_FLATNESS);
+  const scale = Math.min(1, (ws ?? flat.warp) / flat.warp, (fs ?? flat.weft) / flat.weft);
+  for (const y of yarns) {
+    y.coreDiameter = Math.max(SPEC_LIMITS.coreDiameter.min, Math.floor(y.coreDiameter * scale * 1000) / 1000);
+    y.flatness = DRAFT_FLATNESS;
+  }
+  const sett = [ws === undefined ? null : `${ws} mm between ends`, fs === undefined ? null : `${fs} mm between picks`].filter(Boolean).join(' and ');
+  const widest = Math.max(...yarns.map((y) => y.coreDiameter));
+  warnings?.push(`[WARP]/[WEFT] Spacing: round yarns of these thicknesses cannot lie ${sett}; they are woven at the draft's sett, pressed flat (thickness ${DRAFT_FLATNESS} of the width)${scale < 1 ? ` and at most ${widest} mm wide` : ''}.`);
+  const spaced = defaultSpacing(dia(warp), dia(weft), false, DRAFT_FLATNESS);
+  (doc.warp as Record<string, unknown>).spacing = clampSpacing(Math.max(ws ?? spaced.warp, spaced.warp));
+  (doc.weft as Record<string, unknown>).spacing = clampSpacing(Math.max(fs ?? spaced.weft, spaced.weft));
   return doc;
 }
 

@@ -135,7 +135,7 @@ function backFloats(trajectories: readonly WeftTrajectory[], dims: WovenDims): F
       const [m1, m2] = [mid(0, 2), mid(n - 4, n - 2)];
       const shallowDives = inner ? [Float64Array.of(xy[0], xy[1], ...m1), Float64Array.of(...m2, xy[n - 2], xy[n - 1])] : [xy];
       const deepDives = inner ? [Float64Array.of(...m1, xy[2], xy[3]), Float64Array.of(xy[n - 4], xy[n - 3], ...m2)] : [];
-      out.push({ weft, from: k, to, xy, inner, shallowDives, deepDives, length, radius: dims.classRadius[t.cls] });
+      out.push({ weft, from: k, to, xy, inner, shallowDives, deepDives, length, radius: dims.classHalfWidth[t.cls] });
       k = to;
     }
   });

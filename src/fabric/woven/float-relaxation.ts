@@ -47,8 +47,8 @@ const STILL = 1e-4;
 export function relaxAuxiliaryPoints(trajectories: WeftTrajectory[], cells: WovenCells, dims: WovenDims): void {
   // a float's run at its level stays put (float-levels.ts has laid it clear of the others): its dives move
   const movable = trajectories.map((t) => t.keys.map((k, i) => k.kind !== 'crossing' && !atLevel(t.keys, i)));
-  const radius = trajectories.map((t) => dims.classRadius[t.cls]);
-  const rMax = Math.max(...radius, ...dims.warpRadius);
+  const radius = trajectories.map((t) => dims.classHalfWidth[t.cls]);
+  const rMax = Math.max(...radius, ...dims.warpHalfWidth);
   const reach = REACH * CLEARANCE * 2 * rMax;
   const maxMove = Math.hypot(MAX_SHIFT_X * dims.sx, MAX_SHIFT * dims.sy);
   const { moving: samples, fixed } = relaxationSamples(trajectories, movable, cells, dims, reach, maxMove);

@@ -42,7 +42,7 @@ export function relaxationSamples(trajectories: readonly WeftTrajectory[], movab
   const at = new Float64Array(3);
   const prev = new Float64Array(3);
   trajectories.forEach((t, w) => {
-    const r = dims.classRadius[t.cls];
+    const r = dims.classHalfWidth[t.cls];
     const laid = weftKeyArrays(t.keys, dims, t.cls);
     if (t.keys.length === 1) {
       // a weft of one crossing is drawn as a stub along its end (woven-strands.ts)
@@ -99,7 +99,7 @@ export function relaxationSamples(trajectories: readonly WeftTrajectory[], movab
   }
   for (let e = 0; e < cells.ends; e++) {
     const arrays = warpKeyArrays(cells.interlacement, cells.classOf, cells.ends, e, 0, cells.picks, dims);
-    const rw = dims.warpRadius[e % dims.warpRadius.length];
+    const rw = dims.warpHalfWidth[e % dims.warpHalfWidth.length];
     for (let k = 0; k + 1 < cells.picks; k++) {
       // a pick of the warp far from every moving sample is passed over whole
       if (!near.has(e * dims.sx, k * dims.sy) && !near.has(e * dims.sx, (k + 1) * dims.sy)) continue;

@@ -1,4 +1,4 @@
-import type { WovenSpec } from '../spec-types';
+import type { WovenSpec, YarnSpec } from '../spec-types';
 import type { KeyPoint } from './segment-filling';
 
 /**
@@ -12,11 +12,30 @@ import type { KeyPoint } from './segment-filling';
 export const WARP_CRIMP = 0.4;
 
 /**
- * Default spacing, centre to centre, over the sum of the two diameters: the smallest at which a
- * Hermite crimp wave (level on the thread it crosses, key points one spacing apart) clears the
- * threads it passes between (tests/unit/fabric/woven/woven-clearance.test.ts).
+ * Default spacing of round yarns, centre to centre, over the sum of the two diameters: the
+ * smallest at which a Hermite crimp wave (level on the thread it crosses, key points one spacing
+ * apart) clears the threads it passes between (tests/unit/fabric/woven/woven-clearance.test.ts).
  */
 export const SPACING_OVER_DIAMETERS = 1.25;
+
+/**
+ * Flattened yarns (flatness f, thickness over width) lie closer: a thread passing over a flat one
+ * of half-width a and half-thickness b must clear it expanded by its own half-thickness, and two
+ * such neighbours, alternately up and down, leave the wave a gap once the spacing passes about
+ * (1 + f)·a·2 (the common tangent of the two). The crimp wave follows the flat top further by
+ * crossing tangents `wrap` times longer (below), and the spacing over the mean width is
+ * (1 + f)(1 + ¼f⁴): 2.5 for round yarns (the rule above), 1.41 at f = 0.4.
+ */
+export function spacingOverWidth(f: number): number {
+  return (1 + f) * (1 + 0.25 * f ** 4);
+}
+
+/** A crossing's tangent over the spacing for yarns of flatness f: 1 for round, up to WRAP_MAX (beyond 3 a Hermite segment runs backwards). */
+const WRAP_PER_FLATNESS = 3.5;
+const WRAP_MAX = 2.8;
+export function crossingWrap(f: number): number {
+  return Math.min(WRAP_MAX, 1 + WRAP_PER_FLATNESS * (1 - f));
+}
 
 /** The tangent of a crossing next to a turn back, relative to the plain one. */
 const CURL = 0.3;
@@ -25,12 +44,20 @@ export interface WovenDims {
   /** end and pick spacing, mm. */
   sx: number;
   sy: number;
-  /** the thickest warp and weft radii, mm. */
+  /** the thickest warp and weft half-thicknesses, mm (a flattened yarn's, across the cloth: the crimp's). */
   rWarp: number;
   rWeft: number;
-  /** per end of the warp order and per weft class, the yarn's radius (a crossing's crimp is its two yarns'). */
+  /** per end of the warp order and per weft class, the yarn's half-thickness (a crossing's crimp is its two yarns'). */
   warpRadius: number[];
   classRadius: number[];
+  /**
+   * per end of the warp order and per weft class, the yarn's half-width, in the cloth's plane (the
+   * radius of a round yarn): what lies beside it keeps this far off (turns, float levels, relaxation).
+   */
+  warpHalfWidth: number[];
+  classHalfWidth: number[];
+  /** crossing tangents over the spacing (crossingWrap): longer for flattened yarns, whose wave follows the flat top further. */
+  wrap: number;
   /** the plane floats run in, behind every thread of the cloth, mm (negative). */
   zBack: number;
   /** how much further back each next float level lies (float-levels.ts: a float passing behind another), mm. */
@@ -47,9 +74,20 @@ export function crimp(rw: number, rf: number): { hWarp: number; hWeft: number } 
   return { hWarp: WARP_CRIMP * R, hWeft: (1 - WARP_CRIMP) * R };
 }
 
-/** Diameters of the thickest warp and weft yarns a spec uses. */
-export function threadDiameters(spec: Pick<WovenSpec, 'yarns' | 'warp' | 'weft' | 'regions'>): { warp: number; weft: number } {
-  const d = (ids: string[]): number => Math.max(...ids.map((id) => spec.yarns.find((y) => y.id === id)?.coreDiameter ?? 0));
+/** A yarn's thickness across the cloth, mm: its diameter, or its width × flatness when pressed flat. */
+export function yarnThickness(y: Pick<YarnSpec, 'coreDiameter' | 'flatness'>): number {
+  return y.coreDiameter * (y.flatness ?? 1);
+}
+
+/** The roundest flatness among the warp and weft yarns a spec uses (1: a round one among them): its crimp wave and spacing rule hold for all. */
+export function threadFlatness(yarns: readonly YarnSpec[], threadIds: readonly string[]): number {
+  return Math.max(...threadIds.map((id) => yarns.find((y) => y.id === id)?.flatness ?? 1));
+}
+
+/** Widths (diameters of round yarns), or with `thickness` the thicknesses, of the widest warp and weft yarns a spec uses. */
+export function threadDiameters(spec: Pick<WovenSpec, 'yarns' | 'warp' | 'weft' | 'regions'>, thickness = false): { warp: number; weft: number } {
+  const size = (y: YarnSpec | undefined): number => (y === undefined ? 0 : thickness ? yarnThickness(y) : y.coreDiameter);
+  const d = (ids: string[]): number => Math.max(...ids.map((id) => size(spec.yarns.find((y) => y.id === id))));
   const weftIds = spec.regions ? Object.values(spec.regions.key).map((k) => k.yarn) : spec.weft.yarns;
   return { warp: d(spec.warp.yarns), weft: d(weftIds) };
 }
@@ -61,31 +99,36 @@ export function threadDiameters(spec: Pick<WovenSpec, 'yarns' | 'warp' | 'weft' 
  * others needs it: tests/unit/fabric/woven/woven-clearance.test.ts).
  */
 export const REGION_TURN_ROOM = 1.25;
-export function defaultSpacing(warp: number, weft: number, regions: boolean): { warp: number; weft: number } {
-  const wave = SPACING_OVER_DIAMETERS * (warp + weft);
+export function defaultSpacing(warp: number, weft: number, regions: boolean, flatness = 1): { warp: number; weft: number } {
+  const wave = flatness === 1 ? SPACING_OVER_DIAMETERS * (warp + weft) : (spacingOverWidth(flatness) * (warp + weft)) / 2;
   const round = (x: number): number => Math.round(x * 1000) / 1000;
   return { warp: round(regions ? Math.max(wave, REGION_TURN_ROOM * (warp + 2 * weft)) : wave), weft: round(wave) };
 }
 
 export function wovenDims(spec: WovenSpec, classYarn: readonly number[]): WovenDims {
-  const d = threadDiameters(spec);
-  const rWarp = d.warp / 2;
-  const rWeft = d.weft / 2;
+  const t = threadDiameters(spec, true);
+  const w = threadDiameters(spec);
+  const rWarp = t.warp / 2;
+  const rWeft = t.weft / 2;
   const { hWarp, hWeft } = crimp(rWarp, rWeft);
-  // behind the lowest warp (z = −h_warp − r_warp) and the lowest weft (−h_weft − r_weft), by a weft radius and 5%
-  const zBack = -1.05 * (Math.max(hWarp + rWarp, hWeft + rWeft) + rWeft);
-  const radius = (id: string): number => spec.yarns.find((y) => y.id === id)!.coreDiameter / 2;
+  // behind the lowest warp (z = −h_warp − r_warp) and the lowest weft (−h_weft − r_weft), by a
+  // weft's half-width and 5% (float levels and relaxation keep floats a half-width apart every way)
+  const zBack = -1.05 * (Math.max(hWarp + rWarp, hWeft + rWeft) + w.weft / 2);
+  const byId = (id: string): YarnSpec => spec.yarns.find((y) => y.id === id)!;
   return {
     sx: spec.warp.spacing,
     sy: spec.weft.spacing,
     rWarp,
     rWeft,
-    warpRadius: spec.warp.yarns.map(radius),
-    classRadius: classYarn.map((y) => spec.yarns[y].coreDiameter / 2),
+    warpRadius: spec.warp.yarns.map((id) => yarnThickness(byId(id)) / 2),
+    classRadius: classYarn.map((y) => yarnThickness(spec.yarns[y]) / 2),
+    warpHalfWidth: spec.warp.yarns.map((id) => byId(id).coreDiameter / 2),
+    classHalfWidth: classYarn.map((y) => spec.yarns[y].coreDiameter / 2),
+    wrap: crossingWrap(threadFlatness(spec.yarns, [...spec.warp.yarns, ...spec.weft.yarns])),
     zBack,
-    zBackStep: 2.1 * rWeft,
-    turnOut: (rWarp + rWeft) / spec.warp.spacing,
-    selvedgeStep: (2.1 * rWeft) / spec.warp.spacing,
+    zBackStep: 1.05 * w.weft,
+    turnOut: (w.warp + w.weft) / 2 / spec.warp.spacing,
+    selvedgeStep: (1.05 * w.weft) / spec.warp.spacing,
   };
 }
 
@@ -131,7 +174,7 @@ export function weftKeyArrays(keys: readonly KeyPoint[], dims: WovenDims, cls = 
       // a weft that turns back right after (or right before) this crossing curls round its end:
       // a short tangent keeps the curl tight against the end instead of sweeping through it
       const back = (hasNext && keys[g + 1].kind !== 'crossing' && Math.sign(next[0] - points[o]) === -k.dir) || (hasPrev && keys[g - 1].kind !== 'crossing' && Math.sign(points[o] - prev[0]) === -k.dir);
-      tangents[o] = k.dir * Math.min(len, dims.sx) * (back ? CURL : 1);
+      tangents[o] = k.dir * Math.min(len, dims.sx) * (back ? CURL : 1) * dims.wrap;
       continue;
     }
     const a = hasPrev ? prev : points.subarray(o, o + 3);
@@ -161,7 +204,7 @@ export function warpKeyArrays(interlacement: Int8Array, classOf: Uint8Array, end
     points[3 * i] = e * dims.sx;
     points[3 * i + 1] = p * dims.sy;
     points[3 * i + 2] = -interlacement[p * ends + e] * crimp(rw, dims.classRadius[classOf[p * ends + e]]).hWarp;
-    tangents[3 * i + 1] = dims.sy;
+    tangents[3 * i + 1] = dims.sy * dims.wrap;
   }
   return { points, tangents };
 }

@@ -62,7 +62,7 @@ let lastLayout: { key: string; trajectories: WeftTrajectory[] } | null = null;
 
 function laidOutPattern(spec: WovenSpec, cells: WovenCells, dims: WovenDims): WeftTrajectory[] {
   const { ends, picks, weave, warp, weft, regions } = spec;
-  const diameters = spec.yarns.map((y) => [y.id, y.coreDiameter]);
+  const diameters = spec.yarns.map((y) => [y.id, y.coreDiameter, y.flatness ?? 1]);
   const key = JSON.stringify({ ends, picks, weave, warp, weft, regions, diameters });
   if (lastLayout?.key === key) return lastLayout.trajectories;
   const trajectories = weftTrajectories(cells, dims);

@@ -5,7 +5,7 @@ import { isObject, join, readEnum, readNumber, readObject, type JsonObject } fro
 import type { CommonSpec, RegionKeySpec, RegionsSpec, WeaveSpec, WovenSpec } from '../spec-types';
 import { proxySize } from '../period/tile-plan';
 import { namedWeave, weaveFromRows, weaveRows } from './weaves';
-import { defaultSpacing } from './woven-geometry';
+import { defaultSpacing, threadFlatness } from './woven-geometry';
 import { wovenPlan } from './woven-plan';
 import { samplesPerCrossing } from './woven-strands';
 
@@ -33,7 +33,7 @@ export function readWovenSection(top: JsonObject, common: CommonSpec): WovenSpec
   }
   const weftYarns = regionWefts ?? readOrder(weftIn, 'weft', ids, [ids[1 % ids.length]]);
   const d = (list: string[]): number => Math.max(...list.map((id) => common.yarns.find((y) => y.id === id)!.coreDiameter));
-  const spacing = defaultSpacing(d(warpYarns), d(weftYarns), regions !== undefined);
+  const spacing = defaultSpacing(d(warpYarns), d(weftYarns), regions !== undefined, threadFlatness(common.yarns, [...warpYarns, ...weftYarns]));
   const warp = { yarns: warpYarns, spacing: readSpacing(warpIn, 'warp', spacing.warp) };
   const distinctWefts = new Set(weftYarns).size;
   const selvedge = readEnum(weftIn, 'selvedge', 'weft', ['turn', 'cut'] as const, distinctWefts > 1 && !regions ? 'cut' : 'turn');
@@ -46,14 +46,14 @@ export function readWovenSection(top: JsonObject, common: CommonSpec): WovenSpec
 }
 
 /**
- * A spacing, never closer than round yarns of these diameters lie woven (the default: the crimp
+ * A spacing, never closer than yarns of these widths and flatness lie woven (the default: the crimp
  * wave clears the threads it passes there, woven-geometry.ts) — closer, they would run through
  * each other.
  */
 function readSpacing(o: JsonObject, side: 'warp' | 'weft', least: number): number {
   const { max } = SPEC_LIMITS.loopSize;
   const v = readNumber(o, 'spacing', side, SPEC_LIMITS.loopSize.min, max, least);
-  if (v < least) throw new SpecError(`${side}.spacing`, `${side}.spacing ${v} mm is closer than these round yarns lie woven; it must be at least ${least} mm (or thinner yarns).`);
+  if (v < least) throw new SpecError(`${side}.spacing`, `${side}.spacing ${v} mm is closer than these yarns lie woven; it must be at least ${least} mm (or thinner or flatter yarns: yarns[].flatness).`);
   return v;
 }
 

@@ -51,6 +51,12 @@ describe('FabricSpec v1', () => {
     }
   });
 
+  it('keeps a flattened yarn\'s flatness, and leaves a round one without the key', () => {
+    const spec = parseSpec({ ...MINIMAL, yarns: [{ id: 'a', model: 'tube', flatness: 0.5 }, { id: 'b', model: 'plied', flatness: 1 }] }, REGISTERED_APPEARANCES);
+    expect(spec.yarns[0].flatness).toBe(0.5);
+    expect('flatness' in spec.yarns[1]).toBe(false);
+  });
+
   it('is idempotent: a normalized spec parses to itself', () => {
     expect(parseSpec(JSON.parse(JSON.stringify(defaultSpec(REGISTERED_APPEARANCES))), REGISTERED_APPEARANCES)).toEqual(defaultSpec(REGISTERED_APPEARANCES));
   });
@@ -63,6 +69,8 @@ describe('FabricSpec v1', () => {
     [{ ...MINIMAL, yarns: [{ id: 'a', model: 'rope', coreDiameter: 1 }] }, 'yarns[0].model must be one of "tube", "ribbon", "grooved-ribbon", "plied", got "rope".'],
     [{ ...MINIMAL, yarns: [{ id: 'a', coreDiameter: 0 }] }, 'yarns[0].coreDiameter must be a number 0.05–20, got 0.'],
     [{ ...MINIMAL, yarns: [{ id: 'a' }, { id: 'a' }] }, 'yarns[1].id "a" is used by an earlier yarn'],
+    [{ ...MINIMAL, yarns: [{ id: 'a', model: 'tube', flatness: 0.1 }] }, 'yarns[0].flatness must be a number 0.2–1, got 0.1.'],
+    [{ ...MINIMAL, yarns: [{ id: 'a', model: 'ribbon', flatness: 0.5 }] }, 'yarns[0].flatness is for "model": "tube" or "plied" only; this yarn\'s model is "ribbon"'],
     [{ ...MINIMAL, yarns: [{ id: 'a', colr: 1 }] }, 'yarns[0].colr is not a known key'],
     [{ ...MINIMAL, yarns: [] }, 'yarns must be an array of 1–16 yarns'],
     [{ ...MINIMAL, mesh: { samplesPerLoop: 2 } }, 'mesh.samplesPerLoop must be an integer 4–128, got 2.'],

@@ -8,7 +8,12 @@
 import { readFileSync } from 'node:fs';
 import { join } from 'node:path';
 import { describe, expect, it } from 'vitest';
+import { parseSpec } from '../../../../src/fabric/spec';
+import type { WovenSpec } from '../../../../src/fabric/spec-types';
+import { DRAFT_FLATNESS, TINTED_BASE, wifSpecDocument } from '../../../../src/fabric/woven/draft-spec';
 import { drawdown, readWif } from '../../../../src/fabric/woven/wif/wif-draft';
+import { spacingOverWidth } from '../../../../src/fabric/woven/woven-geometry';
+import { REGISTERED_APPEARANCES, appearanceById } from '../../../../src/image/appearance-registry';
 
 const FIXTURES = join(import.meta.dirname, '../../../fixtures/wif');
 const fixture = (name: string): string => readFileSync(join(FIXTURES, name), 'utf8');
@@ -112,5 +117,33 @@ describe('WIF bad input: one sentence naming the section and line', () => {
     const d = readWif(base.replace('Color=2', 'Color=42'));
     expect(d.warnings).toContain('[WEFT] line 59: colour 42 is not in [COLOR TABLE]; grey is used.');
     expect(d.weftColors[0]).toEqual([128, 128, 128]);
+  });
+});
+
+describe('a WIF draft as a spec: the draft sett is kept', () => {
+  const doc = (name: string): { spec: WovenSpec; warnings: string[] } => {
+    const warnings: string[] = [];
+    const d = wifSpecDocument(readWif(fixture(name)), name, appearanceById(TINTED_BASE).meanColor, warnings);
+    return { spec: parseSpec(d, REGISTERED_APPEARANCES) as WovenSpec, warnings };
+  };
+
+  it('8452 (0.213 mm yarns set 0.185 mm apart, a dense cloth): woven at 0.185 mm in flattened yarns, the weaver told', () => {
+    const { spec, warnings } = doc('8452.wif');
+    expect(spec.warp.spacing).toBe(0.185);
+    expect(spec.weft.spacing).toBe(0.185);
+    for (const y of spec.yarns) {
+      expect(y.flatness).toBe(DRAFT_FLATNESS);
+      // the widest that clears at this sett (woven-clearance.test.ts measures it), and covers most of it
+      expect(y.coreDiameter * spacingOverWidth(DRAFT_FLATNESS)).toBeLessThanOrEqual(0.185 + 1e-9);
+      expect(y.coreDiameter / 0.185).toBeGreaterThan(0.68);
+    }
+    expect(warnings).toEqual(['[WARP]/[WEFT] Spacing: round yarns of these thicknesses cannot lie 0.185 mm between ends and 0.185 mm between picks; they are woven at the draft\'s sett, pressed flat (thickness 0.4 of the width) and at most 0.131 mm wide.']);
+  });
+
+  it('a draft whose round yarns fit its sett keeps them round at that sett, without a warning', () => {
+    const { spec, warnings } = doc('liftplan with defaults.wif');
+    expect(spec.warp.spacing).toBe(2.12);
+    expect(spec.yarns.every((y) => y.flatness === undefined)).toBe(true);
+    expect(warnings).toEqual([]);
   });
 });

@@ -32,7 +32,7 @@ function clearanceOf(doc: Record<string, unknown>): { ratio: number; where: stri
   const f = buildFabric(spec);
   const dump = dumpCenterlines(f, (id) => appearanceById(id).meanColor);
   releaseFabric(f);
-  const lines = dump.yarns.map((y, i) => ({ points: Float64Array.from(y.points.flat()), radius: y.radius, name: `${y.role} ${i} (${y.id})` }));
+  const lines = dump.yarns.map((y, i) => ({ points: Float64Array.from(y.points.flat()), radius: y.radius, flatness: y.flatness, name: `${y.role} ${i} (${y.id})` }));
   return minClearance(lines, 3 * Math.max(spec.warp.spacing, spec.weft.spacing));
 }
 
@@ -48,6 +48,12 @@ describe('every built-in weave, 30 × 30, default spacing', () => {
 
   it.each(WOVEN_WEAVE_PRESETS.map((w) => [w]))('%s, warp 0.6 mm, weft 1.0 mm', (weave) => {
     expectClear(presetsDoc(weave, 30, 30, 0.6, 1.0));
+  });
+});
+
+describe('every built-in weave in flattened yarns, 24 × 24, default spacing (yarns[].flatness: the sections are ellipses)', () => {
+  it.each(WOVEN_WEAVE_PRESETS.flatMap((w) => [[w, 0.4], [w, 0.7]] as const))('%s, flatness %s, warp 1 mm and weft 0.8 mm wide', (weave, flatness) => {
+    expectClear(presetsDoc(weave, 24, 24, 1, 0.8, flatness));
   });
 });
 

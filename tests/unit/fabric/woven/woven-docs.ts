@@ -1,13 +1,14 @@
-/** Spec documents the woven tests share: a cloth of one weave, one warp yarn "a" and one weft yarn "b", both tubes. */
-export function presetsDoc(weave: string, ends: number, picks: number, warpMm: number, weftMm: number): Record<string, unknown> {
+/** Spec documents the woven tests share: a cloth of one weave, one warp yarn "a" and one weft yarn "b", both tubes (flattened when `flatness` is given). */
+export function presetsDoc(weave: string, ends: number, picks: number, warpMm: number, weftMm: number, flatness?: number): Record<string, unknown> {
+  const flat = flatness === undefined ? {} : { flatness };
   return {
     version: 1,
     kind: 'woven',
     ends,
     picks,
     yarns: [
-      { id: 'a', model: 'tube', coreDiameter: warpMm, appearance: 'builtin:smooth' },
-      { id: 'b', model: 'tube', coreDiameter: weftMm, appearance: 'builtin:red' },
+      { id: 'a', model: 'tube', coreDiameter: warpMm, appearance: 'builtin:smooth', ...flat },
+      { id: 'b', model: 'tube', coreDiameter: weftMm, appearance: 'builtin:red', ...flat },
     ],
     weave,
     warp: { yarns: ['a'] },
