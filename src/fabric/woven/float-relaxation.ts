@@ -230,22 +230,35 @@ function moveKey(key: KeyPoint, home: { x: number; y: number; z: number }, push:
  * active samples is listed once.
  */
 function activePairs(samples: MovingSamples, pos: Float64Array, other: Pick<FixedSamples, 'pos' | 'weft' | 'along'>, hash: SpatialHash, reach: number, radius: readonly number[], active: Uint8Array, same: boolean): Uint32Array {
-  const out: number[] = [];
+  let out = new Uint32Array(1 << 16);
+  let used = 0;
   const keys = new Int32Array(27);
+  // a slot two of the 27 cells share is visited once: stamped with the sample that last visited it
+  const stamp = new Int32Array(hash.start.length).fill(-1);
   for (let i = 0; i < samples.weft.length; i++) {
     if (!active[i]) continue;
     const w = samples.weft[i];
-    const count = hash.nearKeys(pos[3 * i], pos[3 * i + 1], pos[3 * i + 2], reach, keys);
-    for (let c = 0; c < count; c++) {
-      for (let e = hash.start[keys[c]]; e < hash.start[keys[c] + 1]; e++) {
+    hash.nearCells(pos[3 * i], pos[3 * i + 1], pos[3 * i + 2], reach, keys);
+    for (let c = 0; c < 27; c++) {
+      const slot = keys[c];
+      if (stamp[slot] === i) continue;
+      stamp[slot] = i;
+      for (let e = hash.start[slot]; e < hash.start[slot + 1]; e++) {
         const j = hash.entries[e];
         if (same && active[j] && j <= i) continue;
         if (other.weft[j] === w && Math.abs(other.along[j] - samples.along[i]) <= ALONG * 2 * radius[w]) continue;
-        if (within(pos, i, other.pos, j, reach)) out.push(i, j);
+        if (!within(pos, i, other.pos, j, reach)) continue;
+        if (used + 2 > out.length) {
+          const grown = new Uint32Array(2 * out.length);
+          grown.set(out);
+          out = grown;
+        }
+        out[used++] = i;
+        out[used++] = j;
       }
     }
   }
-  return Uint32Array.from(out);
+  return out.subarray(0, used);
 }
 
 function within(a: Float64Array, i: number, b: Float64Array, j: number, reach: number): boolean {
@@ -265,15 +278,15 @@ function spread(samples: MovingSamples, i: number, offsets: Int32Array, movable:
   if (wa === 0 && wb === 0) return;
   // (near a crossing, which stands still, the key moves at most twice the sample's move)
   const total = Math.max(wa * wa + wb * wb, 0.25);
-  for (const [k, weight] of [[a, wa], [a + 1, wb]] as const) {
-    if (weight === 0) continue;
-    const p = offsets[w] + k;
-    const f = weight / total;
-    push[3 * p] += f * dx;
-    push[3 * p + 1] += f * dy;
-    push[3 * p + 2] += f * dz;
-    hits[p] += 1;
-  }
+  if (wa !== 0) addPush(offsets[w] + a, wa / total, dx, dy, dz, push, hits);
+  if (wb !== 0) addPush(offsets[w] + a + 1, wb / total, dx, dy, dz, push, hits);
+}
+
+function addPush(p: number, f: number, dx: number, dy: number, dz: number, push: Float64Array, hits: Float64Array): void {
+  push[3 * p] += f * dx;
+  push[3 * p + 1] += f * dy;
+  push[3 * p + 2] += f * dz;
+  hits[p] += 1;
 }
 
 /** The merged key ranges [lo, hi] (inclusive) covering weft w's sampled segments. */
