@@ -112,13 +112,19 @@ describe('segment filling', () => {
     expectClear(patternDoc(rows as string[], (i as number) % 2 === 0 ? {} : { b: 'twill 2/1', c: 'satin 5/2' }));
   });
 
-  // KNOWN DEFECTS, issue 10: about one seeded rectangle pattern in a hundred still comes to
-  // 0.85–0.9 × (r1 + r2) after the relaxation, where a float of one weft and the dive of another
-  // (or its own next float) meet within an end of a region's corner. Two of them, kept measuring:
-  // `it.fails` turns red the day they clear, and then the marker goes.
+  // KNOWN DEFECTS, issue 10: seeded rectangle patterns still below 0.9 × (r1 + r2) after the
+  // relaxation. Of 240 patterns up to 20 × 18 with four rectangles (seeds 7919·k, k = 1…8, plain /
+  // twill and satin mixes) five measure 0.41–0.81, all where two wefts change sides in one gap
+  // beside a narrow region: one weft's float rises to its crossing past the end where the other's
+  // float rises to its own (their dives cross, both climbing to the cloth), or a float behind a
+  // one-cell region passes the dive of that region's weft. Two more from the 12 × 16 seeds measure
+  // 0.85–0.89. Kept measuring: `it.fails` turns red the day one clears, and then its marker goes.
   it.fails.each([
     ['a column of the ground between two stacked rectangles', ['aaaaaaaaa', 'aaaaaaaaa', 'aaaaaaaaa', 'aaaaaaaaa', 'aabbbbaaa', 'aabbbbaaa', 'aaaaaaaaa', 'aaaaaabbb', 'aaaaaabbb', 'aaaaaabbb', 'aaaaaabbb', 'aaaaaabbb', 'aaaaaabbb', 'aaaaaabbb', 'bbbaaabbb', 'bbbaaabbb'], {}],
     ['a two-end column beside a one-end column, twill and satin', ['aaaaddddddaaaaa', 'bbbaaaaaaaaaaaa', 'aaaaaaaaaaaaccc', 'aaaaaaaaaaaaccc', 'aaaaaaaaaaaaccc', 'aaaaaaaaaaaaaaa', 'aaaaaaaaaaaaaaa', 'aaaaaaaaaaabbcc', 'aaaaaaaaaaabbcc', 'aaaaaaaaaaaaaaa'], { b: 'twill 2/1', c: 'satin 5/2' }],
+    ['two floats rising to neighbouring ends of one pick from opposite sides (0.41)', ['aaaaaaaa', 'aaaaaaaa', 'aaaaaaaa', 'aaaaaaaa', 'aaaaaaaa', 'aaabbbaa', 'aaabbbaa', 'aaabbbaa', 'aaabbbaa', 'aacbbbbb', 'aacbbbac', 'aacaaaaa'], { b: 'satin 5/2', c: 'twill 2/2' }],
+    ['a float behind a one-cell region, beside that region\'s dive (0.51)', ['aaaaaaaaaa', 'aaaaaaaaaa', 'aaaaaabbbb', 'aaaaaabbbb', 'aaaaaabbbb', 'aaaaaabbbb', 'aabaaabbbb', 'aabaaaaaab', 'aaaabaaaaa', 'aaaabaaaaa', 'aaaabaaaaa'], {}],
+    ['a one-end column beside a two-end one at the bottom edge (0.55)', ['aaaaaaaaaaaaaaaa', 'aaaaaaaaaaaaaaaa', 'aaaaaaaaaaaaaaaa', 'aaaaaaaaaaaaaaaa', 'aaaaaaaaaaaaaaaa', 'aaaaaaaaaaaaaaaa', 'aaaaaaaaaaaaaaaa', 'aaaaaaaaaaaaaaab', 'aaaaaaaaaaaaaaab', 'aaaabbbbaaaaaaab', 'aaacbbbbcccaaaab', 'aaacbbbbcccaaaab'], {}],
   ])('%s', (_name, rows, weaves) => {
     expectClear(patternDoc(rows as string[], weaves as Record<string, string>));
   });
