@@ -6,7 +6,7 @@
  */
 import { decodePhotoFile } from '../src/image/decode-node';
 import { analyzeYarnPhoto } from '../src/image/analyze-yarn-photo';
-import { syntheticYarnPhoto } from '../src/image/synthetic-yarn-photo';
+import { syntheticYarnPhoto } from '../samples/synthetic-photo/synthetic-yarn-photo';
 import { medianMs } from './stats';
 
 export interface PhotoBenchResult {

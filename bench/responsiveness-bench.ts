@@ -10,7 +10,7 @@ import { encode as encodeJpeg } from 'jpeg-js';
 import { ensureBuiltPage } from '../src/cli/built-page';
 import { CHROMIUM_ARGS, CHROMIUM_PATH } from '../src/cli/chromium';
 import { serveFolder } from '../src/cli/static-server';
-import { syntheticYarnPhoto } from '../src/image/synthetic-yarn-photo';
+import { syntheticYarnPhoto } from '../samples/synthetic-photo/synthetic-yarn-photo';
 
 export interface ResponsivenessResult {
   skipped?: string;

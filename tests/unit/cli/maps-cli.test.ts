@@ -7,7 +7,7 @@ import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { PNG } from 'pngjs';
 import { describe, expect, it } from 'vitest';
-import { syntheticYarnPhoto } from '../../../src/image/synthetic-yarn-photo';
+import { syntheticYarnPhoto } from '../../../samples/synthetic-photo/synthetic-yarn-photo';
 import { yarnlabProcess } from './run-yarnlab';
 
 const ROOT = join(import.meta.dirname, '..', '..', '..');

@@ -11,7 +11,7 @@ import { fc, test } from '@fast-check/vitest';
 import { encode as encodeJpeg } from 'jpeg-js';
 import { afterEach, describe, expect, vi } from 'vitest';
 import { main } from '../../../src/cli/main';
-import { syntheticYarnPhoto } from '../../../src/image/synthetic-yarn-photo';
+import { syntheticYarnPhoto } from '../../../samples/synthetic-photo/synthetic-yarn-photo';
 import { fuzzRuns, fuzzTimeout } from './fuzz-settings';
 
 vi.mock('../../../src/cli/render-command', () => ({ renderToPng: async () => ({ stubbed: true }) }));

@@ -11,7 +11,7 @@ import { decodePhotoFile, interlacedBytes } from '../../../src/image/decode-node
 import { pngFile, repeatedScanJpeg } from './bad-files';
 import { readImageHeader } from '../../../src/image/image-header';
 import { PhotoError } from '../../../src/image/photo-error';
-import { syntheticYarnPhoto } from '../../../src/image/synthetic-yarn-photo';
+import { syntheticYarnPhoto } from '../../../samples/synthetic-photo/synthetic-yarn-photo';
 import { fuzzRuns, isOneLine } from './fuzz-settings';
 
 const photo = syntheticYarnPhoto({ seed: 7, width: 64, height: 40, coreDiameterPx: 12, twistPeriodPx: 18, fuzzLength: 0.6, fuzzDensity: 30, angleDeg: 4 }).image;

@@ -7,7 +7,7 @@
  */
 import { afterAll, describe, expect, it } from 'vitest';
 import { analyzeYarnPhoto } from '../../../src/image/analyze-yarn-photo';
-import { syntheticYarnPhoto, type SyntheticYarnPhotoOptions } from '../../../src/image/synthetic-yarn-photo';
+import { syntheticYarnPhoto, type SyntheticYarnPhotoOptions } from '../../../samples/synthetic-photo/synthetic-yarn-photo';
 import type { RgbaImage } from '../../../src/yarn/appearance';
 
 type Case = Partial<SyntheticYarnPhotoOptions> & { id: string };

@@ -12,7 +12,7 @@ import { analyzeYarnPhoto } from '../../../src/image/analyze-yarn-photo';
 import { decodePhotoFile } from '../../../src/image/decode-node';
 import { readImageHeader } from '../../../src/image/image-header';
 import { PhotoError } from '../../../src/image/photo-error';
-import { syntheticYarnPhoto } from '../../../src/image/synthetic-yarn-photo';
+import { syntheticYarnPhoto } from '../../../samples/synthetic-photo/synthetic-yarn-photo';
 import type { RgbaImage } from '../../../src/yarn/appearance';
 
 const FIXTURES = join(import.meta.dirname, '..', '..', 'fixtures', 'photos');

@@ -15,7 +15,7 @@ import { histogram256, otsuThreshold } from '../../../src/image/otsu';
 import { PhotoCancelledError } from '../../../src/image/photo-error';
 import { findRepeatPeriod } from '../../../src/image/repeat-period';
 import { seamSample, type SeamPlan } from '../../../src/image/seamless-tile';
-import { syntheticYarnPhoto } from '../../../src/image/synthetic-yarn-photo';
+import { syntheticYarnPhoto } from '../../../samples/synthetic-photo/synthetic-yarn-photo';
 
 const FIXTURES = join(import.meta.dirname, '..', '..', 'fixtures', 'photos');
 

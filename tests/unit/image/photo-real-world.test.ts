@@ -15,7 +15,7 @@
  */
 import { describe, expect, it } from 'vitest';
 import { analyzeYarnPhoto } from '../../../src/image/analyze-yarn-photo';
-import { syntheticYarnPhoto, type SyntheticYarnPhotoOptions } from '../../../src/image/synthetic-yarn-photo';
+import { syntheticYarnPhoto, type SyntheticYarnPhotoOptions } from '../../../samples/synthetic-photo/synthetic-yarn-photo';
 
 type Case = Partial<SyntheticYarnPhotoOptions> & { id: string; crop?: { x: number; y: number; width: number; height: number } };
 

@@ -7,7 +7,7 @@ import {
   syntheticYarnPhoto,
   type SyntheticYarnPhotoOptions,
   type SyntheticYarnPhotoTruth,
-} from '../../../src/image/synthetic-yarn-photo';
+} from '../../../samples/synthetic-photo/synthetic-yarn-photo';
 
 // small photos keep the suite fast
 const SMALL: Partial<SyntheticYarnPhotoOptions> = {
