@@ -1,4 +1,5 @@
 import type { RgbaImage } from '../../src/yarn/appearance';
+import type { Neighbour } from './neighbours';
 
 /** What a synthetic yarn photo shows (synthetic-yarn-photo.ts draws it), its defaults and checks. */
 export interface SyntheticYarnPhotoOptions {
@@ -34,6 +35,8 @@ export interface SyntheticYarnPhotoOptions {
   noise: number;
   /** null: no JPEG round trip; else 1–100. */
   jpegQuality: number | null;
+  /** objects beside the yarn, drawn behind it (neighbours.ts): another yarn, a coil, a finger. */
+  neighbours: Neighbour[];
 }
 
 export const LIGHT_BACKGROUND: [number, number, number] = [0.9, 0.89, 0.86];
@@ -57,6 +60,7 @@ export const SYNTHETIC_PHOTO_DEFAULTS: SyntheticYarnPhotoOptions = {
   lightingGradient: 0.35,
   noise: 3,
   jpegQuality: null,
+  neighbours: [],
 };
 
 export interface SyntheticYarnPhotoTruth {
@@ -150,7 +154,8 @@ export function validate(o: SyntheticYarnPhotoOptions): void {
   num('seed', -2147483648, 4294967295);
   int('width', 8, 16384);
   int('height', 8, 16384);
-  num('coreDiameterPx', 4, Math.min(o.width, o.height) / 2);
+  // up to the photo's smaller side: a frame-filling macro shot, the fuzz cut off
+  num('coreDiameterPx', 4, Math.min(o.width, o.height));
   int('plies', 1, 4);
   num('twistPeriodPx', 8, 4096);
   num('fuzzLength', 0, 3);
@@ -164,4 +169,9 @@ export function validate(o: SyntheticYarnPhotoOptions): void {
   num('lightingGradient', 0, 1);
   num('noise', 0, 64);
   if (o.jpegQuality !== null) num('jpegQuality', 1, 100);
+  if (!Array.isArray(o.neighbours)) fail('neighbours', o.neighbours, 'an array');
+  o.neighbours.forEach((n, i) => {
+    if (n.kind !== 'yarn' && n.kind !== 'blob') fail(`neighbours[${i}].kind`, n.kind, '"yarn" or "blob"');
+    if (!Number.isFinite(n.b) || !(n.size > 0) || (n.length !== undefined && !(n.length > 0))) fail(`neighbours[${i}]`, n, 'a place b and a positive size (and length)');
+  });
 }

@@ -32,6 +32,7 @@ import { drawHairs } from './hairs';
 import { blurRows121, encodeJpegBytes } from './photo-finish';
 import { LIGHT_PHOTO, LIN_TO_SRGB, layerRng, srgbToLinear, type Rgb } from './photo-light';
 import { DARK_BACKGROUND, LIGHT_BACKGROUND, SYNTHETIC_PHOTO_DEFAULTS, validate, type SyntheticYarnPhoto, type SyntheticYarnPhotoOptions, type SyntheticYarnPhotoTruth } from './photo-options';
+import { neighbourLayer } from './neighbours';
 import { StrokeLayer, type Frame } from './stroke-layer';
 
 export { SAMPLE_YARNS, SYNTHETIC_PHOTO_DEFAULTS, type SyntheticYarnPhoto, type SyntheticYarnPhotoOptions, type SyntheticYarnPhotoTruth } from './photo-options';
@@ -128,6 +129,9 @@ export function syntheticYarnPhoto(options: Partial<SyntheticYarnPhotoOptions> =
   const { na, nb, rgb: trgb } = tile;
   const rowG = new Float32Array(W);
   const envelopeIn = R + Math.max(shadowReach, hazeAmt > 0 ? cap : 0);
+  // what lies beside the yarn, behind it: it stands in for the background where it covers it
+  const beside = o.neighbours.length > 0 ? neighbourLayer(o.neighbours, Ly) : null;
+  const under = new Float64Array(3);
   for (let y = 0; y < H; y++) {
     // background grain for this row, one tight loop per octave
     rowG.fill(0);
@@ -172,10 +176,14 @@ export function syntheticYarnPhoto(options: Partial<SyntheticYarnPhotoOptions> =
     for (let x = 0; x < W; x++, a += F.ux, b += F.nx, p3 += 3) {
       const ab = b < 0 ? -b : b;
       const m = 1 + rowG[x];
+      under[0] = bg[0] * m;
+      under[1] = bg[1] * m;
+      under[2] = bg[2] * m;
+      if (beside !== null && ab < beside.reach) beside.shade(a, b, under);
       if (ab >= envelopeIn + 0.5) {
-        buf[p3] = bg[0] * m;
-        buf[p3 + 1] = bg[1] * m;
-        buf[p3 + 2] = bg[2] * m;
+        buf[p3] = under[0];
+        buf[p3 + 1] = under[1];
+        buf[p3 + 2] = under[2];
         continue;
       }
       const coreCov = ab < R + 0.5 ? Math.min(1, R + 0.5 - ab) : 0;
@@ -183,15 +191,15 @@ export function syntheticYarnPhoto(options: Partial<SyntheticYarnPhotoOptions> =
       let g = 0;
       let bl = 0;
       if (coreCov < 1) {
-        let mm = m;
+        let mm = 1;
         if (shadowReach > 1 && ab < R + shadowReach) {
           const d = 1 - Math.max(0, ab - R) / shadowReach;
           const depth = (b > 0 ? 1 : -1) === shadowSide ? 0.16 : 0.05;
           mm *= 1 - depth * d * d;
         }
-        r = bg[0] * mm;
-        g = bg[1] * mm;
-        bl = bg[2] * mm;
+        r = under[0] * mm;
+        g = under[1] * mm;
+        bl = under[2] * mm;
         if (hazeAmt > 0 && ab < R + cap) {
           const d = Math.max(0, ab - R) / cap;
           let u = (a - hazeA0) / hazeCell;

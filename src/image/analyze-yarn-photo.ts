@@ -17,6 +17,7 @@ import { histogram256, otsuThreshold } from './otsu';
 import { PhotoCancelledError, PhotoError } from './photo-error';
 import { powerOfTwo, premultipliedYarnColour, sampleTile, tileMaps, type TileLayout } from './photo-maps';
 import { cropImage, PhotoPyramid } from './photo-planes';
+import { removeNeighbours } from './neighbour-mask';
 import { findRepeatPeriod } from './repeat-period';
 import { alongTexture, coreWidthVariation, TEXTURED } from './band-measures';
 import { photoQuality, type PhotoQuality } from './photo-quality';
@@ -275,6 +276,7 @@ export function analyzeYarnPhoto(image: RgbaImage, options: AnalyzeYarnPhotoOpti
   const levels1 = opacityLevels(band1, band1.height / 2 - 0.25 * coreW * s1, band1.height / 2 + 0.25 * coreW * s1, 64);
   const autoThreshold = bandThreshold(band1, levels1.floor);
   const T = options.threshold ?? autoThreshold;
+  const beside1 = removeNeighbours(band1, T, band1.height / 2, coreW * s1);
   const cov1 = coverage(band1, levels1, T);
   // the refined angle is used from pass 2 on; over pass 1's length its drift is a fraction of a pixel
   const angle1 = options.angleDeg === undefined ? refineAngle(band1, cov1, (coreW / 2) * s1) : null;
@@ -305,6 +307,7 @@ export function analyzeYarnPhoto(image: RgbaImage, options: AnalyzeYarnPhotoOpti
   const L2 = band2.validEnd - band2.validStart;
   const mid2 = band2.height / 2;
   const coreRows2 = corePhoto * s2;
+  const beside2 = removeNeighbours(band2, T, mid2, coreRows2);
   progress(0.6, 'finding the repeat');
 
   // the minimal repeat period of the core's appearance (central core rows)
@@ -370,6 +373,7 @@ export function analyzeYarnPhoto(image: RgbaImage, options: AnalyzeYarnPhotoOpti
     coreWidthVariation: coreWidthVariation(cov2, band2, mid2, coreRows2),
     // the room the photo (or crop) leaves beside the core, where its edge held the band in
     roomBesideCorePx: half1 < wanted - 1 ? half1 - coreDiameterPx / 2 : null,
+    neighbourShare: Math.max(beside1.removed, beside2.removed),
   });
   const report: YarnPhotoReport = {
     width: W,

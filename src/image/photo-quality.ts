@@ -24,6 +24,8 @@ export interface QualityMeasures {
   coreWidthVariation: number;
   /** photo px of room beside the core when the photo's (or crop's) edge limited the band, else null. */
   roomBesideCorePx: number | null;
+  /** the share of the band left out as something beside the yarn (neighbour-mask.ts). */
+  neighbourShare: number;
 }
 
 /** Below these the core has too few pixels for its maps (poor), or only just enough (usable). */
@@ -32,6 +34,8 @@ const PERIOD_STRENGTH = { poor: 0.3, usable: 0.5 };
 /** seam mismatch (mean |Δ(opacity × luminance)| of the blended strips, luminance 0–255): 1–18 on generated photos of every fuzz, 26–42 on photos of no single strand (issue 11). */
 const SEAM = { poor: 22, usable: 12 };
 const WIDTH_VARIATION = { poor: 0.2, usable: 0.1 };
+/** a neighbour left out over less than this share of the band (a stray fibre clump) is not worth a word. */
+const NEIGHBOUR_SHARE = 0.005;
 /** room beside the core, in core diameters, below which the fuzz is likely cut off. */
 const ROOM_BESIDE_CORE = 0.75;
 
@@ -51,6 +55,7 @@ export function photoQuality(m: QualityMeasures): PhotoQuality {
   if (m.roomBesideCorePx !== null && m.roomBesideCorePx < ROOM_BESIDE_CORE * m.corePx) {
     usable.push(`The photo leaves only ${Math.max(0, m.roomBesideCorePx).toFixed(0)} px beside the core: fuzz reaching farther is cut off, and the fuzz is measured from what is visible; leave more background around the yarn.`);
   }
+  if (m.neighbourShare > NEIGHBOUR_SHARE) usable.push(`Something beside the yarn (${pct(m.neighbourShare)} of the band) was left out of the measures and the tile: for the best result, photograph the yarn on its own.`);
   const verdict: PhotoVerdict = poor.length > 0 ? 'poor' : usable.length > 0 ? 'usable' : 'good';
   return { verdict, reasons: [...poor, ...usable] };
 }

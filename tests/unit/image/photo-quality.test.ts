@@ -6,7 +6,7 @@
 import { describe, expect, it } from 'vitest';
 import { photoQuality, type QualityMeasures } from '../../../src/image/photo-quality';
 
-const CLEAN: QualityMeasures = { corePx: 80, periodStrength: 0.95, textured: true, seamMismatch: 3, coreWidthVariation: 0.02, roomBesideCorePx: null };
+const CLEAN: QualityMeasures = { corePx: 80, periodStrength: 0.95, textured: true, seamMismatch: 3, coreWidthVariation: 0.02, roomBesideCorePx: null, neighbourShare: 0 };
 
 describe('photo quality', () => {
   it('a clean photo is good, with no reasons', () => {
@@ -23,6 +23,7 @@ describe('photo quality', () => {
     ['a core width that varies by a third', { coreWidthVariation: 0.33 }, 'poor', /varies by 33 % along the yarn: something touches it, or it is not one strand/],
     ['a core width that varies by 15 %', { coreWidthVariation: 0.15 }, 'usable', /varies by 15 % along the yarn\.$/],
     ['20 px beside an 80 px core', { roomBesideCorePx: 20 }, 'usable', /^The photo leaves only 20 px beside the core: fuzz reaching farther is cut off/],
+    ['a finger beside the yarn, left out', { neighbourShare: 0.07 }, 'usable', /^Something beside the yarn \(7 % of the band\) was left out of the measures and the tile/],
   ] as const)('%s', (_name, change, verdict, sentence) => {
     const q = photoQuality({ ...CLEAN, ...change });
     expect(q.verdict).toBe(verdict);
@@ -39,6 +40,10 @@ describe('photo quality', () => {
     expect(q.verdict).toBe('poor');
     expect(q.reasons[0]).toMatch(/^The tile's seam does not match/);
     expect(q.reasons[1]).toMatch(/^The core is 24 px across/);
+  });
+
+  it('a stray clump left out (under half a per cent of the band) is no reason', () => {
+    expect(photoQuality({ ...CLEAN, neighbourShare: 0.003 }).verdict).toBe('good');
   });
 
   it('ample room beside the core is no reason', () => {

@@ -273,9 +273,30 @@ describe('syntheticYarnPhoto', () => {
     expect(count(0.8)).toBeGreaterThan(2000);
   });
 
+  it('draws a neighbour behind the yarn in its colour, and leaves the yarn and its truth as they were', () => {
+    const plain = syntheticYarnPhoto(SMALL);
+    const D = plain.truth.coreDiameterPx;
+    const withFinger = syntheticYarnPhoto({ ...SMALL, neighbours: [{ kind: 'blob', a: 0, b: D / 2 + 40, size: 30, length: 60, color: [0.1, 0.8, 0.1] }] });
+    expect(withFinger.truth).toEqual(plain.truth);
+    let green = 0;
+    let changedCore = 0;
+    for (let y = 0; y < plain.image.height; y++) {
+      for (let x = 0; x < plain.image.width; x++) {
+        const [, b] = local(plain.truth, x, y);
+        const [r, g] = px(withFinger.image, x, y);
+        if (Math.abs(b) < 0.4 * D && px(plain.image, x, y).some((v, c) => Math.abs(v - px(withFinger.image, x, y)[c]) > 0)) changedCore++;
+        if (g > 1.5 * r && b > D / 2) green++;
+      }
+    }
+    // the blob's area, about π·30·60 px, less what the yarn's fuzz covers
+    expect(green).toBeGreaterThan(0.7 * Math.PI * 30 * 60);
+    expect(changedCore).toBe(0);
+  });
+
   it('rejects an out-of-range option with a sentence naming it', () => {
     expect(() => syntheticYarnPhoto({ plies: 5 })).toThrow(/option plies is 5 but must be an integer from 1 to 4/);
     expect(() => syntheticYarnPhoto({ fuzzLength: 4 })).toThrow(/fuzzLength/);
     expect(() => syntheticYarnPhoto({ jpegQuality: 0 })).toThrow(/jpegQuality/);
+    expect(() => syntheticYarnPhoto({ neighbours: [{ kind: 'yarn', b: 0, size: -1, color: [0, 0, 0] }] })).toThrow(/neighbours\[0\]/);
   });
 });
