@@ -12,6 +12,12 @@ import { histogram256, otsuThreshold } from './otsu';
 import { PhotoError } from './photo-error';
 import { PhotoPyramid, type PhotoPlanes } from './photo-planes';
 
+/** a second core run at least SECOND_STRAND as long, SIDE_BY_SIDE_GAP core widths or more apart on a perpendicular line, is a second strand. */
+const SECOND_STRAND = 0.3;
+const SIDE_BY_SIDE_GAP = 0.2;
+/** on more than this share of the perpendicular lines. */
+const SECOND_STRAND_SHARE = 0.5;
+
 /** The working copy holds about this many pixels (a 12 MP photo is box-averaged 5×5). */
 const WORK_PIXELS = 600_000;
 
@@ -160,7 +166,7 @@ interface LineRun {
   /** centre (v) and length of the longest core run on this perpendicular line. */
   v: number;
   len: number;
-  /** another substantial core run, far from the longest one. */
+  /** another substantial core run, apart from the longest one. */
   other: boolean;
 }
 
@@ -214,7 +220,8 @@ function perpendicularRuns(core: Uint8Array, w: number, h: number, ax: Axis, ste
     merged.sort((a, b) => b.v1 - b.v0 - (a.v1 - a.v0));
     const main = merged[0];
     const len = main.v1 - main.v0;
-    const other = merged.slice(1).some((r) => r.v1 - r.v0 >= 0.5 * len && Math.min(Math.abs(r.v0 - main.v1), Math.abs(main.v0 - r.v1)) > len);
+    // (a gap of a fifth of the core or more is no groove: two strands side by side)
+    const other = merged.slice(1).some((r) => r.v1 - r.v0 >= SECOND_STRAND * len && Math.min(Math.abs(r.v0 - main.v1), Math.abs(main.v0 - r.v1)) > SIDE_BY_SIDE_GAP * len);
     lines.push({ u, v: (main.v0 + main.v1) / 2, len, other });
   }
   return lines;
@@ -297,7 +304,8 @@ export function findYarn(image: RgbaImage, name: string, options: FindYarnOption
   let lines = perpendicularRuns(core, w, h, ax, Math.max(1, Math.min(w, h) / 200));
   if (lines.length < 8) throw new PhotoError(blank);
   const coreW = median(lines.map((l) => l.len));
-  if (lines.filter((l) => l.other).length > 0.15 * lines.length) throw new PhotoError(several);
+  // a second strand along most of the yarn (a fingertip or a skein's end beside part of it is left out later: neighbour-mask.ts)
+  if (lines.filter((l) => l.other).length > SECOND_STRAND_SHARE * lines.length) throw new PhotoError(several);
   // refine the axis with the line through the core centres (PCA is pulled by fuzz and ends)
   for (let pass = 0; pass < 2; pass++) {
     const line = fitCentreLine(lines, Math.max(2, 0.5 * coreW));

@@ -122,6 +122,17 @@ describe('photo bad input', () => {
     refuses(() => analyzeYarnPhoto(shifted, { name: 'pair.jpg' }), /pair\.jpg seems to show several yarns/);
   });
 
+  // (before, a coil 20 px beside the yarn and wider than it was measured as the yarn: core 90 px, period 117)
+  it.each([
+    ['a coil wider than the yarn, 20 px beside it', 20, 90],
+    ['a yarn half as thick, 20 px beside it', 20, 40],
+    ['a yarn as thick, 60 px beside it', 60, 80],
+  ])('refuses two strands side by side along the whole yarn: %s', (_name, gap, size) => {
+    const D = 80;
+    const { image } = syntheticYarnPhoto({ seed: 5, width: 1200, height: 800, coreDiameterPx: D, twistPeriodPx: 100, fuzzLength: 0.6, angleDeg: 8, neighbours: [{ kind: 'yarn', b: -(D / 2 + size / 2 + gap), size, color: [0.75, 0.4, 0.3] }] });
+    refuses(() => analyzeYarnPhoto(image, { name: 'coil.jpg' }), /coil\.jpg seems to show several yarns/);
+  });
+
   it('refuses a fully transparent PNG', () => {
     const clear = { width: 64, height: 48, data: new Uint8ClampedArray(64 * 48 * 4) };
     const image = decodePhotoFile(pngBytes(clear), 'clear.png');
