@@ -18,8 +18,11 @@ import { PhotoCancelledError, PhotoError } from './photo-error';
 import { powerOfTwo, premultipliedYarnColour, sampleTile, tileMaps, type TileLayout } from './photo-maps';
 import { cropImage, PhotoPyramid } from './photo-planes';
 import { removeNeighbours } from './neighbour-mask';
+import { periodicCore } from './periodic-core';
+import { firstWithCore, thresholdsAbove } from './threshold-candidates';
 import { findRepeatPeriod } from './repeat-period';
 import { alongTexture, coreWidthVariation, TEXTURED } from './band-measures';
+import { fuzzExtentRows, refineAngle } from './band-fit';
 import { photoQuality, type PhotoQuality } from './photo-quality';
 import { fittingHalfHeight, resampleBand, sourceFor, type Band, type BandGeometry } from './rotate-crop';
 import { planSeamlessTile } from './seamless-tile';
@@ -152,103 +155,6 @@ function blurRows(scale: number): number {
   return Math.max(2, Math.ceil(1.5 * scale) + 1);
 }
 
-/**
- * Refines the axis angle from the core's drift across the band: the band's rows are split
- * into chunks along the axis, each chunk's row profile is matched (least squares, sub-row)
- * against the whole band's profile, and a line through the shifts gives the residual slope.
- * Matching whole profiles is robust to a loop or a tuft that would move one edge of a chunk.
- */
-function refineAngle(band: Band, alpha: Float32Array, halfCoreRows: number): number | null {
-  const g = band.geometry;
-  const L = band.validEnd - band.validStart;
-  const chunks = Math.max(4, Math.min(16, Math.floor(L / Math.max(32, 4 * halfCoreRows))));
-  const tpl = rowProfile(alpha, band.width, band.height, band.validStart, band.validEnd);
-  const H = band.height;
-  const mid = H / 2;
-  const r0 = Math.max(0, Math.floor(mid - 2.5 * halfCoreRows));
-  const r1 = Math.min(H, Math.ceil(mid + 2.5 * halfCoreRows));
-  const maxShift = Math.max(2, Math.ceil(0.6 * halfCoreRows));
-  const pts: { u: number; v: number }[] = [];
-  for (let k = 0; k < chunks; k++) {
-    const c0 = band.validStart + Math.floor((k * L) / chunks);
-    const c1 = band.validStart + Math.floor(((k + 1) * L) / chunks);
-    const p = rowProfile(alpha, band.width, band.height, c0, c1);
-    const sse = (d: number): number => {
-      let s = 0;
-      for (let r = r0; r < r1; r++) {
-        const q = r - d;
-        const t = q >= 0 && q < H ? tpl[q] : 0;
-        s += (p[r] - t) * (p[r] - t);
-      }
-      return s;
-    };
-    let best = Infinity;
-    let bestD = 0;
-    for (let d = -maxShift; d <= maxShift; d++) {
-      const e = sse(d);
-      if (e < best) {
-        best = e;
-        bestD = d;
-      }
-    }
-    const ea = sse(bestD - 1);
-    const ec = sse(bestD + 1);
-    const den = ea - 2 * best + ec;
-    const off = den > 0 ? Math.max(-0.5, Math.min(0.5, (0.5 * (ea - ec)) / den)) : 0;
-    pts.push({ u: (c0 + c1) / 2, v: bestD + off });
-  }
-  if (pts.length < 3) return null;
-  // least squares, then once more without the worst outliers
-  let use = pts;
-  let b = 0;
-  for (let pass = 0; pass < 2; pass++) {
-    const n = use.length;
-    const su = use.reduce((s, q) => s + q.u, 0);
-    const sv = use.reduce((s, q) => s + q.v, 0);
-    const suu = use.reduce((s, q) => s + q.u * q.u, 0);
-    const suv = use.reduce((s, q) => s + q.u * q.v, 0);
-    const den = n * suu - su * su;
-    if (Math.abs(den) < 1e-9) return null;
-    b = (n * suv - su * sv) / den;
-    const a = (sv - b * su) / n;
-    const res = pts.map((q) => Math.abs(q.v - (a + b * q.u)));
-    const tol = Math.max(0.5, 2.5 * [...res].sort((x, y) => x - y)[res.length >> 1]);
-    const kept = pts.filter((_q, i) => res[i] <= tol);
-    if (kept.length < 3 || kept.length === use.length) break;
-    use = kept;
-  }
-  // rows run along +n: a drift b (rows per column) turns the axis by −atan(b)
-  const delta = (Math.atan(b) * 180) / Math.PI;
-  return Math.abs(delta) <= 3 ? g.angleDeg - delta : null;
-}
-
-/** Farthest row distance from the core centre where yarn (score ≥ T) is still found, per side, in band rows. */
-function fuzzExtentRows(band: Band, T: number, centerRow: number, minRows: number): number {
-  const { width, height, score } = band;
-  const frac = new Float64Array(height);
-  const c0 = band.validStart;
-  const c1 = band.validEnd;
-  for (let r = 0; r < height; r++) {
-    let n = 0;
-    for (let c = c0; c < c1; c++) if (score[r * width + c] >= T) n++;
-    frac[r] = n / Math.max(1, c1 - c0);
-  }
-  // clutter that passes T everywhere (background grain) sets a floor: the emptiest row's share;
-  // when even that row holds fuzz, the fuzz runs past the band and the whole band is kept
-  let floor = 1;
-  for (let r = 0; r < height; r++) floor = Math.min(floor, frac[r]);
-  if (floor > 0.004) return Math.min(centerRow, height - centerRow);
-  let reach = minRows;
-  for (const dir of [-1, 1]) {
-    for (let d = Math.ceil(minRows); ; d++) {
-      const r = Math.round(centerRow + dir * d - 0.5);
-      if (r < 0 || r >= height) break;
-      if (frac[r] - floor > 0.004) reach = Math.max(reach, d);
-    }
-  }
-  return reach;
-}
-
 export function analyzeYarnPhoto(image: RgbaImage, options: AnalyzeYarnPhotoOptions = {}): YarnPhotoResult {
   const name = options.name ?? 'the photo';
   checkOptions(options, image);
@@ -275,14 +181,25 @@ export function analyzeYarnPhoto(image: RgbaImage, options: AnalyzeYarnPhotoOpti
   const band1 = resampleBand(sourceFor(pyramid, s1), g1, loc.model, false);
   const levels1 = opacityLevels(band1, band1.height / 2 - 0.25 * coreW * s1, band1.height / 2 + 0.25 * coreW * s1, 64);
   const autoThreshold = bandThreshold(band1, levels1.floor);
-  const T = options.threshold ?? autoThreshold;
+  const manual = options.threshold !== undefined;
+  let T = options.threshold ?? autoThreshold;
   const beside1 = removeNeighbours(band1, T, band1.height / 2, coreW * s1);
   const cov1 = coverage(band1, levels1, T);
   // the refined angle is used from pass 2 on; over pass 1's length its drift is a fraction of a pixel
   const angle1 = options.angleDeg === undefined ? refineAngle(band1, cov1, (coreW / 2) * s1) : null;
-  const prof1 = rowProfile(cov1, band1.width, band1.height, band1.validStart, band1.validEnd);
-  const d1 = coreDiameterFromProfile(prof1, band1.validEnd - band1.validStart, band1.height / 2, (coreW / 2) * s1, blurRows(s1));
-  if (!d1) throw new PhotoError(`${name}: no solid yarn core found along the yarn (is the threshold ${T} too high?).`);
+  const measure1 = (t: number): CoreDiameter | null =>
+    coreDiameterFromProfile(rowProfile(t === T ? cov1 : coverage(band1, levels1, t), band1.width, band1.height, band1.validStart, band1.validEnd), band1.validEnd - band1.validStart, band1.height / 2, (coreW / 2) * s1, blurRows(s1));
+  let d1 = measure1(T);
+  // no core at Otsu's threshold: the further candidates, lowest first (threshold-candidates.ts)
+  const found = d1 || manual ? null : firstWithCore(thresholdsAbove(band1, T), measure1);
+  if (found) [T, d1] = [found.threshold, found.core];
+  if (!d1) {
+    throw new PhotoError(
+      manual
+        ? `${name}: no solid yarn core found along the yarn (is the threshold ${T} too high?).`
+        : `${name}: no solid yarn core found along the yarn at any threshold from ${T} up: is the photo blurred, or the yarn lost in its fuzz? Photograph it sharper, or set the threshold by hand.`,
+    );
+  }
   const coreRows1 = Math.max(2, d1.diameterRows);
   const extentRows = fuzzExtentRows(band1, T, d1.centerRow, coreRows1 / 2 + 2);
   progress(0.45, 'cropping to the fuzz');
@@ -325,13 +242,15 @@ export function analyzeYarnPhoto(image: RgbaImage, options: AnalyzeYarnPhotoOpti
 
   // Eq. 1–4 over as many whole periods as the band holds
   const levels2 = opacityLevels(band2, mid2 - 0.25 * coreRows2, mid2 + 0.25 * coreRows2, Math.max(32, P));
-  const cov2 = coverage(band2, levels2, T);
   const kP = Math.max(1, Math.floor(L2 / P));
   const span = Math.min(L2, Math.round(kP * P));
   const c0 = band2.validStart + Math.floor((L2 - span) / 2);
-  const prof2 = rowProfile(cov2, band2.width, band2.height, c0, c0 + span);
-  const d2: CoreDiameter | null = coreDiameterFromProfile(prof2, span, mid2, coreRows2 / 2, blurRows(s2));
+  const measure2 = (t: number): CoreDiameter | null => coreDiameterFromProfile(rowProfile(coverage(band2, levels2, t), band2.width, band2.height, c0, c0 + span), span, mid2, coreRows2 / 2, blurRows(s2));
+  const d2 = measure2(T);
   if (!d2) throw new PhotoError(`${name}: no solid yarn core found in the cropped band (is the threshold ${T} too high?).`);
+  // a halo as dense as the core passes T with it: the rows that repeat with the twist tell
+  const repeat = per.strength >= CLEAR_REPEAT ? periodicCore(lum, band2.width, band2.height, c0, c0 + span, P, d2.centerRow, d2.diameterRows) : null;
+  const cov2 = coverage(band2, levels2, T);
   progress(0.75, 'building the maps');
 
   // the tile: one period when the repeat is strong, else a few, cross-faded at the seam
@@ -374,6 +293,8 @@ export function analyzeYarnPhoto(image: RgbaImage, options: AnalyzeYarnPhotoOpti
     // the room the photo (or crop) leaves beside the core, where its edge held the band in
     roomBesideCorePx: half1 < wanted - 1 ? half1 - coreDiameterPx / 2 : null,
     neighbourShare: Math.max(beside1.removed, beside2.removed),
+    thresholdRaised: T !== autoThreshold && !manual ? { from: autoThreshold, to: T } : null,
+    repeatingCoreShare: repeat ? repeat.widthRows / d2.diameterRows : null,
   });
   const report: YarnPhotoReport = {
     width: W,
@@ -421,6 +342,9 @@ export function analyzeYarnPhoto(image: RgbaImage, options: AnalyzeYarnPhotoOpti
   progress(1, 'done');
   return { appearance, report, binarized, tile };
 }
+
+/** a repeat this clear (bouclé loops and slubs blur it) makes its rows a fair judge of the core (periodic-core.ts). */
+const CLEAR_REPEAT = 0.5;
 
 /** Automatic T: Otsu on the band's score histogram (yarn vs background in the band). */
 function bandThreshold(band: Band, floor: number): number {
