@@ -59,6 +59,15 @@ export function rowProfile(alpha: Float32Array, width: number, height: number, c
   return p;
 }
 
+/**
+ * The silhouette lies inside the first row, from the band's edge in, at this share of the profile's
+ * peak. Not half: on a dark ground a core's shaded rim reads as a shoulder at half its coverage
+ * (0.5–0.55 of a peak a highlight lifts past 1) with the real silhouette outside it.
+ */
+const SILHOUETTE_FLOOR = 0.3;
+/** a fall at least this share of the steepest, nearer the axis, is taken for the edge. */
+const INNER_FALL = 0.6;
+
 interface Side {
   edge: number;
   guide: number;
@@ -74,16 +83,26 @@ function steepestFall(p: Float64Array, c: number, dir: number, from: number, to:
   let bestK = -1;
   const lo = Math.max(0, Math.min(from, to));
   const hi = Math.min(H - 2, Math.max(from, to));
+  // [1 2 1]/4 smoothing keeps one noisy row from winning
+  const smoothed = (k: number): number => (fall(k - 1) === -Infinity ? fall(k) : fall(k - 1)) + 2 * fall(k) + (fall(k + 1) === -Infinity ? fall(k) : fall(k + 1));
   for (let k = lo; k <= hi; k++) {
     if ((k - c) * dir < 0) continue;
-    // [1 2 1]/4 smoothing keeps one noisy row from winning
-    const f = (fall(k - 1) === -Infinity ? fall(k) : fall(k - 1)) + 2 * fall(k) + (fall(k + 1) === -Infinity ? fall(k) : fall(k + 1));
+    const f = smoothed(k);
     if (f > best) {
       best = f;
       bestK = k;
     }
   }
   if (bestK < 0) return null;
+  // the innermost fall nearly as steep: the core's edge, not bouclé loops or a halo's rim beyond it
+  for (let k = dir > 0 ? lo : hi; best > 0 && (k - bestK) * dir < 0; k += dir) {
+    if ((k - c) * dir < 0) continue;
+    const f = smoothed(k);
+    if (f >= INNER_FALL * best && f >= smoothed(k - dir) && f >= smoothed(k + dir)) {
+      [best, bestK] = [f, k];
+      break;
+    }
+  }
   const sm = (k: number): number => {
     const f0 = fall(k);
     if (f0 === -Infinity) return best;
@@ -107,7 +126,7 @@ function side(p: Float64Array, c: number, dir: number, halfWidth: number, blurRo
   for (let r = 0; r < H; r++) peak = Math.max(peak, p[r]);
   // from the band's edge inward to the first row at half the peak: the silhouette lies inside
   let out = dir > 0 ? H - 1 : 0;
-  while ((out - c) * dir > 0 && p[out] < 0.5 * peak) out -= dir;
+  while ((out - c) * dir > 0 && p[out] < SILHOUETTE_FLOOR * peak) out -= dir;
   const pos = steepestFall(p, c, dir, Math.round(c + dir * 0.5 * halfWidth), out + 2 * dir);
   if (pos === null) return null;
   // the edge rows: blurRows rows centred on the steepest fall

@@ -37,7 +37,7 @@ describe('objects beside the yarn are left out', () => {
     const { r, truth } = analyse({ ...options, neighbours: [neighbour] });
     // the same measures as the photo without it
     expect(Math.abs(r.report.coreDiameterPx / alone.report.coreDiameterPx - 1), `core ${r.report.coreDiameterPx} px, alone ${alone.report.coreDiameterPx} px`).toBeLessThanOrEqual(0.02);
-    if (options.background !== 'dark') expect(Math.abs(r.report.coreDiameterPx / truth - 1)).toBeLessThanOrEqual(0.08);
+    expect(Math.abs(r.report.coreDiameterPx / truth - 1)).toBeLessThanOrEqual(0.08);
     expect(Math.abs(r.report.periodPx / alone.report.periodPx - 1)).toBeLessThanOrEqual(0.02);
     // the tile: as tall, and without the neighbour's colour
     expect(Math.abs(r.report.tileHeightPx / alone.report.tileHeightPx - 1), `tile ${r.report.tileHeightPx} px tall, alone ${alone.report.tileHeightPx} px`).toBeLessThanOrEqual(0.1);

@@ -60,3 +60,20 @@ describe('the grooves between plies on a dark background', () => {
     expect(seeThrough, `${seeThrough} see-through texels inside the core`).toBe(0);
   });
 });
+
+// A light yarn on a dark ground: the core's shaded rim reads as a shoulder at about half the
+// coverage, and the silhouette lies outside it (core-diameter.ts). Before, the edge was taken at
+// the shoulder: the core came out 14–18 % narrow with sparse fuzz (dense fuzz hid it).
+describe('a yarn with a dark rim on a dark ground', () => {
+  it.each([
+    ['cream, two plies', { yarnColor: [0.8, 0.75, 0.6] as [number, number, number] }],
+    ['cream, three plies', { yarnColor: [0.8, 0.75, 0.6] as [number, number, number], plies: 3 }],
+    ['cream, one ply, level', { yarnColor: [0.8, 0.75, 0.6] as [number, number, number], plies: 1, angleDeg: 0 }],
+    ['red, two plies', {}],
+    ['cream, a 40 px core', { yarnColor: [0.8, 0.75, 0.6] as [number, number, number], coreDiameterPx: 40 }],
+  ])('%s: the core within 3 %', (_name, change) => {
+    const photo = syntheticYarnPhoto({ seed: 5, width: 1200, height: 800, coreDiameterPx: 80, twistPeriodPx: 100, fuzzLength: 0.6, angleDeg: 8, background: 'dark', ...change });
+    const r = analyzeYarnPhoto(photo.image, {});
+    expect(Math.abs(r.report.coreDiameterPx / photo.truth.coreDiameterPx - 1), `core ${r.report.coreDiameterPx} px, truth ${photo.truth.coreDiameterPx}`).toBeLessThanOrEqual(0.03);
+  });
+});
