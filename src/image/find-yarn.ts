@@ -18,6 +18,9 @@ const SIDE_BY_SIDE_GAP = 0.2;
 /** on more than this share of the perpendicular lines. */
 const SECOND_STRAND_SHARE = 0.5;
 
+/** yarn over more of the photo than this, and no single strand in it: a fabric, a coil or a ball. */
+const FABRIC_SHARE = 0.35;
+
 /** The working copy holds about this many pixels (a 12 MP photo is box-averaged 5×5). */
 const WORK_PIXELS = 600_000;
 
@@ -300,7 +303,12 @@ export function findYarn(image: RgbaImage, name: string, options: FindYarnOption
     const t = (options.angleDeg * Math.PI) / 180;
     ax = { ...ax, ux: Math.cos(t), uy: -Math.sin(t) };
   }
-  const several = `${name} seems to show several yarns (or one strongly curved): photograph a single, straight piece of yarn.`;
+  // what it seems to show: yarn over much of the photo is a fabric, a coil or a ball, not strands side by side
+  const share = fgCount / mask.length;
+  const several =
+    share > FABRIC_SHARE
+      ? `${name} seems to show a fabric, a coil or a ball of yarn (yarn over ${Math.round(100 * share)} % of it), not one strand: photograph a single, straight piece of yarn across a plain background.`
+      : `${name} seems to show several yarns (or one strongly curved): photograph a single, straight piece of yarn.`;
   let lines = perpendicularRuns(core, w, h, ax, Math.max(1, Math.min(w, h) / 200));
   if (lines.length < 8) throw new PhotoError(blank);
   const coreW = median(lines.map((l) => l.len));

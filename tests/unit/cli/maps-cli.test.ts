@@ -70,6 +70,8 @@ describe('yarnlab maps', () => {
       [['maps', PHOTO], /maps needs --out <dir>/],
       [['maps', PHOTO, '--out', join(dir, 'x'), '--threshold', '300'], /--threshold must be a number from 0 to 255/],
       [['maps', PHOTO, '--out', join(dir, 'x'), '--px-per-mm', '0'], /--px-per-mm must be a positive number/],
+      // a photo of a knitted fabric, not of one strand: refused, saying what it seems to show
+      [['maps', join(import.meta.dirname, '../../fixtures/photos/knitted-jersey.jpg'), '--out', join(dir, 'x')], /knitted-jersey\.jpg seems to show a fabric, a coil or a ball of yarn/],
     ];
     for (const [args, pattern] of cases) {
       const { code, stderr } = await yarnlab(...args);

@@ -122,6 +122,18 @@ describe('photo bad input', () => {
     refuses(() => analyzeYarnPhoto(shifted, { name: 'pair.jpg' }), /pair\.jpg seems to show several yarns/);
   });
 
+  it('refuses a photo of a knitted fabric, saying it seems to show one', () => {
+    const bytes = readFileSync(join(import.meta.dirname, '../../fixtures/photos/knitted-jersey.jpg'));
+    refuses(() => analyzeYarnPhoto(decodePhotoFile(bytes, 'jersey.jpg'), { name: 'jersey.jpg' }), /^jersey\.jpg seems to show a fabric, a coil or a ball of yarn \(yarn over \d+ % of it\), not one strand/);
+  });
+
+  it('refuses a coil of rope (five strands side by side)', () => {
+    const D = 80;
+    const coil = [-2, -1, 1, 2].map((k) => ({ kind: 'yarn' as const, b: k * (D + 6), size: D, color: [0.75, 0.4, 0.3] as [number, number, number] }));
+    const { image } = syntheticYarnPhoto({ seed: 5, width: 1200, height: 800, coreDiameterPx: D, twistPeriodPx: 100, fuzzLength: 0.3, angleDeg: 8, neighbours: coil });
+    refuses(() => analyzeYarnPhoto(image, { name: 'coil.jpg' }), /^coil\.jpg seems to show (a fabric, a coil or a ball of yarn|several yarns)/);
+  });
+
   // (before, a coil 20 px beside the yarn and wider than it was measured as the yarn: core 90 px, period 117)
   it.each([
     ['a coil wider than the yarn, 20 px beside it', 20, 90],
