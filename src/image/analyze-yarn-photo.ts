@@ -197,7 +197,7 @@ export function analyzeYarnPhoto(image: RgbaImage, options: AnalyzeYarnPhotoOpti
     throw new PhotoError(
       manual
         ? `${name}: no solid yarn core found along the yarn (is the threshold ${T} too high?).`
-        : `${name}: no solid yarn core found along the yarn at any threshold from ${T} up: is the photo blurred, or the yarn lost in its fuzz? Photograph it sharper, or set the threshold by hand.`,
+        : `${name}: no solid yarn core found along the yarn at any threshold from ${T} up (is the photo blurred, or the yarn lost in its fuzz?); photograph it sharper or set the threshold by hand.`,
     );
   }
   const coreRows1 = Math.max(2, d1.diameterRows);
@@ -247,7 +247,7 @@ export function analyzeYarnPhoto(image: RgbaImage, options: AnalyzeYarnPhotoOpti
   const c0 = band2.validStart + Math.floor((L2 - span) / 2);
   const measure2 = (t: number): CoreDiameter | null => coreDiameterFromProfile(rowProfile(coverage(band2, levels2, t), band2.width, band2.height, c0, c0 + span), span, mid2, coreRows2 / 2, blurRows(s2));
   const d2 = measure2(T);
-  if (!d2) throw new PhotoError(`${name}: no solid yarn core found in the cropped band (is the threshold ${T} too high?).`);
+  if (!d2) throw new PhotoError(`${name}: no solid yarn core found in the cropped band${manual ? ` (is the threshold ${T} too high?)` : ' (is the photo blurred, or the yarn lost in its fuzz?)'}.`);
   // a halo as dense as the core passes T with it: the rows that repeat with the twist tell
   const repeat = per.strength >= CLEAR_REPEAT ? periodicCore(lum, band2.width, band2.height, c0, c0 + span, P, d2.centerRow, d2.diameterRows) : null;
   const cov2 = coverage(band2, levels2, T);
