@@ -1,4 +1,5 @@
 import { cardinalMatrix } from '../loops/cardinal';
+import { PairList } from './pair-list';
 import { SpatialHash } from './spatial-hash';
 
 /**
@@ -118,8 +119,7 @@ const REACH = 1.5;
 /** Pairs of samples within `reach` of each other that may touch: of different yarns, or of one yarn far apart along it. */
 function nearPairs(strands: readonly ContactStrand[], samples: SampleTable, pos: Float64Array, hash: SpatialHash, reach: number, neighbourAlong: number): Uint32Array {
   hash.build(pos, reach);
-  let out = new Uint32Array(1 << 12);
-  let used = 0;
+  const out = new PairList(1 << 11);
   const r2 = reach * reach;
   const n = samples.strand.length;
   const keys = new Int32Array(27);
@@ -142,17 +142,11 @@ function nearPairs(strands: readonly ContactStrand[], samples: SampleTable, pos:
         const dy = y - pos[3 * j + 1];
         const dz = z - pos[3 * j + 2];
         if (dx * dx + dy * dy + dz * dz >= r2) continue;
-        if (used + 2 > out.length) {
-          const grown = new Uint32Array(2 * out.length);
-          grown.set(out);
-          out = grown;
-        }
-        out[used++] = i;
-        out[used++] = j;
+        out.push(i, j);
       }
     }
   }
-  return out.subarray(0, used);
+  return out.view();
 }
 
 /** Give every point of a class the sum of its class's moves and hits. */

@@ -1,4 +1,5 @@
 import { hermitePoint } from '../../loops/hermite';
+import { PairList } from '../pair-list';
 import { SpatialHash } from '../spatial-hash';
 import type { KeyPoint, WeftTrajectory } from './segment-filling';
 import type { WovenCells } from './woven-cells';
@@ -230,8 +231,7 @@ function moveKey(key: KeyPoint, home: { x: number; y: number; z: number }, push:
  * active samples is listed once.
  */
 function activePairs(samples: MovingSamples, pos: Float64Array, other: Pick<FixedSamples, 'pos' | 'weft' | 'along'>, hash: SpatialHash, reach: number, radius: readonly number[], active: Uint8Array, same: boolean): Uint32Array {
-  let out = new Uint32Array(1 << 16);
-  let used = 0;
+  const out = new PairList(1 << 15);
   const keys = new Int32Array(27);
   // a slot two of the 27 cells share is visited once: stamped with the sample that last visited it
   const stamp = new Int32Array(hash.start.length).fill(-1);
@@ -248,17 +248,11 @@ function activePairs(samples: MovingSamples, pos: Float64Array, other: Pick<Fixe
         if (same && active[j] && j <= i) continue;
         if (other.weft[j] === w && Math.abs(other.along[j] - samples.along[i]) <= ALONG * 2 * radius[w]) continue;
         if (!within(pos, i, other.pos, j, reach)) continue;
-        if (used + 2 > out.length) {
-          const grown = new Uint32Array(2 * out.length);
-          grown.set(out);
-          out = grown;
-        }
-        out[used++] = i;
-        out[used++] = j;
+        out.push(i, j);
       }
     }
   }
-  return out.subarray(0, used);
+  return out.view();
 }
 
 function within(a: Float64Array, i: number, b: Float64Array, j: number, reach: number): boolean {
