@@ -1,7 +1,7 @@
 import { encode as encodeJpeg } from 'jpeg-js';
 import type { RgbaImage } from '../../src/yarn/appearance';
 
-/* The finish of a synthetic photo: lens softness and the JPEG round trip. */
+/* The finish of a synthetic photo: lens softness, defocus and camera shake, and the JPEG round trip. */
 
 /** In-place horizontal [1 2 1]/4 blur of a linear RGB buffer (edges clamped). */
 export function blurRows121(buf: Float32Array, W: number, H: number): void {
@@ -30,5 +30,41 @@ export function encodeJpegBytes(img: RgbaImage, quality: number): Uint8Array {
     return new Uint8Array(out.data.buffer, out.data.byteOffset, out.data.byteLength);
   } finally {
     if (shim) delete g.Buffer;
+  }
+}
+
+/**
+ * Defocus (a Gaussian of σ `defocusPx`, as three box blurs each way) and camera shake (a box
+ * `motionPx` long along the photo's x), in place on a linear RGB buffer, edges clamped.
+ */
+export function defocusAndShake(buf: Float32Array, W: number, H: number, defocusPx: number, motionPx: number): void {
+  if (defocusPx > 0) {
+    // three boxes of width w have the variance of a Gaussian of σ when w² = 12σ²/3 + 1
+    const r = Math.max(1, Math.round((Math.sqrt(4 * defocusPx * defocusPx + 1) - 1) / 2));
+    for (let pass = 0; pass < 3; pass++) {
+      boxAlong(buf, W, H, r, true);
+      boxAlong(buf, W, H, r, false);
+    }
+  }
+  if (motionPx >= 1) boxAlong(buf, W, H, Math.round(motionPx / 2), true);
+}
+
+/** A box of 2r + 1 along rows (`alongX`) or columns, running sums. */
+function boxAlong(buf: Float32Array, W: number, H: number, r: number, alongX: boolean): void {
+  const n = alongX ? W : H;
+  const lines = alongX ? H : W;
+  const step = alongX ? 3 : 3 * W;
+  const line = new Float32Array(n * 3);
+  for (let l = 0; l < lines; l++) {
+    const o = alongX ? l * W * 3 : l * 3;
+    for (let i = 0; i < n; i++) for (let c = 0; c < 3; c++) line[i * 3 + c] = buf[o + i * step + c];
+    for (let c = 0; c < 3; c++) {
+      let sum = 0;
+      for (let i = -r; i <= r; i++) sum += line[Math.min(n - 1, Math.max(0, i)) * 3 + c];
+      for (let i = 0; i < n; i++) {
+        buf[o + i * step + c] = sum / (2 * r + 1);
+        sum += line[Math.min(n - 1, i + r + 1) * 3 + c] - line[Math.max(0, i - r) * 3 + c];
+      }
+    }
   }
 }

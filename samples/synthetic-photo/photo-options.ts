@@ -35,6 +35,10 @@ export interface SyntheticYarnPhotoOptions {
   noise: number;
   /** null: no JPEG round trip; else 1–100. */
   jpegQuality: number | null;
+  /** defocus: a Gaussian blur of this σ, px (0: sharp, but for the lens's own slight softness). */
+  defocusPx: number;
+  /** camera shake: a blur this long along the photo's x, px. */
+  motionBlurPx: number;
   /** objects beside the yarn, drawn behind it (neighbours.ts): another yarn, a coil, a finger. */
   neighbours: Neighbour[];
 }
@@ -60,6 +64,8 @@ export const SYNTHETIC_PHOTO_DEFAULTS: SyntheticYarnPhotoOptions = {
   lightingGradient: 0.35,
   noise: 3,
   jpegQuality: null,
+  defocusPx: 0,
+  motionBlurPx: 0,
   neighbours: [],
 };
 
@@ -169,6 +175,8 @@ export function validate(o: SyntheticYarnPhotoOptions): void {
   num('lightingGradient', 0, 1);
   num('noise', 0, 64);
   if (o.jpegQuality !== null) num('jpegQuality', 1, 100);
+  num('defocusPx', 0, 32);
+  num('motionBlurPx', 0, 64);
   if (!Array.isArray(o.neighbours)) fail('neighbours', o.neighbours, 'an array');
   o.neighbours.forEach((n, i) => {
     if (n.kind !== 'yarn' && n.kind !== 'blob') fail(`neighbours[${i}].kind`, n.kind, '"yarn" or "blob"');

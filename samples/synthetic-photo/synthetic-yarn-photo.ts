@@ -29,7 +29,7 @@ import { makeGrainTile, makeOctaves } from './background-grain';
 import { LOOP_MAX_HEIGHT, drawLoops } from './boucle-loops';
 import { buildCoreTile } from './core-tile';
 import { drawHairs } from './hairs';
-import { blurRows121, encodeJpegBytes } from './photo-finish';
+import { blurRows121, defocusAndShake, encodeJpegBytes } from './photo-finish';
 import { LIGHT_PHOTO, LIN_TO_SRGB, layerRng, srgbToLinear, type Rgb } from './photo-light';
 import { DARK_BACKGROUND, LIGHT_BACKGROUND, SYNTHETIC_PHOTO_DEFAULTS, validate, type SyntheticYarnPhoto, type SyntheticYarnPhotoOptions, type SyntheticYarnPhotoTruth } from './photo-options';
 import { neighbourLayer } from './neighbours';
@@ -260,6 +260,7 @@ export function syntheticYarnPhoto(options: Partial<SyntheticYarnPhotoOptions> =
   // a touch of lens softness, as in any phone photo: separable [1 2 1]/4 blur (the vertical
   // half is folded into the pass below)
   blurRows121(buf, W, H);
+  defocusAndShake(buf, W, H, o.defocusPx, o.motionBlurPx);
 
   // uneven illumination (vignette + linear ramp), sRGB, sensor noise, clamp
   const lrng = layerRng(o.seed, 5);

@@ -77,3 +77,23 @@ describe('a yarn with a dark rim on a dark ground', () => {
     expect(Math.abs(r.report.coreDiameterPx / photo.truth.coreDiameterPx - 1), `core ${r.report.coreDiameterPx} px, truth ${photo.truth.coreDiameterPx}`).toBeLessThanOrEqual(0.03);
   });
 });
+
+// Item 6's blur conditions: a phone that did not quite focus, or moved. Core within ±8 %, period
+// within ±5 % (the issue's limits where the fuzz is visible).
+describe('defocus and camera shake', () => {
+  it.each([
+    ['defocus σ 2 px', { defocusPx: 2 }],
+    ['defocus σ 4 px', { defocusPx: 4 }],
+    ['defocus σ 8 px (a tenth of the core)', { defocusPx: 8 }],
+    ['defocus σ 3 px on a dark ground', { defocusPx: 3, background: 'dark' as const }],
+    ['shake 8 px along the yarn', { motionBlurPx: 8 }],
+    ['shake 20 px along the yarn', { motionBlurPx: 20 }],
+    ['shake 12 px across a yarn at 60°', { motionBlurPx: 12, angleDeg: 60 }],
+  ])('%s', (_name, change) => {
+    const photo = syntheticYarnPhoto({ seed: 7, width: 1200, height: 800, coreDiameterPx: 70, twistPeriodPx: 100, fuzzLength: 0.6, angleDeg: 10, ...change });
+    const r = analyzeYarnPhoto(photo.image, {});
+    expect(Math.abs(r.report.coreDiameterPx / photo.truth.coreDiameterPx - 1), `core ${r.report.coreDiameterPx} px`).toBeLessThanOrEqual(0.08);
+    expect(Math.abs(r.report.periodPx / photo.truth.periodPx - 1), `period ${r.report.periodPx} px`).toBeLessThanOrEqual(0.05);
+    expect(r.report.quality.verdict).not.toBe('poor');
+  });
+});

@@ -293,10 +293,30 @@ describe('syntheticYarnPhoto', () => {
     expect(changedCore).toBe(0);
   });
 
+  it('defocus softens the core\'s edge; camera shake blurs along x only', () => {
+    const sharp = syntheticYarnPhoto({ ...SMALL, angleDeg: 0 });
+    const soft = syntheticYarnPhoto({ ...SMALL, angleDeg: 0, defocusPx: 4 });
+    const shaken = syntheticYarnPhoto({ ...SMALL, angleDeg: 90, motionBlurPx: 16 });
+    const upright = syntheticYarnPhoto({ ...SMALL, angleDeg: 90 });
+    // the steepest step in green down the middle column (a horizontal yarn's edges) and along the middle row (an upright one's)
+    const steepest = (img: typeof sharp.image, alongX: boolean): number => {
+      let best = 0;
+      const n = alongX ? img.width : img.height;
+      for (let i = 1; i < n; i++) {
+        const [x0, y0, x1, y1] = alongX ? [i - 1, img.height >> 1, i, img.height >> 1] : [img.width >> 1, i - 1, img.width >> 1, i];
+        best = Math.max(best, Math.abs(px(img, x1, y1)[1] - px(img, x0, y0)[1]));
+      }
+      return best;
+    };
+    expect(steepest(soft.image, false)).toBeLessThan(0.5 * steepest(sharp.image, false));
+    expect(steepest(shaken.image, true)).toBeLessThan(0.5 * steepest(upright.image, true));
+  });
+
   it('rejects an out-of-range option with a sentence naming it', () => {
     expect(() => syntheticYarnPhoto({ plies: 5 })).toThrow(/option plies is 5 but must be an integer from 1 to 4/);
     expect(() => syntheticYarnPhoto({ fuzzLength: 4 })).toThrow(/fuzzLength/);
     expect(() => syntheticYarnPhoto({ jpegQuality: 0 })).toThrow(/jpegQuality/);
+    expect(() => syntheticYarnPhoto({ defocusPx: -1 })).toThrow(/defocusPx/);
     expect(() => syntheticYarnPhoto({ neighbours: [{ kind: 'yarn', b: 0, size: -1, color: [0, 0, 0] }] })).toThrow(/neighbours\[0\]/);
   });
 });
