@@ -1,6 +1,7 @@
 import type { Rng } from '../../src/image/prng';
 import { srgbToLinear, type Rgb } from './photo-light';
 import type { SyntheticYarnPhotoOptions } from './photo-options';
+import { capsuleCoverage } from './stroke-layer';
 
 /** The core of a synthetic photo: one seamless tile, one twist period long, of helical plies. */
 
@@ -39,12 +40,7 @@ function splatTile(
   for (let y = ya; y <= yb; y++) {
     const py = y + 0.5 - y0;
     for (let x = xa; x <= xb; x++) {
-      const px = x + 0.5 - x0;
-      let t = (px * dx + py * dy) / dd;
-      t = t < 0 ? 0 : t > 1 ? 1 : t;
-      const ex = px - t * dx;
-      const ey = py - t * dy;
-      let c = edge - Math.sqrt(ex * ex + ey * ey);
+      let c = capsuleCoverage(x + 0.5 - x0, py, dx, dy, dd, edge);
       if (c <= 0) continue;
       if (c > 1) c = 1;
       c *= alpha;

@@ -5,6 +5,18 @@ import type { Rgb } from './photo-light';
  * (so its joints are not counted twice), then composited "over" in linear colour.
  */
 
+/**
+ * How much of a pixel centred (px, py) from a segment's start an anti-aliased capsule covers: the
+ * segment runs (dx, dy) (dd its squared length), `edge` is half its width + ½ px. Above 1: inside.
+ */
+export function capsuleCoverage(px: number, py: number, dx: number, dy: number, dd: number, edge: number): number {
+  let t = (px * dx + py * dy) / dd;
+  t = t < 0 ? 0 : t > 1 ? 1 : t;
+  const ex = px - t * dx;
+  const ey = py - t * dy;
+  return edge - Math.sqrt(ex * ex + ey * ey);
+}
+
 export class StrokeLayer {
   private readonly cov: Float32Array;
   private readonly shade: Float32Array;
@@ -37,12 +49,7 @@ export class StrokeLayer {
     for (let y = ya; y <= yb; y++) {
       const py = y + 0.5 - y0;
       for (let x = xa; x <= xb; x++) {
-        const px = x + 0.5 - x0;
-        let t = (px * dx + py * dy) / dd;
-        t = t < 0 ? 0 : t > 1 ? 1 : t;
-        const ex = px - t * dx;
-        const ey = py - t * dy;
-        let c = edge - Math.sqrt(ex * ex + ey * ey);
+        let c = capsuleCoverage(x + 0.5 - x0, py, dx, dy, dd, edge);
         if (c <= 0) continue;
         if (c > wMax) c = wMax;
         c *= alpha;
