@@ -1,13 +1,20 @@
 import { FLOAT_OFFSET, type KeyPoint, type WeftTrajectory } from './segment-filling';
 
+/** A run passes over what lies within OVER picks of it, further than AWAY ends from its own ends. */
+const OVER = 0.3;
+const AWAY = 0.6;
+
 /**
  * A float leaves its pick below it and arrives above it (segment-filling.ts floatRoute), so that
  * within a row the float leaving a gap passes the one arriving in it; a float between rows leaves
  * and arrives towards the other row. But another weft may pass through that same gap on that same
  * side of the pick — turning back there (a return or step), or diving to or rising from its own
  * float: then the float's end moves to the other side of its pick, when nothing lies there, and
- * the keys between its ends follow (they stay on the straight run from end to end).
+ * the keys between its ends follow (they stay on the straight run from end to end) — unless that
+ * would lay its run over another weft's turn or float end where it did not lie before. A float
+ * straight down one end whose two ends both move runs along the pick on that side instead.
  */
+
 export function dodgeTurns(trajectories: readonly WeftTrajectory[]): void {
   // what passes through each gap between picks, by weft and where across (ends)
   const gaps = new Map<number, Array<{ weft: number; x: number; key: KeyPoint }>>();
@@ -20,23 +27,42 @@ export function dodgeTurns(trajectories: readonly WeftTrajectory[]): void {
     const list = gaps.get(Math.floor(y)) ?? [];
     list.splice(list.findIndex((o) => o.key === key), 1);
   };
-  const floatEnds: Array<{ weft: number; end: KeyPoint; crossing: KeyPoint }> = [];
+  const floatEnds: Array<{ weft: number; end: KeyPoint; crossing: KeyPoint; far: KeyPoint }> = [];
   trajectories.forEach((t, weft) => {
     t.keys.forEach((k, i) => {
       if (k.kind === 'return' || k.kind === 'step') add(weft, k.x, k.y, k);
       const crossing = [t.keys[i - 1], t.keys[i + 1]].find((q): q is KeyPoint => q !== undefined && q.kind === 'crossing');
       if (!k.back || k.z > 0 || crossing === undefined || Math.abs(Math.abs(k.y - crossing.y) - FLOAT_OFFSET) > 1e-9) return;
       add(weft, (k.x + crossing.x) / 2, k.y, k);
-      floatEnds.push({ weft, end: k, crossing });
+      // the float's other end
+      const step = t.keys[i - 1] === crossing ? 1 : -1;
+      let f = i;
+      while (t.keys[f + step]?.back) f += step;
+      floatEnds.push({ weft, end: k, crossing, far: t.keys[f] });
     });
   });
   // something of another weft in the gap between these two ends, at pick y
   const taken = (weft: number, x: number, y: number, self: KeyPoint): boolean => (gaps.get(Math.floor(y)) ?? []).some((o) => o.weft !== weft && o.key !== self && Math.abs(o.x - x) < 0.6);
   const target = new Map<KeyPoint, number>();
-  for (const { weft, end, crossing } of floatEnds) {
+  // whether moving the end would lay the float's run (straight from this end to its far one)
+  // over another weft's turn or float end away from its own ends, where it did not lie before:
+  // that weft's dive would then cross the run at its level
+  const runsInto = (weft: number, end: KeyPoint, far: KeyPoint, other: number): boolean => {
+    const yFar = target.get(far) ?? far.y;
+    const [lo, hi] = [Math.min(end.x, far.x) + AWAY, Math.max(end.x, far.x) - AWAY];
+    const yAt = (yEnd: number, x: number): number => (far.x === end.x ? yEnd : yEnd + ((x - end.x) / (far.x - end.x)) * (yFar - yEnd));
+    for (const list of gaps.values()) {
+      for (const o of list) {
+        if (o.weft === weft || o.x < lo || o.x > hi) continue;
+        if (Math.abs(yAt(other, o.x) - o.key.y) < OVER && Math.abs(yAt(end.y, o.x) - o.key.y) >= OVER) return true;
+      }
+    }
+    return false;
+  };
+  for (const { weft, end, crossing, far } of floatEnds) {
     const x = (end.x + crossing.x) / 2;
     const other = 2 * crossing.y - end.y;
-    if (!taken(weft, x, end.y, end) || taken(weft, x, other, end)) continue;
+    if (!taken(weft, x, end.y, end) || taken(weft, x, other, end) || runsInto(weft, end, far, other)) continue;
     remove(end, end.y);
     add(weft, x, other, end);
     target.set(end, other);
@@ -50,8 +76,20 @@ export function dodgeTurns(trajectories: readonly WeftTrajectory[]): void {
       const [first, last] = [keys[a], keys[b]];
       const yFirst = target.get(first) ?? first.y;
       const yLast = target.get(last) ?? last.y;
-      // (a float straight down one end keeps its two ends apart)
-      if ((yFirst !== first.y || yLast !== last.y) && !(first.x === last.x && Math.abs(yFirst - yLast) < 1e-9)) moveEnds(keys, a, b, yFirst, yLast);
+      if (yFirst === first.y && yLast === last.y) {
+        a = b;
+        continue;
+      }
+      if (first.x === last.x && Math.abs(yFirst - yLast) < 1e-9) {
+        // a float straight down one end, both of whose ends moved to one side: it runs along that
+        // side of the pick instead, its ends a quarter end either side of the end it passes behind
+        if (b === a + 1) {
+          first.x += 0.25 * Math.sign(keys[a - 1].x - first.x);
+          last.x += 0.25 * Math.sign(keys[b + 1].x - last.x);
+          first.y = yFirst;
+          last.y = yLast;
+        }
+      } else moveEnds(keys, a, b, yFirst, yLast);
       a = b;
     }
   });

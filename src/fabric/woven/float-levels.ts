@@ -7,8 +7,10 @@ import type { WovenDims } from './woven-geometry';
  * from beside its crossing, just behind the cloth, to its level one thread in, runs there, and
  * rises again (segment-filling.ts floatRoute). Where two floats' paths come within
  * OVERLAP × (r1 + r2) of each other on the cloth's plane:
- *  - a float whose run passes over the deeper half of a much shorter float's dive (the short one
- *    floats over a few cells inside the long one's span) lies behind the short one's whole depth;
+ *  - a float whose run passes over the deeper half of another weft's float's dive, that one's run
+ *    not over its own, lies behind that one's whole depth (whichever is longer: the run of the
+ *    other would cross its level there); for two floats of one weft only when the other is much
+ *    shorter (it floats over a few cells inside the long one's span);
  *  - otherwise, where a run passes over the other's dive or run, the two lie on different levels
  *    (the same weft's floats in neighbouring rows come that near where one arrives and the next
  *    leaves: making each the deeper would stack a cloth's rows a level a row);
@@ -49,7 +51,9 @@ export function assignFloatLevels(trajectories: readonly WeftTrajectory[], dims:
     // (i < j: b is the longer)
     const bOverA = near(b.inner, a.deepDives);
     const aOverB = near(a.inner, b.deepDives);
-    if (bOverA && !aOverB && a.length < NESTED * b.length) deeperThan[j].push(i);
+    const otherWeft = a.weft !== b.weft;
+    if (bOverA && !aOverB && (otherWeft || a.length < NESTED * b.length)) deeperThan[j].push(i);
+    else if (aOverB && !bOverA && otherWeft) deeperThan[i].push(j);
     else if (bOverA || aOverB || near(a.inner, b.inner ? [b.inner] : [])) {
       differ[i].push(j);
       differ[j].push(i);

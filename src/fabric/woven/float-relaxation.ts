@@ -35,11 +35,18 @@ const STALL = 4;
 /** each pass moves a point this many times its averaged push (over-relaxation). */
 const STEP = 1.5;
 /** how far an auxiliary point may move from where the layout put it: picks, ends, and (on the cloth) crimp heights. */
-export const MAX_SHIFT = 0.45;
-const MAX_SHIFT_X = 0.4;
+export const MAX_SHIFT = 0.55;
+const MAX_SHIFT_X = 0.5;
 const MAX_SHIFT_Z = 0.5;
 /** how much further off the cloth than its level a float point may go, in float levels. */
 const MAX_DEPTH = 2;
+/**
+ * Two moving wefts that pass through each other in one gap — both climbing from their floats to
+ * neighbouring crossings, from opposite sides — lie side by side there, and a push along their
+ * separation only slides them along the gap. Each push also leans this much (× the distance) off
+ * the cloth for the deeper of the two, and towards it for the other, so one passes behind.
+ */
+const DEPTH_LEAN = 0.5;
 /** samples of one weft closer than this along it, in (r1 + r2), are neighbours along it, never a contact. */
 const ALONG = 2.5;
 /** a key that moves less than this (threads, or crimp heights) in a pass stands still: its samples rest. */
@@ -102,7 +109,8 @@ export function relaxAuxiliaryPoints(trajectories: WeftTrajectory[], cells: Wove
     push.fill(0);
     hits.fill(0);
     let worst = Infinity;
-    const contact = (i: number, qx: number, qy: number, qz: number, sum: number, share: number, clearance: number): void => {
+    // lean: the push's tilt in z, × the distance (DEPTH_LEAN); the distance itself is the true one
+    const contact = (i: number, qx: number, qy: number, qz: number, sum: number, share: number, clearance: number, lean = 0): void => {
       const dx = pos[3 * i] - qx;
       const dy = pos[3 * i + 1] - qy;
       const dz = pos[3 * i + 2] - qz;
@@ -113,15 +121,19 @@ export function relaxAuxiliaryPoints(trajectories: WeftTrajectory[], cells: Wove
       worst = Math.min(worst, d / sum);
       if (d < TOUCHING * sum) touched[i] = 1;
       if (d < 1e-9) return; // coincident: no direction to push in (the neighbours' pushes part them)
-      const k = (share * (target - d)) / d;
-      spread(samples, i, offsets, movable, k * dx, k * dy, k * dz, push, hits);
+      const lz = dz + lean * d;
+      const k = (share * (target - d)) / Math.hypot(dx, dy, lz);
+      spread(samples, i, offsets, movable, k * dx, k * dy, k * lz, push, hits);
     };
     for (let e = 0; e < pairs.length; e += 2) {
       const i = pairs[e];
       const j = pairs[e + 1];
       const sum = radius[samples.weft[i]] + radius[samples.weft[j]];
-      contact(i, pos[3 * j], pos[3 * j + 1], pos[3 * j + 2], sum, 0.5, CLEARANCE);
-      contact(j, pos[3 * i], pos[3 * i + 1], pos[3 * i + 2], sum, 0.5, CLEARANCE);
+      // (the deeper one, or on a tie the first weft, leans back: −z is off the cloth at the back)
+      const iDeeper = pos[3 * i + 2] < pos[3 * j + 2] || (pos[3 * i + 2] === pos[3 * j + 2] && samples.weft[i] < samples.weft[j]);
+      const lean = iDeeper ? -DEPTH_LEAN : DEPTH_LEAN;
+      contact(i, pos[3 * j], pos[3 * j + 1], pos[3 * j + 2], sum, 0.5, CLEARANCE, lean);
+      contact(j, pos[3 * i], pos[3 * i + 1], pos[3 * i + 2], sum, 0.5, CLEARANCE, -lean);
     }
     // against what stands still (a warp, a weft between two crossings) the weft moves the whole
     // way, to touching: next to a crossing it lies on that warp, and a margin would push for ever

@@ -4,7 +4,8 @@
  * nearer the cloth than the long one; neighbouring rows' floats of one weft do not stack a level
  * a row; a float's keys between its ends stay on the straight run from end to end, its ends
  * FLOAT_OFFSET off their picks; and a float end leaves a gap where another weft turns back for
- * the other side of its pick when that side is free.
+ * the other side of its pick when that side is free, unless its run would then pass over another
+ * weft's turn or float end.
  */
 import { describe, expect, it } from 'vitest';
 import { parseSpec } from '../../../../src/fabric/spec';
@@ -113,14 +114,31 @@ describe('float ends', () => {
     const ends = trajectories.flatMap((t, w) => floatsOf(t).flatMap(({ P, keys, Q }) => [{ w, x: (keys[0].x + P.x) / 2, gap: Math.floor(keys[0].y) }, { w, x: (keys[keys.length - 1].x + Q.x) / 2, gap: Math.floor(keys[keys.length - 1].y) }]));
     const turnIn = (w: number, x: number, gap: number): boolean => turns.some((o) => o.w !== w && o.gap === gap && Math.abs(o.x - x) < 0.6);
     const free = (w: number, x: number, gap: number): boolean => !turnIn(w, x, gap) && !ends.some((o) => o.w !== w && o.gap === gap && Math.abs(o.x - x) < 0.6);
+    // …unless its run, straight from the other side to its far end, would then pass over another
+    // weft's turn or float end (within 0.3 picks, 0.6 ends or more from its own ends) that it did not pass before
+    const marks: Array<{ w: number; x: number; y: number }> = [];
+    trajectories.forEach((t, w) => {
+      for (const k of t.keys) if (k.kind === 'return' || k.kind === 'step') marks.push({ w, x: k.x, y: k.y });
+      for (const { P, keys, Q } of floatsOf(t)) {
+        for (const [end, crossing] of [[keys[0], P], [keys[keys.length - 1], Q]] as const) if (end.z <= 0) marks.push({ w, x: (end.x + crossing.x) / 2, y: end.y });
+      }
+    });
+    const passesOver = (w: number, end: KeyPoint, far: KeyPoint, y: number): boolean =>
+      marks.some((o) => {
+        if (o.w === w || o.x < Math.min(end.x, far.x) + 0.6 || o.x > Math.max(end.x, far.x) - 0.6) return false;
+        const at = (y0: number): number => y0 + ((o.x - end.x) / (far.x - end.x)) * (far.y - y0);
+        return Math.abs(at(y) - o.y) < 0.3 && Math.abs(at(end.y) - o.y) >= 0.3;
+      });
     trajectories.forEach((t, w) => {
       for (const { P, keys, Q } of floatsOf(t)) {
         for (const [end, crossing] of [[keys[0], P], [keys[keys.length - 1], Q]] as const) {
-          if (end.z > 0 || end.x === (keys[0] === end ? keys[keys.length - 1] : keys[0]).x) continue;
+          const far = keys[0] === end ? keys[keys.length - 1] : keys[0];
+          if (end.z > 0 || end.x === far.x) continue;
           const x = (end.x + crossing.x) / 2;
           const here = Math.floor(end.y);
           const there = Math.floor(2 * crossing.y - end.y);
-          expect(turnIn(w, x, here) && free(w, x, there), `float end (${end.x}, ${end.y}) of weft ${w} beside a turn`).toBe(false);
+          if (!(turnIn(w, x, here) && free(w, x, there))) continue;
+          expect(passesOver(w, end, far, 2 * crossing.y - end.y), `float end (${end.x}, ${end.y}) of weft ${w} beside a turn`).toBe(true);
         }
       }
     });

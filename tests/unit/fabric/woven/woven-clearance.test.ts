@@ -21,7 +21,7 @@ import { readWif } from '../../../../src/fabric/woven/wif/wif-draft';
 import { REGISTERED_APPEARANCES, appearanceById } from '../../../../src/image/appearance-registry';
 import { buildFabric, releaseFabric } from '../../../../src/image/registered-build';
 import { minClearance } from '../yarn-clearance';
-import { presetsDoc, patternDoc } from './woven-docs';
+import { presetsDoc, patternDoc, rectanglePatterns } from './woven-docs';
 
 const mesh = { samplesPerLoop: 96, radialSegments: 3 };
 const MIN_RATIO = 0.9;
@@ -63,26 +63,6 @@ describe('two weft yarns (1 mm tubes) in stripes', () => {
   });
 });
 
-/** Seeded patterns of overlapping rectangles: `count` of them, W × H up to the given sizes, regions b… taking `weaves`. */
-function rectanglePatterns(seed: number, count: number, maxW: number, maxH: number, rectangles: number): string[][] {
-  const rnd = (): number => (seed = (seed * 1103515245 + 12345) % 2147483648) / 2147483648;
-  const out: string[][] = [];
-  for (let n = 0; n < count; n++) {
-    const W = 8 + Math.floor(rnd() * (maxW - 7));
-    const H = 6 + Math.floor(rnd() * (maxH - 5));
-    const k = 2 + Math.floor(rnd() * 3);
-    const g = Array.from({ length: H }, () => Array<string>(W).fill('a'));
-    for (let r = 0; r < rectangles; r++) {
-      const [x0, y0] = [Math.floor(rnd() * W), Math.floor(rnd() * H)];
-      const [w, h] = [1 + Math.floor((rnd() * W) / 2), 1 + Math.floor((rnd() * H) / 2)];
-      const c = 'abcd'[1 + Math.floor(rnd() * (k - 1))];
-      for (let y = y0; y < Math.min(H, y0 + h); y++) for (let x = x0; x < Math.min(W, x0 + w); x++) g[y][x] = c;
-    }
-    out.push(g.map((row) => row.join('')));
-  }
-  return out;
-}
-
 describe('segment filling', () => {
   it('the preset (ground, disc, and a band in two places)', () => {
     expectClear(segmentFillingDocument());
@@ -112,19 +92,30 @@ describe('segment filling', () => {
     expectClear(patternDoc(rows as string[], (i as number) % 2 === 0 ? {} : { b: 'twill 2/1', c: 'satin 5/2' }));
   });
 
-  // KNOWN DEFECTS, issue 10: seeded rectangle patterns still below 0.9 × (r1 + r2) after the
-  // relaxation. Of 240 patterns up to 20 × 18 with four rectangles (seeds 7919·k, k = 1…8, plain /
-  // twill and satin mixes) five measure 0.41–0.81, all where two wefts change sides in one gap
-  // beside a narrow region: one weft's float rises to its crossing past the end where the other's
-  // float rises to its own (their dives cross, both climbing to the cloth), or a float behind a
-  // one-cell region passes the dive of that region's weft. Two more from the 12 × 16 seeds measure
-  // 0.85–0.89. Kept measuring: `it.fails` turns red the day one clears, and then its marker goes.
-  it.fails.each([
+  // Two wefts changing sides in one gap beside a narrow region: these five measured 0.41–0.85
+  // before the float ends held back from other wefts' turns (float-ends.ts), floats of different
+  // wefts nested whichever is longer (float-levels.ts) and the relaxation leaned one of two wefts
+  // passing through each other off the cloth (float-relaxation.ts DEPTH_LEAN).
+  it.each([
     ['a column of the ground between two stacked rectangles', ['aaaaaaaaa', 'aaaaaaaaa', 'aaaaaaaaa', 'aaaaaaaaa', 'aabbbbaaa', 'aabbbbaaa', 'aaaaaaaaa', 'aaaaaabbb', 'aaaaaabbb', 'aaaaaabbb', 'aaaaaabbb', 'aaaaaabbb', 'aaaaaabbb', 'aaaaaabbb', 'bbbaaabbb', 'bbbaaabbb'], {}],
     ['a two-end column beside a one-end column, twill and satin', ['aaaaddddddaaaaa', 'bbbaaaaaaaaaaaa', 'aaaaaaaaaaaaccc', 'aaaaaaaaaaaaccc', 'aaaaaaaaaaaaccc', 'aaaaaaaaaaaaaaa', 'aaaaaaaaaaaaaaa', 'aaaaaaaaaaabbcc', 'aaaaaaaaaaabbcc', 'aaaaaaaaaaaaaaa'], { b: 'twill 2/1', c: 'satin 5/2' }],
-    ['two floats rising to neighbouring ends of one pick from opposite sides (0.41)', ['aaaaaaaa', 'aaaaaaaa', 'aaaaaaaa', 'aaaaaaaa', 'aaaaaaaa', 'aaabbbaa', 'aaabbbaa', 'aaabbbaa', 'aaabbbaa', 'aacbbbbb', 'aacbbbac', 'aacaaaaa'], { b: 'satin 5/2', c: 'twill 2/2' }],
-    ['a float behind a one-cell region, beside that region\'s dive (0.51)', ['aaaaaaaaaa', 'aaaaaaaaaa', 'aaaaaabbbb', 'aaaaaabbbb', 'aaaaaabbbb', 'aaaaaabbbb', 'aabaaabbbb', 'aabaaaaaab', 'aaaabaaaaa', 'aaaabaaaaa', 'aaaabaaaaa'], {}],
-    ['a one-end column beside a two-end one at the bottom edge (0.55)', ['aaaaaaaaaaaaaaaa', 'aaaaaaaaaaaaaaaa', 'aaaaaaaaaaaaaaaa', 'aaaaaaaaaaaaaaaa', 'aaaaaaaaaaaaaaaa', 'aaaaaaaaaaaaaaaa', 'aaaaaaaaaaaaaaaa', 'aaaaaaaaaaaaaaab', 'aaaaaaaaaaaaaaab', 'aaaabbbbaaaaaaab', 'aaacbbbbcccaaaab', 'aaacbbbbcccaaaab'], {}],
+    ['two floats rising to neighbouring ends of one pick from opposite sides', ['aaaaaaaa', 'aaaaaaaa', 'aaaaaaaa', 'aaaaaaaa', 'aaaaaaaa', 'aaabbbaa', 'aaabbbaa', 'aaabbbaa', 'aaabbbaa', 'aacbbbbb', 'aacbbbac', 'aacaaaaa'], { b: 'satin 5/2', c: 'twill 2/2' }],
+    ['a float behind a one-cell region, beside that region\'s dive', ['aaaaaaaaaa', 'aaaaaaaaaa', 'aaaaaabbbb', 'aaaaaabbbb', 'aaaaaabbbb', 'aaaaaabbbb', 'aabaaabbbb', 'aabaaaaaab', 'aaaabaaaaa', 'aaaabaaaaa', 'aaaabaaaaa'], {}],
+    ['a one-end column beside a two-end one at the bottom edge', ['aaaaaaaaaaaaaaaa', 'aaaaaaaaaaaaaaaa', 'aaaaaaaaaaaaaaaa', 'aaaaaaaaaaaaaaaa', 'aaaaaaaaaaaaaaaa', 'aaaaaaaaaaaaaaaa', 'aaaaaaaaaaaaaaaa', 'aaaaaaaaaaaaaaab', 'aaaaaaaaaaaaaaab', 'aaaabbbbaaaaaaab', 'aaacbbbbcccaaaab', 'aaacbbbbcccaaaab'], {}],
+  ])('%s', (_name, rows, weaves) => {
+    expectClear(patternDoc(rows as string[], weaves as Record<string, string>));
+  });
+
+  // KNOWN DEFECTS, issue 10: of 1,080 seeded rectangle patterns up to 28 × 26 (npx tsx
+  // scripts/woven-clearance-scan.ts) seven still measure below 0.9 × (r1 + r2) after the
+  // relaxation (before the changes above: 21, the worst 0.27).
+  // Each is two wefts interlocked like chain links in one pick, each float's dive under the
+  // other's run, so no float level parts them: they need the routing to pick the other gap.
+  // Kept measuring: `it.fails` turns red the day one clears, and then its marker goes.
+  it.fails.each([
+    ['two wefts rising from below into one gap, each under the other\'s first end (0.45)', ['aaaaaaaaaaaaa', 'aaaaaaaaaaaaa', 'aaaaaaaadddaa', 'aaaaaaaadddcc', 'aaaaaaaadddcc', 'dddaacccdddcc', 'aaaaaaaaaaccc', 'aaaaaaaaaaccc', 'aaaaaaaaaaccc', 'aaaaaaaaaaaaa', 'aaaaaaaaaaaaa', 'aaaaaaaaaaaad', 'aaaaaaaaaaaaa', 'aaaaaaaaaaaaa'], { b: 'twill 2/1', c: 'satin 5/2' }],
+    ['two floats leaving one region\'s row from opposite sides (0.73)', ['aaaaaaaaaaaa', 'aaaaaaaaaaaa', 'aaaaaaaaaaaa', 'aaaaaaaaaaaa', 'aaaaaaaaaaaa', 'aaaaaaaaaaaa', 'aaaaaaaaaaaa', 'aaaaacccccca', 'aaaaacccccca', 'aaaaacccccca', 'aaaaacccccca', 'aaaaacccccca', 'aabbbaaaaaaa', 'aabbbaaaaaaa', 'aabbbaaaaaaa', 'aaaaaacccaaa', 'aaaaaacccaaa', 'aaaaaacccaaa', 'aaaaaacccaaa'], {}],
+    ['a one-pick band above a two-pick one, floats past both (0.82)', ['aaaaaaaaaaaaaaaaaa', 'aaaaaaaaaaaaaaaaaa', 'aaaaaaaaaaaabbbbba', 'aaaaaaaaaaaaaaaaaa', 'aaaaaaaaaaaaaaaaaa', 'aaaaaaaaaaaaaaaaaa', 'aaaaaaaaaaaaaaaaaa', 'aaaaaaaaaaaaaaaaaa', 'aaaaaaaabbbbaaaaaa', 'aaabbaaabbbbaaaaab'], {}],
   ])('%s', (_name, rows, weaves) => {
     expectClear(patternDoc(rows as string[], weaves as Record<string, string>));
   });

@@ -29,3 +29,23 @@ export function patternDoc(rows: string[], weaves: Record<string, string> = {}):
     regions: { rows, key: Object.fromEntries(symbols.map((s) => [s, { yarn: `y-${s}`, weave: weaves[s] ?? 'plain' }])) },
   };
 }
+
+/** Seeded patterns of overlapping rectangles: `count` of them, W × H up to the given sizes, regions b… taking `weaves`. */
+export function rectanglePatterns(seed: number, count: number, maxW: number, maxH: number, rectangles: number): string[][] {
+  const rnd = (): number => (seed = (seed * 1103515245 + 12345) % 2147483648) / 2147483648;
+  const out: string[][] = [];
+  for (let n = 0; n < count; n++) {
+    const W = 8 + Math.floor(rnd() * (maxW - 7));
+    const H = 6 + Math.floor(rnd() * (maxH - 5));
+    const k = 2 + Math.floor(rnd() * 3);
+    const g = Array.from({ length: H }, () => Array<string>(W).fill('a'));
+    for (let r = 0; r < rectangles; r++) {
+      const [x0, y0] = [Math.floor(rnd() * W), Math.floor(rnd() * H)];
+      const [w, h] = [1 + Math.floor((rnd() * W) / 2), 1 + Math.floor((rnd() * H) / 2)];
+      const c = 'abcd'[1 + Math.floor(rnd() * (k - 1))];
+      for (let y = y0; y < Math.min(H, y0 + h); y++) for (let x = x0; x < Math.min(W, x0 + w); x++) g[y][x] = c;
+    }
+    out.push(g.map((row) => row.join('')));
+  }
+  return out;
+}
