@@ -51,8 +51,10 @@ export function dodgeTurns(trajectories: readonly WeftTrajectory[]): void {
     const yFar = target.get(far) ?? far.y;
     const [lo, hi] = [Math.min(end.x, far.x) + AWAY, Math.max(end.x, far.x) - AWAY];
     const yAt = (yEnd: number, x: number): number => (far.x === end.x ? yEnd : yEnd + ((x - end.x) / (far.x - end.x)) * (yFar - yEnd));
-    for (const list of gaps.values()) {
-      for (const o of list) {
+    // (an entry lies in the gap of its key's pick or, moved, the next one: the run after the move passes only these)
+    const [yLo, yHi] = [Math.min(other, yFar) - OVER, Math.max(other, yFar) + OVER];
+    for (let g = Math.floor(yLo) - 1; g <= Math.floor(yHi) + 1; g++) {
+      for (const o of gaps.get(g) ?? []) {
         if (o.weft === weft || o.x < lo || o.x > hi) continue;
         if (Math.abs(yAt(other, o.x) - o.key.y) < OVER && Math.abs(yAt(end.y, o.x) - o.key.y) >= OVER) return true;
       }

@@ -89,6 +89,8 @@ export function relaxAuxiliaryPoints(trajectories: WeftTrajectory[], cells: Wove
   const active = new Uint8Array(n);
   const layout = new Layout(trajectories, dims, samples, ranges, rangeOf, offsets);
   layout.evaluate(pos, movedSince);
+  // (one per hash, kept between the searches: each search clears its own)
+  const stamps = [new Int32Array(hash.start.length), new Int32Array(fixedHash.start.length)];
   let pairs: Uint32Array = new Uint32Array(0);
   let fixedNear: Uint32Array = new Uint32Array(0);
   let recheck = false;
@@ -103,8 +105,8 @@ export function relaxAuxiliaryPoints(trajectories: WeftTrajectory[], cells: Wove
       touched.fill(0);
       movedSince.fill(0);
       hash.build(pos, reach);
-      pairs = activePairs(samples, pos, { pos, weft: samples.weft, along: samples.along }, hash, reach, radius, active, true);
-      fixedNear = activePairs(samples, pos, fixed, fixedHash, reach, radius, active, false);
+      pairs = activePairs(samples, pos, { pos, weft: samples.weft, along: samples.along }, hash, reach, radius, active, true, stamps[0]);
+      fixedNear = activePairs(samples, pos, fixed, fixedHash, reach, radius, active, false, stamps[1]);
     }
     push.fill(0);
     hits.fill(0);
@@ -159,7 +161,7 @@ export function relaxAuxiliaryPoints(trajectories: WeftTrajectory[], cells: Wove
       for (let k = 0; k < t.keys.length; k++) {
         const p = offsets[w] + k;
         if (hits[p] === 0) continue;
-        if (moveKey(t.keys[k], home[w][k], push.subarray(3 * p, 3 * p + 3), STEP / hits[p], dims, t.cls) < STILL) continue;
+        if (moveKey(t.keys[k], home[w][k], push, 3 * p, STEP / hits[p], dims, t.cls) < STILL) continue;
         moved[p] = 1;
         movedSince[p] = 1;
         anyMoved = true;
@@ -220,19 +222,19 @@ class Layout {
   }
 }
 
-/** Move a key by a push in mm, within its bounds (MAX_SHIFT…): a float point only further off the cloth. Returns how far it moved, in threads. */
-function moveKey(key: KeyPoint, home: { x: number; y: number; z: number }, push: Float64Array, scale: number, dims: WovenDims, cls: number): number {
+/** Move a key by a push in mm (push[o…o + 2]), within its bounds (MAX_SHIFT…): a float point only further off the cloth. Returns how far it moved, in threads. */
+function moveKey(key: KeyPoint, home: { x: number; y: number; z: number }, push: Float64Array, o: number, scale: number, dims: WovenDims, cls: number): number {
   const clamp = (v: number, lo: number, hi: number): number => Math.min(hi, Math.max(lo, v));
   const [x, y, z] = [key.x, key.y, key.z];
-  key.x = clamp(key.x + (scale * push[0]) / dims.sx, home.x - MAX_SHIFT_X, home.x + MAX_SHIFT_X);
-  key.y = clamp(key.y + (scale * push[1]) / dims.sy, home.y - MAX_SHIFT, home.y + MAX_SHIFT);
+  key.x = clamp(key.x + (scale * push[o]) / dims.sx, home.x - MAX_SHIFT_X, home.x + MAX_SHIFT_X);
+  key.y = clamp(key.y + (scale * push[o + 1]) / dims.sy, home.y - MAX_SHIFT, home.y + MAX_SHIFT);
   if (key.back) {
     const side = Math.sign(key.z);
-    const depth = Math.abs(key.z) + (side * scale * push[2]) / dims.zBackStep;
+    const depth = Math.abs(key.z) + (side * scale * push[o + 2]) / dims.zBackStep;
     key.z = side * clamp(depth, Math.abs(home.z), Math.abs(home.z) + MAX_DEPTH);
   } else {
     const h = crimp(dims.rWarp, dims.classRadius[cls]).hWeft;
-    key.z = clamp(key.z + (scale * push[2]) / h, home.z - MAX_SHIFT_Z, home.z + MAX_SHIFT_Z);
+    key.z = clamp(key.z + (scale * push[o + 2]) / h, home.z - MAX_SHIFT_Z, home.z + MAX_SHIFT_Z);
   }
   return Math.max(Math.abs(key.x - x), Math.abs(key.y - y), Math.abs(key.z - z));
 }
@@ -240,13 +242,13 @@ function moveKey(key: KeyPoint, home: { x: number; y: number; z: number }, push:
 /**
  * Pairs (active moving sample i, sample j of `other`) within `reach`, but for a weft's own
  * samples near it along it; `other` being the moving samples themselves (`same`), a pair of two
- * active samples is listed once.
+ * active samples is listed once. `stamp`: one slot per hash table slot (overwritten).
  */
-function activePairs(samples: MovingSamples, pos: Float64Array, other: Pick<FixedSamples, 'pos' | 'weft' | 'along'>, hash: SpatialHash, reach: number, radius: readonly number[], active: Uint8Array, same: boolean): Uint32Array {
+function activePairs(samples: MovingSamples, pos: Float64Array, other: Pick<FixedSamples, 'pos' | 'weft' | 'along'>, hash: SpatialHash, reach: number, radius: readonly number[], active: Uint8Array, same: boolean, stamp: Int32Array): Uint32Array {
   const out = new PairList(1 << 15);
   const keys = new Int32Array(27);
   // a slot two of the 27 cells share is visited once: stamped with the sample that last visited it
-  const stamp = new Int32Array(hash.start.length).fill(-1);
+  stamp.fill(-1);
   for (let i = 0; i < samples.weft.length; i++) {
     if (!active[i]) continue;
     const w = samples.weft[i];

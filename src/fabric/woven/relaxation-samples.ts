@@ -87,6 +87,8 @@ export function relaxationSamples(trajectories: readonly WeftTrajectory[], movab
     fixed.along.push(along);
   };
   for (const p of pending) {
+    // a segment whose Bézier hull (a Hermite segment lies in it) meets no cell near a moving sample keeps nothing
+    if (!near.meetsHull(p.points, p.tangents, p.k)) continue;
     let along = p.arc;
     hermitePoint(p.points, p.tangents, p.k, 0, prev);
     for (let s = 0; s <= (p.withEnd ? p.count : p.count - 1); s++) {
@@ -171,6 +173,19 @@ class NearMask {
         for (let b = Math.max(0, cy - 1); b <= Math.min(this.ny - 1, cy + 1); b++) for (let a = Math.max(0, cx - 1); a <= Math.min(this.nx - 1, cx + 1); a++) this.grid[b * this.nx + a] = 1;
       }
     }
+  }
+
+  /** Whether the plane box round Hermite segment k's Bézier control points (P0, P0 + T0/3, P1 − T1/3, P1) meets a near cell. */
+  meetsHull(points: Float64Array, tangents: Float64Array, k: number): boolean {
+    const b = Math.min(k + 1, points.length / 3 - 1);
+    const [ax, ay, bx, by] = [points[3 * k], points[3 * k + 1], points[3 * b], points[3 * b + 1]];
+    const [cx, cy, dx, dy] = [ax + tangents[3 * k] / 3, ay + tangents[3 * k + 1] / 3, bx - tangents[3 * b] / 3, by - tangents[3 * b + 1] / 3];
+    const ix0 = Math.max(0, Math.floor((Math.min(ax, bx, cx, dx) - this.x0) / this.cell));
+    const ix1 = Math.min(this.nx - 1, Math.floor((Math.max(ax, bx, cx, dx) - this.x0) / this.cell));
+    const iy0 = Math.max(0, Math.floor((Math.min(ay, by, cy, dy) - this.y0) / this.cell));
+    const iy1 = Math.min(this.ny - 1, Math.floor((Math.max(ay, by, cy, dy) - this.y0) / this.cell));
+    for (let iy = iy0; iy <= iy1; iy++) for (let ix = ix0; ix <= ix1; ix++) if (this.grid[iy * this.nx + ix] === 1) return true;
+    return false;
   }
 
   has(x: number, y: number): boolean {
