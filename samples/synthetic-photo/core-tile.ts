@@ -81,7 +81,6 @@ export function buildCoreTile(o: SyntheticYarnPhotoOptions, rng: Rng, L: Rgb): C
   // balanced plied yarn where the ply twist partly undoes the singles twist
   const m = 2;
   const dphA = (m - 1) / P;
-  const dphArc = m * dsArc;
   const plyAngle = Math.atan(Math.abs(dsArc) / dsA);
   const nFib = Math.max(6, Math.round((P * Math.sin(plyAngle)) / (m * 2.6)));
   const fibTone = new Float32Array(nFib);
@@ -91,7 +90,7 @@ export function buildCoreTile(o: SyntheticYarnPhotoOptions, rng: Rng, L: Rgb): C
   for (let j = 1; j <= 5; j++) mot.push({ j, amp: (0.06 * rng.range(0.4, 1)) / Math.sqrt(j), ph: rng.next(), kb: rng.range(-3, 3) });
 
   const haze = Math.min(1, o.fuzzLength / 2.2); // fuzzy yarns hide their ply grooves under fibres
-  const groove = (k === 1 ? 0.25 : 0.55) * (1 - 0.5 * haze);
+  const groove = o.grooveDepth ?? (k === 1 ? 0.25 : 0.55) * (1 - 0.5 * haze);
   const tiltAmt = (k === 1 ? 0.4 : 0.8) * (1 - 0.4 * haze);
   const sheen = 0.05 + 0.07 * haze;
   const H: Rgb = [L[0], L[1], L[2] + 1];
@@ -107,17 +106,20 @@ export function buildCoreTile(o: SyntheticYarnPhotoOptions, rng: Rng, L: Rgb): C
     const v = Math.max(-0.999, Math.min(0.999, b / R));
     const theta = Math.asin(v);
     const cz = Math.sqrt(1 - v * v);
+    // (on a braid's far half the strands run the other way)
+    const dsArcRow = o.braid && v < 0 ? -dsArc : dsArc;
+    const dphArcRow = m * dsArcRow;
     // surface tangents: along a, and along the circumference (b, z) = R(sin θ, cos θ)
     const tb = cz;
     const tz = -v;
     let esA = dsA;
-    let esB = dsArc * tb;
-    let esZ = dsArc * tz;
+    let esB = dsArcRow * tb;
+    let esZ = dsArcRow * tz;
     const esN = Math.hypot(esA, esB, esZ);
     esA /= esN;
     esB /= esN;
     esZ /= esN;
-    let tA = -dphArc;
+    let tA = -dphArcRow;
     let tB = dphA * tb;
     let tZ = dphA * tz;
     const tN = Math.hypot(tA, tB, tZ);
@@ -132,7 +134,9 @@ export function buildCoreTile(o: SyntheticYarnPhotoOptions, rng: Rng, L: Rgb): C
     // Kajiya–Kay sheen along the fibres
     const th = tA * H[0] + tB * H[1] + tZ * H[2];
     const sp = sheen * Math.pow(Math.sqrt(Math.max(0, 1 - th * th)), 30) * Math.sqrt(cz);
-    const sTheta = (sigma * k * theta) / (2 * Math.PI);
+    // (a braid: the far half's strands lean the other way, a chevron at the axis; s stays
+    // continuous across it, so the tile is still seamless and repeats every P)
+    const sTheta = (sigma * k * (o.braid ? Math.abs(theta) : theta)) / (2 * Math.PI);
     for (let i = 0; i < na; i++) {
       const t = (i + 0.5) / na; // a / P
       const s = sTheta + t;

@@ -9,8 +9,15 @@ export interface SyntheticYarnPhotoOptions {
   height: number;
   /** true core diameter, px. */
   coreDiameterPx: number;
-  /** 1–4 plies twisted into the core. */
+  /** 1–4 plies twisted into the core (the strands of a braid). */
   plies: number;
+  /**
+   * false: plies twisted round the axis (a plied yarn, a twisted rope); true: a braid — the strands
+   * of each half of the visible face lean the other way, meeting at the axis in chevrons.
+   */
+  braid: boolean;
+  /** how dark the grooves between plies or strands are, 0–0.95 (a rope's or braid's deep shade); null: from the plies and the fuzz. */
+  grooveDepth: number | null;
   /** repeat period along the axis, px: the ply pattern repeats exactly every twistPeriodPx. */
   twistPeriodPx: number;
   /** hair length cap as a multiple of the core diameter, 0–3 (0 = no hairs). */
@@ -52,6 +59,8 @@ export const SYNTHETIC_PHOTO_DEFAULTS: SyntheticYarnPhotoOptions = {
   height: 1200,
   coreDiameterPx: 90,
   plies: 2,
+  braid: false,
+  grooveDepth: null,
   twistPeriodPx: 110,
   fuzzLength: 0.6,
   fuzzDensity: 40,
@@ -163,6 +172,8 @@ export function validate(o: SyntheticYarnPhotoOptions): void {
   // up to the photo's smaller side: a frame-filling macro shot, the fuzz cut off
   num('coreDiameterPx', 4, Math.min(o.width, o.height));
   int('plies', 1, 4);
+  if (typeof o.braid !== 'boolean') fail('braid', o.braid, 'true or false');
+  if (o.grooveDepth !== null) num('grooveDepth', 0, 0.95);
   num('twistPeriodPx', 8, 4096);
   num('fuzzLength', 0, 3);
   num('fuzzDensity', 0, 2000);

@@ -11,11 +11,13 @@
  *
  * Item 3: grooves are not holes. On a dark background the shaded groove between plies is as dark
  * as the background and falls under T; the opacity map is still opaque everywhere inside the
- * core (before: 6–11 % of the core's texels were see-through, down to alpha 0).
+ * core (before: 6–11 % of the core's texels were see-through, down to alpha 0). So is a braid's or
+ * a 3-strand rope's, whose grooves are nearly black on either ground (grooveDepth 0.9–0.95).
  */
 import { describe, expect, it } from 'vitest';
 import { analyzeYarnPhoto } from '../../../src/image/analyze-yarn-photo';
 import { syntheticYarnPhoto, type SyntheticYarnPhotoOptions } from '../../../samples/synthetic-photo/synthetic-yarn-photo';
+import { seeThroughInCore } from './see-through';
 
 type Case = Partial<SyntheticYarnPhotoOptions> & { id: string; crop?: { x: number; y: number; width: number; height: number } };
 
@@ -51,13 +53,24 @@ describe('the grooves between plies on a dark background', () => {
   ] as const)('%s: the core is opaque in the opacity map', (_name, plies, fuzzLength) => {
     const photo = syntheticYarnPhoto({ seed: 3, width: 900, height: 600, coreDiameterPx: 80, plies, twistPeriodPx: 100, fuzzLength, angleDeg: 5, background: 'dark', yarnColor: [0.8, 0.7, 0.5] });
     const r = analyzeYarnPhoto(photo.image, {});
-    const { width, height, data } = r.tile;
-    const radius = (r.report.coreRatio * height) / 2;
-    let seeThrough = 0;
-    let rows = 0;
-    for (let y = Math.ceil(height / 2 - 0.9 * radius); y <= Math.floor(height / 2 + 0.9 * radius); y++, rows++) for (let x = 0; x < width; x++) if (data[(y * width + x) * 4 + 3] < 250) seeThrough++;
-    expect(rows).toBeGreaterThan(0.5 * height * r.report.coreRatio);
-    expect(seeThrough, `${seeThrough} see-through texels inside the core`).toBe(0);
+    const { texels, rows } = seeThroughInCore(r);
+    expect(rows).toBeGreaterThan(0.5 * r.tile.height * r.report.coreRatio);
+    expect(texels, `${texels} see-through texels inside the core`).toBe(0);
+  });
+});
+
+describe('braids and 3-strand ropes with deep grooves', () => {
+  it.each([
+    ['a 3-strand rope on a light ground', { plies: 3, grooveDepth: 0.95 }],
+    ['a 3-strand rope on a dark ground', { plies: 3, grooveDepth: 0.95, background: 'dark' as const }],
+    ['a 4-strand braid on a light ground', { plies: 4, braid: true, grooveDepth: 0.9 }],
+    ['a 3-strand braid on a dark ground', { plies: 3, braid: true, grooveDepth: 0.95, background: 'dark' as const }],
+  ])('%s: core within 8 %, period within 5 %, opaque between its edges', (_name, change) => {
+    const photo = syntheticYarnPhoto({ seed: 8, width: 1200, height: 800, coreDiameterPx: 80, twistPeriodPx: 120, fuzzLength: 0.5, angleDeg: 7, ...change });
+    const r = analyzeYarnPhoto(photo.image, {});
+    expect(Math.abs(r.report.coreDiameterPx / photo.truth.coreDiameterPx - 1), `core ${r.report.coreDiameterPx} px`).toBeLessThanOrEqual(0.08);
+    expect(Math.abs(r.report.periodPx / photo.truth.periodPx - 1), `period ${r.report.periodPx} px`).toBeLessThanOrEqual(0.05);
+    expect(seeThroughInCore(r).texels, 'see-through texels inside the core').toBe(0);
   });
 });
 

@@ -193,6 +193,7 @@ describe('syntheticYarnPhoto', () => {
       { angleDeg: 25, twistPeriodPx: 47.5, plies: 3 },
       { angleDeg: -30, twistPeriodPx: 64, plies: 1, background: 'dark', backgroundColor: undefined, yarnColor: [0.85, 0.8, 0.7] },
       { angleDeg: 10, twistPeriodPx: 56, plies: 4, fuzzLength: 1.5, fuzzDensity: 100 },
+      { angleDeg: 5, twistPeriodPx: 60, plies: 3, braid: true, grooveDepth: 0.9 },
     ];
     for (const c of cases) {
       const { image, truth } = syntheticYarnPhoto({ ...SMALL, ...c });
@@ -317,6 +318,8 @@ describe('syntheticYarnPhoto', () => {
     expect(() => syntheticYarnPhoto({ fuzzLength: 4 })).toThrow(/fuzzLength/);
     expect(() => syntheticYarnPhoto({ jpegQuality: 0 })).toThrow(/jpegQuality/);
     expect(() => syntheticYarnPhoto({ defocusPx: -1 })).toThrow(/defocusPx/);
+    expect(() => syntheticYarnPhoto({ grooveDepth: 1 })).toThrow(/option grooveDepth is 1 but must be a number from 0 to 0.95/);
+    expect(() => syntheticYarnPhoto({ braid: 'yes' as unknown as boolean })).toThrow(/option braid is "yes" but must be true or false/);
     expect(() => syntheticYarnPhoto({ neighbours: [{ kind: 'yarn', b: 0, size: -1, color: [0, 0, 0] }] })).toThrow(/neighbours\[0\]/);
   });
 });
