@@ -18,12 +18,12 @@ import { PhotoCancelledError, PhotoError } from './photo-error';
 import { powerOfTwo, premultipliedYarnColour, sampleTile, tileMaps, type TileLayout } from './photo-maps';
 import { cropImage, PhotoPyramid } from './photo-planes';
 import { removeNeighbours } from './neighbour-mask';
-import { periodicCore } from './periodic-core';
-import { firstWithCore, thresholdsAbove } from './threshold-candidates';
+import { periodicCore, type PeriodicCore } from './periodic-core';
+import { firstWithCore, repeatMatch, thresholdsAbove } from './threshold-candidates';
 import { findRepeatPeriod } from './repeat-period';
 import { alongTexture, coreWidthVariation, TEXTURED } from './band-measures';
 import { fuzzExtentRows, refineAngle } from './band-fit';
-import { photoQuality, type PhotoQuality } from './photo-quality';
+import { HALO_SHARE, photoQuality, type PhotoQuality } from './photo-quality';
 import { fittingHalfHeight, resampleBand, sourceFor, type Band, type BandGeometry } from './rotate-crop';
 import { planSeamlessTile } from './seamless-tile';
 import { binarize, coverage, opacityLevels, opaqueCore, softOpacity } from './yarn-opacity';
@@ -246,10 +246,21 @@ export function analyzeYarnPhoto(image: RgbaImage, options: AnalyzeYarnPhotoOpti
   const span = Math.min(L2, Math.round(kP * P));
   const c0 = band2.validStart + Math.floor((L2 - span) / 2);
   const measure2 = (t: number): CoreDiameter | null => coreDiameterFromProfile(rowProfile(coverage(band2, levels2, t), band2.width, band2.height, c0, c0 + span), span, mid2, coreRows2 / 2, blurRows(s2));
-  const d2 = measure2(T);
+  let d2 = measure2(T);
   if (!d2) throw new PhotoError(`${name}: no solid yarn core found in the cropped band${manual ? ` (is the threshold ${T} too high?)` : ' (is the photo blurred, or the yarn lost in its fuzz?)'}.`);
-  // a halo as dense as the core passes T with it: the rows that repeat with the twist tell
-  const repeat = per.strength >= CLEAR_REPEAT ? periodicCore(lum, band2.width, band2.height, c0, c0 + span, P, d2.centerRow, d2.diameterRows) : null;
+  // a halo as dense as the core passes T with it: the rows that repeat with the twist tell, and
+  // an automatic T goes up to the lowest candidate that keeps about those rows (threshold-candidates.ts)
+  const repeatAt = (d: CoreDiameter): PeriodicCore | null => (per.strength >= CLEAR_REPEAT ? periodicCore(lum, band2.width, band2.height, c0, c0 + span, P, d.centerRow, d.diameterRows) : null);
+  let repeat = repeatAt(d2);
+  let haloShare: number | null = null;
+  if (!manual && repeat && repeat.widthRows < HALO_SHARE * d2.diameterRows) {
+    const kept = repeatMatch(thresholdsAbove(band2, T), measure2, repeat.widthRows);
+    if (kept) {
+      haloShare = repeat.widthRows / d2.diameterRows;
+      [T, d2] = [kept.threshold, kept.core];
+      repeat = repeatAt(d2);
+    }
+  }
   const cov2 = coverage(band2, levels2, T);
   progress(0.75, 'building the maps');
 
@@ -293,7 +304,7 @@ export function analyzeYarnPhoto(image: RgbaImage, options: AnalyzeYarnPhotoOpti
     // the room the photo (or crop) leaves beside the core, where its edge held the band in
     roomBesideCorePx: half1 < wanted - 1 ? half1 - coreDiameterPx / 2 : null,
     neighbourShare: Math.max(beside1.removed, beside2.removed),
-    thresholdRaised: T !== autoThreshold && !manual ? { from: autoThreshold, to: T } : null,
+    thresholdRaised: T !== autoThreshold && !manual ? { from: autoThreshold, to: T, halo: haloShare } : null,
     repeatingCoreShare: repeat ? repeat.widthRows / d2.diameterRows : null,
   });
   const report: YarnPhotoReport = {

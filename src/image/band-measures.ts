@@ -21,15 +21,24 @@ export function alongTexture(lum: Float32Array, band: Band, mid: number, coreRow
   return sd / Math.max(1e-6, mean);
 }
 
-/** The core's width column by column (rows at least half covered within 0.75 core of the axis): its median absolute deviation over its median. */
+/**
+ * The core's width column by column — from the first to the last row at least half covered within
+ * 0.75 core of the axis (a groove, or a core patchy at a threshold raised over a halo, does not
+ * narrow it) — : its median absolute deviation over its median.
+ */
 export function coreWidthVariation(cov: Float32Array, band: Band, mid: number, coreRows: number): number {
   const r0 = Math.max(0, Math.floor(mid - 0.75 * coreRows));
   const r1 = Math.min(band.height, Math.ceil(mid + 0.75 * coreRows));
   const widths: number[] = [];
   for (let c = band.validStart; c < band.validEnd; c++) {
-    let n = 0;
-    for (let r = r0; r < r1; r++) if (cov[r * band.width + c] >= 0.5) n++;
-    widths.push(n);
+    let first = -1;
+    let last = -2;
+    for (let r = r0; r < r1; r++) {
+      if (cov[r * band.width + c] < 0.5) continue;
+      if (first < 0) first = r;
+      last = r;
+    }
+    widths.push(last - first + 1);
   }
   const median = (v: number[]): number => [...v].sort((a, b) => a - b)[v.length >> 1] ?? 0;
   const m = median(widths);

@@ -26,8 +26,11 @@ export interface QualityMeasures {
   roomBesideCorePx: number | null;
   /** the share of the band left out as something beside the yarn (neighbour-mask.ts). */
   neighbourShare: number;
-  /** an automatic threshold raised above Otsu's (threshold-candidates.ts): no core showed at Otsu's. */
-  thresholdRaised: { from: number; to: number } | null;
+  /**
+   * an automatic threshold raised above Otsu's (threshold-candidates.ts): no core showed at Otsu's
+   * (`halo` null), or Otsu's took in a halo of which only that share repeats with the twist.
+   */
+  thresholdRaised: { from: number; to: number; halo: number | null } | null;
   /** the rows that repeat with the twist (periodic-core.ts) over the core's width, where the repeat is clear; else null. */
   repeatingCoreShare: number | null;
 }
@@ -39,7 +42,7 @@ const PERIOD_STRENGTH = { poor: 0.3, usable: 0.5 };
 const SEAM = { poor: 22, usable: 12 };
 const WIDTH_VARIATION = { poor: 0.2, usable: 0.1 };
 /** the rows that repeat with the twist cover at least this share of a core measured right (periodic-core.ts: 0.8–1 on the generated photos, 0.69 on a bouclé; 0.4–0.55 where a dense halo joins the core and it comes out 40–130 % wide). */
-const HALO_SHARE = 0.6;
+export const HALO_SHARE = 0.6;
 /** a neighbour left out over less than this share of the band (a stray fibre clump) is not worth a word. */
 const NEIGHBOUR_SHARE = 0.005;
 /** room beside the core, in core diameters, below which the fuzz is likely cut off. */
@@ -62,7 +65,11 @@ export function photoQuality(m: QualityMeasures): PhotoQuality {
     usable.push(`The photo leaves only ${Math.max(0, m.roomBesideCorePx).toFixed(0)} px beside the core: fuzz reaching farther is cut off, and the fuzz is measured from what is visible; leave more background around the yarn.`);
   }
   if (m.neighbourShare > NEIGHBOUR_SHARE) usable.push(`Something beside the yarn (${pct(m.neighbourShare)} of the band) was left out of the measures and the tile: for the best result, photograph the yarn on its own.`);
-  if (m.thresholdRaised !== null) usable.push(`No solid core showed at the threshold ${m.thresholdRaised.from}; ${m.thresholdRaised.to} found one: check the diameter against the photo.`);
+  const raised = m.thresholdRaised;
+  if (raised !== null && raised.halo === null) usable.push(`No solid core showed at the threshold ${raised.from}; ${raised.to} found one: check the diameter against the photo.`);
+  if (raised !== null && raised.halo !== null) {
+    usable.push(`The threshold ${raised.from} took in fuzz as dense as the core (only ${pct(raised.halo)} of that width repeats with the twist); ${raised.to} keeps the part that repeats: check the diameter against the photo.`);
+  }
   if (m.repeatingCoreShare !== null && m.repeatingCoreShare < HALO_SHARE) {
     usable.push(`Only ${pct(m.repeatingCoreShare)} of the core's width repeats with the twist: fuzz as dense as the core may be counted in it, so the diameter may be high; check it against the photo, or raise the threshold.`);
   }

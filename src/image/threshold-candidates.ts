@@ -8,9 +8,12 @@ import type { Band } from './rotate-crop';
  * core comes out too wide — or no solid core is found at all. The candidates above it: Otsu again
  * on the yarn's own scores (two-level Otsu: halo against core), and a ladder of LADDER steps up to
  * the top of the score range. Where no core shows at Otsu's T, the lowest candidate that finds one
- * is kept. (Where Otsu's core is only too wide, no candidate tried — the steadiest core along the
- * yarn, the highest T still finding one, the flattest stretch of width against T — beat it on
- * generated dense halos without failing bouclé yarns: the verdict says so instead, periodic-core.ts.)
+ * is kept. Where Otsu's core is far wider than the rows that repeat with the twist (periodic-core.ts:
+ * a halo as dense as the core passed T with it), the lowest candidate whose core is about as wide
+ * as those rows is kept (`repeatMatch`); when none is, the verdict says so. (Without the repeat to
+ * go by, no candidate tried — the steadiest core along the yarn, the highest T still finding one,
+ * the flattest stretch of width against T — beat Otsu's on generated dense halos without failing
+ * bouclé yarns.)
  */
 const LADDER = 12;
 
@@ -29,6 +32,22 @@ export function firstWithCore(candidates: readonly number[], measure: (t: number
   for (const t of candidates) {
     const core = measure(t);
     if (core) return { threshold: t, core };
+  }
+  return null;
+}
+
+/**
+ * The repeating rows come out up to a fifth short of the core (periodic-core.ts): a core from
+ * REPEAT_LOW to REPEAT_HIGH × their width is the core they belong to.
+ */
+const REPEAT_LOW = 0.9;
+const REPEAT_HIGH = 1.25;
+
+/** The first candidate (ascending) whose core is about as wide as the rows that repeat with the twist. */
+export function repeatMatch(candidates: readonly number[], measure: (t: number) => CoreDiameter | null, repeatRows: number): { threshold: number; core: CoreDiameter } | null {
+  for (const t of candidates) {
+    const core = measure(t);
+    if (core && core.diameterRows >= REPEAT_LOW * repeatRows && core.diameterRows <= REPEAT_HIGH * repeatRows) return { threshold: t, core };
   }
   return null;
 }

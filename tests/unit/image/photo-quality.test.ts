@@ -24,7 +24,8 @@ describe('photo quality', () => {
     ['a core width that varies by 15 %', { coreWidthVariation: 0.15 }, 'usable', /varies by 15 % along the yarn\.$/],
     ['20 px beside an 80 px core', { roomBesideCorePx: 20 }, 'usable', /^The photo leaves only 20 px beside the core: fuzz reaching farther is cut off/],
     ['a dense halo joined to the core', { repeatingCoreShare: 0.5 }, 'usable', /^Only 50 % of the core's width repeats with the twist: fuzz as dense as the core may be counted in it, so the diameter may be high/],
-    ['no core at Otsu\'s threshold', { thresholdRaised: { from: 60, to: 130 } }, 'usable', /^No solid core showed at the threshold 60; 130 found one: check the diameter/],
+    ['no core at Otsu\'s threshold', { thresholdRaised: { from: 60, to: 130, halo: null } }, 'usable', /^No solid core showed at the threshold 60; 130 found one: check the diameter/],
+    ['Otsu\'s threshold took in a halo', { thresholdRaised: { from: 60, to: 170, halo: 0.33 } }, 'usable', /^The threshold 60 took in fuzz as dense as the core \(only 33 % of that width repeats with the twist\); 170 keeps the part that repeats: check the diameter/],
     ['a finger beside the yarn, left out', { neighbourShare: 0.07 }, 'usable', /^Something beside the yarn \(7 % of the band\) was left out of the measures and the tile/],
   ] as const)('%s', (_name, change, verdict, sentence) => {
     const q = photoQuality({ ...CLEAN, ...change });

@@ -1,13 +1,14 @@
 /**
  * Issue 11, item 4: further threshold candidates when Otsu's finds no core, and the message that
- * blames the threshold only when the user set it. The halo check of the verdict (periodic-core.ts)
- * on generated photos: a dense halo joined to the core is flagged, a clean or bouclé yarn is not.
+ * blames the threshold only when the user set it. Over a halo as dense as the core the automatic
+ * threshold goes up to the lowest candidate that keeps the rows repeating with the twist
+ * (periodic-core.ts); where none does, the verdict flags it; a clean or bouclé yarn is neither.
  */
 import { describe, expect, it } from 'vitest';
 import { analyzeYarnPhoto } from '../../../src/image/analyze-yarn-photo';
 import type { CoreDiameter } from '../../../src/image/core-diameter';
 import type { Band } from '../../../src/image/rotate-crop';
-import { firstWithCore, thresholdsAbove } from '../../../src/image/threshold-candidates';
+import { firstWithCore, repeatMatch, thresholdsAbove } from '../../../src/image/threshold-candidates';
 import { syntheticYarnPhoto } from '../../../samples/synthetic-photo/synthetic-yarn-photo';
 
 /** A band whose scores are 40 (background), 120 (halo) and 220 (core). */
@@ -36,6 +37,14 @@ describe('threshold candidates', () => {
     expect(firstWithCore([100], () => null)).toBeNull();
   });
 
+  it('over a halo, the lowest candidate whose core is 0.9–1.25 × the rows that repeat is kept', () => {
+    const widths: Record<number, number> = { 100: 120, 140: 70, 180: 62, 220: 50 };
+    const measure = (t: number): CoreDiameter => ({ diameterRows: widths[t] }) as CoreDiameter;
+    expect(repeatMatch([100, 140, 180, 220], measure, 60)?.threshold).toBe(140);
+    expect(repeatMatch([100, 220], measure, 60)).toBeNull();
+    expect(repeatMatch([220], measure, 54)?.threshold).toBe(220);
+  });
+
   it('a threshold set by hand that finds no core is named in the message', () => {
     const { image } = syntheticYarnPhoto({ seed: 9, width: 900, height: 600, coreDiameterPx: 60, twistPeriodPx: 90, angleDeg: 5 });
     expect(() => analyzeYarnPhoto(image, { name: 'y.jpg', threshold: 254 })).toThrow(/^y\.jpg: no solid yarn core found .*\(is the threshold 254 too high\?\)\.$/);
@@ -45,12 +54,17 @@ describe('threshold candidates', () => {
 describe('the verdict on a halo as dense as the core', () => {
   const photo = (fuzzLength: number, fuzzDensity: number, boucle = 0) => syntheticYarnPhoto({ seed: 9, width: 1400, height: 1000, coreDiameterPx: 60, twistPeriodPx: 90, angleDeg: 5, fuzzLength, fuzzDensity, boucle }).image;
   const HALO = /^Only \d+ % of the core's width repeats with the twist: fuzz as dense as the core may be counted in it/;
+  const RAISED = /^The threshold \d+ took in fuzz as dense as the core \(only \d+ % of that width repeats with the twist\); \d+ keeps the part that repeats/;
 
-  it.each([
-    ['fuzz 2.5 × the core, 800 hairs per 100 px', 2.5, 800],
-    ['fuzz 3 × the core, 1200 hairs per 100 px', 3, 1200],
-  ])('%s: flagged (the core comes out 40–130 % wide)', (_name, length, density) => {
-    const r = analyzeYarnPhoto(photo(length, density), {});
+  it('fuzz 2.5 × the core, 800 hairs per 100 px: the threshold goes up until the core is about the rows that repeat (within 8 %)', () => {
+    const r = analyzeYarnPhoto(photo(2.5, 800), {});
+    expect(Math.abs(r.report.coreDiameterPx / 60 - 1), `core ${r.report.coreDiameterPx} px`).toBeLessThanOrEqual(0.08);
+    expect(r.report.quality.reasons.some((s) => RAISED.test(s)), r.report.quality.reasons.join(' ')).toBe(true);
+    expect(r.report.quality.reasons.filter((s) => HALO.test(s))).toEqual([]);
+  });
+
+  it('fuzz 3 × the core, 1200 hairs per 100 px: no threshold keeps only those rows, so it is flagged (the core comes out 40–130 % wide)', () => {
+    const r = analyzeYarnPhoto(photo(3, 1200), {});
     expect(r.report.coreDiameterPx).toBeGreaterThan(1.3 * 60);
     expect(r.report.quality.reasons.some((s) => HALO.test(s)), r.report.quality.reasons.join(' ')).toBe(true);
   });
