@@ -201,7 +201,7 @@ export function analyzeYarnPhoto(image: RgbaImage, options: AnalyzeYarnPhotoOpti
     );
   }
   const coreRows1 = Math.max(2, d1.diameterRows);
-  const extentRows = fuzzExtentRows(band1, T, d1.centerRow, coreRows1 / 2 + 2);
+  const { reach: extentRows, strandBeside } = fuzzExtentRows(band1, T, d1.centerRow, coreRows1 / 2 + 2);
   progress(0.45, 'cropping to the fuzz');
 
   // pass 2: the band cropped to the fuzz (symmetric about the core), at the maps' resolution
@@ -304,6 +304,7 @@ export function analyzeYarnPhoto(image: RgbaImage, options: AnalyzeYarnPhotoOpti
     // the room the photo (or crop) leaves beside the core, where its edge held the band in
     roomBesideCorePx: half1 < wanted - 1 ? half1 - coreDiameterPx / 2 : null,
     neighbourShare: Math.max(beside1.removed, beside2.removed),
+    strandBeside,
     thresholdRaised: T !== autoThreshold && !manual ? { from: autoThreshold, to: T, halo: haloShare } : null,
     repeatingCoreShare: repeat ? repeat.widthRows / d2.diameterRows : null,
   });

@@ -73,8 +73,18 @@ export function refineAngle(band: Band, alpha: Float32Array, halfCoreRows: numbe
   return Math.abs(delta) <= 3 ? g.angleDeg - delta : null;
 }
 
-/** Farthest row distance from the core centre where yarn (score ≥ T) is still found, per side, in band rows. */
-export function fuzzExtentRows(band: Band, T: number, centerRow: number, minRows: number): number {
+/** A row this share of the columns past T is solid: fuzz that thinned out never fills a row again. */
+const SOLID_ROW = 0.8;
+/** …when it rises this much above the emptiest row between it and the core. */
+const RISE = 0.3;
+
+/**
+ * Farthest row distance from the core centre where yarn (score ≥ T) is still found, per side, in
+ * band rows — short of a strand running beside the yarn along its whole length (a thin thread, a
+ * second yarn): where, going out, the rows past T thin out and then fill again (SOLID_ROW, RISE),
+ * the reach stops at the emptiest row between, on both sides (the crop is symmetric about the core).
+ */
+export function fuzzExtentRows(band: Band, T: number, centerRow: number, minRows: number): { reach: number; strandBeside: boolean } {
   const { width, height, score } = band;
   const frac = new Float64Array(height);
   const c0 = band.validStart;
@@ -88,15 +98,22 @@ export function fuzzExtentRows(band: Band, T: number, centerRow: number, minRows
   // when even that row holds fuzz, the fuzz runs past the band and the whole band is kept
   let floor = 1;
   for (let r = 0; r < height; r++) floor = Math.min(floor, frac[r]);
-  if (floor > 0.004) return Math.min(centerRow, height - centerRow);
+  if (floor > 0.004) return { reach: Math.min(centerRow, height - centerRow), strandBeside: false };
   let reach = minRows;
+  let cap = Infinity;
   for (const dir of [-1, 1]) {
+    let least = Infinity;
+    let leastAt = 0;
     for (let d = Math.ceil(minRows); ; d++) {
       const r = Math.round(centerRow + dir * d - 0.5);
       if (r < 0 || r >= height) break;
+      if (frac[r] < least) [least, leastAt] = [frac[r], d];
+      if (frac[r] >= SOLID_ROW && frac[r] - least >= RISE) {
+        cap = Math.min(cap, leastAt);
+        break;
+      }
       if (frac[r] - floor > 0.004) reach = Math.max(reach, d);
     }
   }
-  return reach;
+  return { reach: Math.min(reach, cap), strandBeside: cap < Infinity };
 }
-

@@ -26,6 +26,8 @@ export interface QualityMeasures {
   roomBesideCorePx: number | null;
   /** the share of the band left out as something beside the yarn (neighbour-mask.ts). */
   neighbourShare: number;
+  /** a strand beside the yarn along its whole length was cropped off (band-fit.ts fuzzExtentRows). */
+  strandBeside: boolean;
   /**
    * an automatic threshold raised above Otsu's (threshold-candidates.ts): no core showed at Otsu's
    * (`halo` null), or Otsu's took in a halo of which only that share repeats with the twist.
@@ -64,6 +66,7 @@ export function photoQuality(m: QualityMeasures): PhotoQuality {
   if (m.roomBesideCorePx !== null && m.roomBesideCorePx < ROOM_BESIDE_CORE * m.corePx) {
     usable.push(`The photo leaves only ${Math.max(0, m.roomBesideCorePx).toFixed(0)} px beside the core: fuzz reaching farther is cut off, and the fuzz is measured from what is visible; leave more background around the yarn.`);
   }
+  if (m.strandBeside) usable.push('A thread or yarn runs beside this one along its whole length: it was cut off the band, with any fuzz beyond the gap between them; for the best result, photograph the yarn on its own.');
   if (m.neighbourShare > NEIGHBOUR_SHARE) usable.push(`Something beside the yarn (${pct(m.neighbourShare)} of the band) was left out of the measures and the tile: for the best result, photograph the yarn on its own.`);
   const raised = m.thresholdRaised;
   if (raised !== null && raised.halo === null) usable.push(`No solid core showed at the threshold ${raised.from}; ${raised.to} found one: check the diameter against the photo.`);

@@ -57,3 +57,23 @@ describe('objects beside the yarn are left out', () => {
     expect(r.report.quality.reasons.filter((s) => LEFT_OUT.test(s))).toEqual([]);
   });
 });
+
+// A thin thread lying beside the yarn along its whole length: the rows past T thin out in the gap
+// and fill again at the thread (band-fit.ts fuzzExtentRows), so the band is cropped short of it.
+// Before, the tile took in the thread (1.7× as tall, its blue in the colour) and the verdict was good.
+describe('a thread beside the yarn along its whole length', () => {
+  const BLUE: [number, number, number] = [0.3, 0.5, 0.7];
+  it.each([
+    ['0.3 D thick, 0.2 D off the core', 0.3, 0.2],
+    ['0.3 D thick, 0.5 D off the core', 0.3, 0.5],
+    ['0.2 D thick, 0.1 D off the core', 0.2, 0.1],
+  ])('%s: cut off the band, the tile as without it, and said', (_name, size, gap) => {
+    const alone = analyse({}).r;
+    const { r, truth } = analyse({ neighbours: [{ kind: 'yarn', b: D / 2 + gap * D + (size * D) / 2, size: size * D, color: BLUE }] });
+    expect(Math.abs(r.report.coreDiameterPx / truth - 1)).toBeLessThanOrEqual(0.08);
+    expect(r.report.tileHeightPx, `tile ${r.report.tileHeightPx} px tall, alone ${alone.report.tileHeightPx} px`).toBeLessThanOrEqual(1.1 * alone.report.tileHeightPx);
+    const colourShift = Math.max(...r.report.meanColor.map((c, i) => Math.abs(c - alone.report.meanColor[i])));
+    expect(colourShift).toBeLessThan(0.03);
+    expect(r.report.quality.reasons.some((s) => /^A thread or yarn runs beside this one along its whole length: it was cut off the band/.test(s)), r.report.quality.reasons.join(' ')).toBe(true);
+  });
+});

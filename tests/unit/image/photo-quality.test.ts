@@ -6,7 +6,7 @@
 import { describe, expect, it } from 'vitest';
 import { photoQuality, type QualityMeasures } from '../../../src/image/photo-quality';
 
-const CLEAN: QualityMeasures = { corePx: 80, periodStrength: 0.95, textured: true, seamMismatch: 3, coreWidthVariation: 0.02, roomBesideCorePx: null, neighbourShare: 0, thresholdRaised: null, repeatingCoreShare: 1 };
+const CLEAN: QualityMeasures = { corePx: 80, periodStrength: 0.95, textured: true, seamMismatch: 3, coreWidthVariation: 0.02, roomBesideCorePx: null, neighbourShare: 0, strandBeside: false, thresholdRaised: null, repeatingCoreShare: 1 };
 
 describe('photo quality', () => {
   it('a clean photo is good, with no reasons', () => {
@@ -26,6 +26,7 @@ describe('photo quality', () => {
     ['a dense halo joined to the core', { repeatingCoreShare: 0.5 }, 'usable', /^Only 50 % of the core's width repeats with the twist: fuzz as dense as the core may be counted in it, so the diameter may be high/],
     ['no core at Otsu\'s threshold', { thresholdRaised: { from: 60, to: 130, halo: null } }, 'usable', /^No solid core showed at the threshold 60; 130 found one: check the diameter/],
     ['Otsu\'s threshold took in a halo', { thresholdRaised: { from: 60, to: 170, halo: 0.33 } }, 'usable', /^The threshold 60 took in fuzz as dense as the core \(only 33 % of that width repeats with the twist\); 170 keeps the part that repeats: check the diameter/],
+    ['a thread beside the yarn along its whole length, cropped off', { strandBeside: true }, 'usable', /^A thread or yarn runs beside this one along its whole length: it was cut off the band/],
     ['a finger beside the yarn, left out', { neighbourShare: 0.07 }, 'usable', /^Something beside the yarn \(7 % of the band\) was left out of the measures and the tile/],
   ] as const)('%s', (_name, change, verdict, sentence) => {
     const q = photoQuality({ ...CLEAN, ...change });
