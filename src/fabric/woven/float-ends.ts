@@ -106,3 +106,26 @@ function moveEnds(keys: KeyPoint[], a: number, b: number, yFirst: number, yLast:
   last.y = yLast;
   t.forEach((f, i) => (keys[a + 1 + i].y = yFirst + f * (yLast - yFirst)));
 }
+
+/**
+ * Whether key k of a weft is a float's end next to its crossing, FLOAT_OFFSET off that crossing's
+ * pick (a float behind the cloth, not a carry in front of it): the float's first or last key.
+ */
+export function isFloatEnd(keys: readonly KeyPoint[], k: number): boolean {
+  const key = keys[k];
+  if (!key.back || key.z > 0) return false;
+  const crossing = [keys[k - 1], keys[k + 1]].find((q) => q !== undefined && q.kind === 'crossing');
+  return crossing !== undefined && Math.abs(Math.abs(key.y - crossing.y) - FLOAT_OFFSET) < 1e-9;
+}
+
+/** Move float end k to the other side of its crossing's pick, the float's keys between following (they stay on its run). */
+export function flipFloatEnd(keys: KeyPoint[], k: number): void {
+  const step = keys[k - 1]?.kind === 'crossing' ? 1 : -1;
+  const crossing = keys[k - step];
+  let far = k;
+  while (keys[far + step]?.back) far += step;
+  const [a, b] = step > 0 ? [k, far] : [far, k];
+  const flipped = 2 * crossing.y - keys[k].y;
+  if (a === b) keys[k].y = flipped;
+  else moveEnds(keys, a, b, k === a ? flipped : keys[a].y, k === b ? flipped : keys[b].y);
+}

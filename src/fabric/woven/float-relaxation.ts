@@ -3,7 +3,7 @@ import { PairList } from '../pair-list';
 import { SpatialHash } from '../spatial-hash';
 import type { KeyPoint, WeftTrajectory } from './segment-filling';
 import type { WovenCells } from './woven-cells';
-import { atLevel, relaxationSamples, type FixedSamples, type MovingSamples } from './relaxation-samples';
+import { atLevel, relaxationSamples, SAMPLE_SPACING, type FixedSamples, type MovingSamples } from './relaxation-samples';
 import { crimp, weftKeyArrays, type WovenDims } from './woven-geometry';
 
 /**
@@ -52,7 +52,13 @@ const ALONG = 2.5;
 /** a key that moves less than this (threads, or crimp heights) in a pass stands still: its samples rest. */
 const STILL = 1e-4;
 
-export function relaxAuxiliaryPoints(trajectories: WeftTrajectory[], cells: WovenCells, dims: WovenDims): void {
+/** Where the relaxation left the closest two yarns: their distance over r1 + r2, and the weft keys whose segments they are on (a warp has none). */
+export interface RelaxedContact {
+  ratio: number;
+  keys: Array<{ weft: number; key: number }>;
+}
+
+export function relaxAuxiliaryPoints(trajectories: WeftTrajectory[], cells: WovenCells, dims: WovenDims): RelaxedContact {
   // a float's run at its level stays put (float-levels.ts has laid it clear of the others): its dives move
   const movable = trajectories.map((t) => t.keys.map((k, i) => k.kind !== 'crossing' && !atLevel(t.keys, i)));
   const radius = trajectories.map((t) => dims.classHalfWidth[t.cls]);
@@ -61,7 +67,7 @@ export function relaxAuxiliaryPoints(trajectories: WeftTrajectory[], cells: Wove
   const maxMove = Math.hypot(MAX_SHIFT_X * dims.sx, MAX_SHIFT * dims.sy);
   const { moving: samples, fixed } = relaxationSamples(trajectories, movable, cells, dims, reach, maxMove);
   const n = samples.weft.length;
-  if (n === 0) return;
+  if (n === 0) return { ratio: Infinity, keys: [] };
   const home = trajectories.map((t) => t.keys.map((k) => ({ x: k.x, y: k.y, z: k.z })));
   const fixedHash = new SpatialHash(Math.max(1, fixed.radius.length));
   fixedHash.build(fixed.pos, reach);
@@ -147,11 +153,11 @@ export function relaxAuxiliaryPoints(trajectories: WeftTrajectory[], cells: Wove
     if (fresh) {
       stalled = worst > best + 0.002 ? 0 : stalled + 1;
       best = Math.max(best, worst);
-      if (stalled >= STALL) return;
+      if (stalled >= STALL) break;
     }
     if (worst >= TOUCHING) {
       // every listed contact cleared: done once a fresh search agrees
-      if (fresh) return;
+      if (fresh) break;
       recheck = true;
       continue;
     }
@@ -168,9 +174,90 @@ export function relaxAuxiliaryPoints(trajectories: WeftTrajectory[], cells: Wove
       }
     });
     // what is left is held by the bounds: the next pass would be this one again
-    if (!anyMoved) return;
+    if (!anyMoved) break;
     layout.evaluate(pos, moved);
   }
+  // the closest contact as the keys now lie: every sample searched again, and measured between
+  // the chords either side of the two samples (two samples SAMPLE_SPACING apart miss a crossing
+  // between them by up to a tenth of r1 + r2)
+  active.fill(1);
+  hash.build(pos, reach);
+  const closest: RelaxedContact = { ratio: Infinity, keys: [] };
+  const spacing = 2 * SAMPLE_SPACING * 2 * rMax;
+  const movingCurve: Curve = { pos, weft: samples.weft, along: samples.along };
+  const all = activePairs(samples, pos, movingCurve, hash, reach, radius, active, true, stamps[0]);
+  // (two wefts, or a weft and a warp: a weft's own turn round its edge end is its own business)
+  for (let e = 0; e < all.length; e += 2) {
+    const [i, j] = [all[e], all[e + 1]];
+    if (samples.weft[i] === samples.weft[j]) continue;
+    const ratio = chordDistance(movingCurve, i, movingCurve, j, spacing) / (radius[samples.weft[i]] + radius[samples.weft[j]]);
+    if (ratio < closest.ratio) Object.assign(closest, { ratio, keys: [sampleKey(samples, i), sampleKey(samples, j)] });
+  }
+  const still = activePairs(samples, pos, fixed, fixedHash, reach, radius, active, false, stamps[1]);
+  for (let e = 0; e < still.length; e += 2) {
+    const [i, j] = [still[e], still[e + 1]];
+    if (fixed.weft[j] === samples.weft[i]) continue;
+    const ratio = chordDistance(movingCurve, i, fixed, j, spacing) / (radius[samples.weft[i]] + fixed.radius[j]);
+    // (a fixed sample on a weft names its segment too; a warp's names none)
+    const other = fixed.weft[j] >= 0 ? [{ weft: fixed.weft[j], key: fixed.key[j] }] : [];
+    if (ratio < closest.ratio) Object.assign(closest, { ratio, keys: [sampleKey(samples, i), ...other] });
+  }
+  return closest;
+}
+
+/** Samples in curve order: a sample's neighbours in the arrays are its neighbours on the curve when on the same weft and within `spacing` along it (a warp's samples: never). */
+type Curve = Pick<FixedSamples, 'pos' | 'weft' | 'along'>;
+
+/** The least distance between the chords to either side of sample i of a and sample j of b (the samples themselves where they have none). */
+function chordDistance(a: Curve, i: number, b: Curve, j: number, spacing: number): number {
+  const next = (c: Curve, k: number, step: number): number => {
+    const m = k + step;
+    return m >= 0 && m < c.weft.length && c.weft[k] >= 0 && c.weft[m] === c.weft[k] && Math.abs(c.along[m] - c.along[k]) <= spacing ? m : k;
+  };
+  let best = distance(a.pos, i, b.pos, j);
+  for (const sa of [-1, 1]) {
+    const i2 = next(a, i, sa);
+    for (const sb of [-1, 1]) {
+      const j2 = next(b, j, sb);
+      if (i2 !== i || j2 !== j) best = Math.min(best, segmentsDistance(a.pos, i, i2, b.pos, j, j2));
+    }
+  }
+  return best;
+}
+
+/** The least distance between segments p[i]–p[i2] and q[j]–q[j2] (3-D; a segment may be a point). */
+function segmentsDistance(p: Float64Array, i: number, i2: number, q: Float64Array, j: number, j2: number): number {
+  const d1 = [p[3 * i2] - p[3 * i], p[3 * i2 + 1] - p[3 * i + 1], p[3 * i2 + 2] - p[3 * i + 2]];
+  const d2 = [q[3 * j2] - q[3 * j], q[3 * j2 + 1] - q[3 * j + 1], q[3 * j2 + 2] - q[3 * j + 2]];
+  const r = [p[3 * i] - q[3 * j], p[3 * i + 1] - q[3 * j + 1], p[3 * i + 2] - q[3 * j + 2]];
+  const dot = (x: number[], y: number[]): number => x[0] * y[0] + x[1] * y[1] + x[2] * y[2];
+  const [aa, ee, f] = [dot(d1, d1), dot(d2, d2), dot(d2, r)];
+  const clamp = (v: number): number => Math.max(0, Math.min(1, v));
+  let s: number;
+  let t: number;
+  if (aa <= 1e-12 && ee <= 1e-12) [s, t] = [0, 0];
+  else if (aa <= 1e-12) [s, t] = [0, clamp(f / ee)];
+  else {
+    const c = dot(d1, r);
+    if (ee <= 1e-12) [s, t] = [clamp(-c / aa), 0];
+    else {
+      const bb = dot(d1, d2);
+      const den = aa * ee - bb * bb;
+      s = den > 1e-12 ? clamp((bb * f - c * ee) / den) : 0;
+      t = (bb * s + f) / ee;
+      if (t < 0) [s, t] = [clamp(-c / aa), 0];
+      else if (t > 1) [s, t] = [clamp((bb - c) / aa), 1];
+    }
+  }
+  return Math.hypot(r[0] + s * d1[0] - t * d2[0], r[1] + s * d1[1] - t * d2[1], r[2] + s * d1[2] - t * d2[2]);
+}
+
+function sampleKey(samples: MovingSamples, i: number): { weft: number; key: number } {
+  return { weft: samples.weft[i], key: samples.key[i] };
+}
+
+function distance(a: Float64Array, i: number, b: Float64Array, j: number): number {
+  return Math.hypot(a[3 * i] - b[3 * j], a[3 * i + 1] - b[3 * j + 1], a[3 * i + 2] - b[3 * j + 2]);
 }
 
 /** Whether any key sample i's curve depends on (its segment's two and one beyond each) moved. */

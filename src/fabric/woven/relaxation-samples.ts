@@ -27,9 +27,10 @@ export interface MovingSamples {
 export interface FixedSamples {
   pos: Float64Array;
   radius: Float64Array;
-  /** the weft a sample lies on (−1: a warp), and how far along it, mm. */
+  /** the weft a sample lies on (−1: a warp), how far along it, mm, and its segment's first key (−1: a warp). */
   weft: Int32Array;
   along: Float64Array;
+  key: Int32Array;
 }
 
 /**
@@ -78,13 +79,14 @@ export function relaxationSamples(trajectories: readonly WeftTrajectory[], movab
     }
   });
   const near = new NearMask(moving.pos.view(), reach + maxMoveMm, dims);
-  const fixed = { pos: new Growable(Float64Array), radius: new Growable(Float64Array), weft: new Growable(Int32Array), along: new Growable(Float64Array) };
-  const keep = (x: number, y: number, z: number, r: number, w: number, along: number): void => {
+  const fixed = { pos: new Growable(Float64Array), radius: new Growable(Float64Array), weft: new Growable(Int32Array), along: new Growable(Float64Array), key: new Growable(Int32Array) };
+  const keep = (x: number, y: number, z: number, r: number, w: number, along: number, key: number): void => {
     if (!near.has(x, y)) return;
     fixed.pos.push3(x, y, z);
     fixed.radius.push(r);
     fixed.weft.push(w);
     fixed.along.push(along);
+    fixed.key.push(key);
   };
   for (const p of pending) {
     // a segment whose Bézier hull (a Hermite segment lies in it) meets no cell near a moving sample keeps nothing
@@ -96,7 +98,7 @@ export function relaxationSamples(trajectories: readonly WeftTrajectory[], movab
       hermitePoint(p.points, p.tangents, p.k, u, at);
       along += Math.hypot(at[0] - prev[0], at[1] - prev[1], at[2] - prev[2]);
       prev.set(at);
-      keep(at[0], at[1], at[2], p.radius, p.weft, along);
+      keep(at[0], at[1], at[2], p.radius, p.weft, along, p.k);
     }
   }
   for (let e = 0; e < cells.ends; e++) {
@@ -107,13 +109,13 @@ export function relaxationSamples(trajectories: readonly WeftTrajectory[], movab
       if (!near.has(e * dims.sx, k * dims.sy) && !near.has(e * dims.sx, (k + 1) * dims.sy)) continue;
       for (let s = 0; s < WARP_SAMPLES; s++) {
         hermitePoint(arrays.points, arrays.tangents, k, s / WARP_SAMPLES, at);
-        keep(at[0], at[1], at[2], rw, -1, 0);
+        keep(at[0], at[1], at[2], rw, -1, 0, -1);
       }
     }
   }
   return {
     moving: { weft: moving.weft.view(), key: moving.key.view(), u: moving.u.view(), along: moving.along.view() },
-    fixed: { pos: fixed.pos.view(), radius: fixed.radius.view(), weft: fixed.weft.view(), along: fixed.along.view() },
+    fixed: { pos: fixed.pos.view(), radius: fixed.radius.view(), weft: fixed.weft.view(), along: fixed.along.view(), key: fixed.key.view() },
   };
 }
 

@@ -2,9 +2,9 @@ import type { FamilyPlan } from '../family';
 import { lcm, type Period } from '../period/minimal-period';
 import { planTiles } from '../period/tile-plan';
 import type { WovenSpec } from '../spec-types';
-import { dodgeTurns } from './float-ends';
+import { dodgeTurns, flipFloatEnd, isFloatEnd } from './float-ends';
 import { assignFloatLevels } from './float-levels';
-import { relaxAuxiliaryPoints } from './float-relaxation';
+import { relaxAuxiliaryPoints, type RelaxedContact } from './float-relaxation';
 import { weftTrajectories, type WeftTrajectory } from './segment-filling';
 import { specWeave, wovenCells, type WovenCells } from './woven-cells';
 import { wovenDims, type WovenDims } from './woven-geometry';
@@ -65,12 +65,56 @@ function laidOutPattern(spec: WovenSpec, cells: WovenCells, dims: WovenDims): We
   const diameters = spec.yarns.map((y) => [y.id, y.coreDiameter, y.flatness ?? 1]);
   const key = JSON.stringify({ ends, picks, weave, warp, weft, regions, diameters });
   if (lastLayout?.key === key) return lastLayout.trajectories;
-  const trajectories = weftTrajectories(cells, dims);
-  dodgeTurns(trajectories);
-  assignFloatLevels(trajectories, dims);
-  relaxAuxiliaryPoints(trajectories, cells, dims);
+  const laidOut = weftTrajectories(cells, dims);
+  dodgeTurns(laidOut);
+  const trajectories = repairedLayout(laidOut, cells, dims);
   lastLayout = { key, trajectories };
   return trajectories;
+}
+
+/** Below this × (r1 + r2) after the relaxation, the wefts there are laid out again another way. */
+const REPAIR_BELOW = 0.92;
+/** at most this many layouts tried in all: each is a float-level pass and a relaxation of the whole cloth. */
+const REPAIR_TRIALS = 12;
+
+/**
+ * Levels and relaxation (float-levels.ts, float-relaxation.ts); where two wefts are still left
+ * closer than REPAIR_BELOW, which no level or push parts (two floats interlocked like chain links,
+ * each one's dive under the other's run), a float end next to that contact goes to the other side
+ * of its pick and the cloth is laid out again, keeping the best layout — a round at a time, a
+ * float end flipped a round, until it clears or no flip helps (REPAIR_TRIALS in all).
+ */
+function repairedLayout(dodged: readonly WeftTrajectory[], cells: WovenCells, dims: WovenDims): WeftTrajectory[] {
+  const trial = (flips: ReadonlyArray<{ weft: number; key: number }>): { trajectories: WeftTrajectory[]; contact: RelaxedContact } => {
+    const trajectories = dodged.map((t) => ({ cls: t.cls, keys: t.keys.map((k) => ({ ...k })) }));
+    for (const f of flips) flipFloatEnd(trajectories[f.weft].keys, f.key);
+    assignFloatLevels(trajectories, dims);
+    return { trajectories, contact: relaxAuxiliaryPoints(trajectories, cells, dims) };
+  };
+  let flips: Array<{ weft: number; key: number }> = [];
+  let best = trial(flips);
+  let trials = 1;
+  while (best.contact.ratio < REPAIR_BELOW && trials < REPAIR_TRIALS) {
+    // the float ends on or next to the closest contact's segments, of both wefts
+    const candidates: Array<{ weft: number; key: number }> = [];
+    for (const { weft, key } of best.contact.keys) {
+      for (let k = key - 2; k <= key + 3; k++) {
+        const keys = dodged[weft].keys;
+        if (k > 0 && k < keys.length - 1 && isFloatEnd(keys, k) && !flips.some((f) => f.weft === weft && f.key === k)) candidates.push({ weft, key: k });
+      }
+    }
+    let round: typeof best | null = null;
+    let roundFlips = flips;
+    for (const c of candidates) {
+      if (trials >= REPAIR_TRIALS) break;
+      const t = trial([...flips, c]);
+      trials++;
+      if (t.contact.ratio > (round ?? best).contact.ratio + 0.005) [round, roundFlips] = [t, [...flips, c]];
+    }
+    if (round === null) break;
+    [best, flips] = [round, roundFlips];
+  }
+  return best.trajectories;
 }
 
 /**

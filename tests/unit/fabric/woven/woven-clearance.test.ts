@@ -106,16 +106,25 @@ describe('segment filling', () => {
     expectClear(patternDoc(rows as string[], weaves as Record<string, string>));
   });
 
+  // Two wefts interlocked like chain links in one pick, each float's dive under the other's run, so
+  // that no float level parts them: 0.45–0.82 before the relaxation's closest contact sent a float
+  // end next to it to the other side of its pick and the cloth was laid out again (woven-plan.ts).
+  it.each([
+    ['two wefts rising from below into one gap, each under the other\'s first end', ['aaaaaaaaaaaaa', 'aaaaaaaaaaaaa', 'aaaaaaaadddaa', 'aaaaaaaadddcc', 'aaaaaaaadddcc', 'dddaacccdddcc', 'aaaaaaaaaaccc', 'aaaaaaaaaaccc', 'aaaaaaaaaaccc', 'aaaaaaaaaaaaa', 'aaaaaaaaaaaaa', 'aaaaaaaaaaaad', 'aaaaaaaaaaaaa', 'aaaaaaaaaaaaa'], { b: 'twill 2/1', c: 'satin 5/2' }],
+    ['a one-pick band above a two-pick one, floats past both', ['aaaaaaaaaaaaaaaaaa', 'aaaaaaaaaaaaaaaaaa', 'aaaaaaaaaaaabbbbba', 'aaaaaaaaaaaaaaaaaa', 'aaaaaaaaaaaaaaaaaa', 'aaaaaaaaaaaaaaaaaa', 'aaaaaaaaaaaaaaaaaa', 'aaaaaaaaaaaaaaaaaa', 'aaaaaaaabbbbaaaaaa', 'aaabbaaabbbbaaaaab'], {}],
+  ])('%s', (_name, rows, weaves) => {
+    expectClear(patternDoc(rows as string[], weaves as Record<string, string>));
+  });
+
   // KNOWN DEFECTS, issue 10: of 1,080 seeded rectangle patterns up to 28 × 26 (npx tsx
-  // scripts/woven-clearance-scan.ts) seven still measure below 0.9 × (r1 + r2) after the
-  // relaxation (before the changes above: 21, the worst 0.27).
-  // Each is two wefts interlocked like chain links in one pick, each float's dive under the
-  // other's run, so no float level parts them: they need the routing to pick the other gap.
+  // scripts/woven-clearance-scan.ts) three still measure below 0.9 × (r1 + r2), at 0.85–0.90 (at
+  // the start of this stop: 21, the worst 0.27). The relaxation's own measure, on its coarser
+  // samples, finds them clear (0.94–0.95), so no other layout is tried; a finer one would find them.
   // Kept measuring: `it.fails` turns red the day one clears, and then its marker goes.
   it.fails.each([
-    ['two wefts rising from below into one gap, each under the other\'s first end (0.45)', ['aaaaaaaaaaaaa', 'aaaaaaaaaaaaa', 'aaaaaaaadddaa', 'aaaaaaaadddcc', 'aaaaaaaadddcc', 'dddaacccdddcc', 'aaaaaaaaaaccc', 'aaaaaaaaaaccc', 'aaaaaaaaaaccc', 'aaaaaaaaaaaaa', 'aaaaaaaaaaaaa', 'aaaaaaaaaaaad', 'aaaaaaaaaaaaa', 'aaaaaaaaaaaaa'], { b: 'twill 2/1', c: 'satin 5/2' }],
-    ['two floats leaving one region\'s row from opposite sides (0.73)', ['aaaaaaaaaaaa', 'aaaaaaaaaaaa', 'aaaaaaaaaaaa', 'aaaaaaaaaaaa', 'aaaaaaaaaaaa', 'aaaaaaaaaaaa', 'aaaaaaaaaaaa', 'aaaaacccccca', 'aaaaacccccca', 'aaaaacccccca', 'aaaaacccccca', 'aaaaacccccca', 'aabbbaaaaaaa', 'aabbbaaaaaaa', 'aabbbaaaaaaa', 'aaaaaacccaaa', 'aaaaaacccaaa', 'aaaaaacccaaa', 'aaaaaacccaaa'], {}],
-    ['a one-pick band above a two-pick one, floats past both (0.82)', ['aaaaaaaaaaaaaaaaaa', 'aaaaaaaaaaaaaaaaaa', 'aaaaaaaaaaaabbbbba', 'aaaaaaaaaaaaaaaaaa', 'aaaaaaaaaaaaaaaaaa', 'aaaaaaaaaaaaaaaaaa', 'aaaaaaaaaaaaaaaaaa', 'aaaaaaaaaaaaaaaaaa', 'aaaaaaaabbbbaaaaaa', 'aaabbaaabbbbaaaaab'], {}],
+    ['two floats leaving one region\'s row from opposite sides (0.85)', ['aaaaaaaaaaaa', 'aaaaaaaaaaaa', 'aaaaaaaaaaaa', 'aaaaaaaaaaaa', 'aaaaaaaaaaaa', 'aaaaaaaaaaaa', 'aaaaaaaaaaaa', 'aaaaacccccca', 'aaaaacccccca', 'aaaaacccccca', 'aaaaacccccca', 'aaaaacccccca', 'aabbbaaaaaaa', 'aabbbaaaaaaa', 'aabbbaaaaaaa', 'aaaaaacccaaa', 'aaaaaacccaaa', 'aaaaaacccaaa', 'aaaaaacccaaa'], {}],
+    ['a band beside a two-row block, twill and satin (0.87)', ['aaaaaaaaaaaaa', 'aaaaaaaaaaaaa', 'aaaaaaaaaaaaa', 'aaaaaaaaaaaaa', 'aaaaaaaaaaaaa', 'aaaaaaaaaaaaa', 'aaaaaaaaaaaaa', 'aaaaaaaacccaa', 'bbbbbaaacccaa', 'bbbbbaaacccaa', 'bbbbbaaacccaa', 'bbbbbaaaccbba', 'bbbbbaaaccbba', 'bbbbbaaacccac'], { b: 'twill 2/1', c: 'satin 5/2' }],
+    ['one-end columns of two regions side by side, twill (0.90)', ['aaaabaaa', 'aaaaaaaa', 'aaaaaaaa', 'aaaaadaa', 'aaaaadaa', 'aaaaadaa', 'aaaaadbb', 'aaaaadbb', 'aaaaaaad', 'aaaaaaad', 'aaaaaaad'], { b: 'twill 2/1', c: 'satin 5/2' }],
   ])('%s', (_name, rows, weaves) => {
     expectClear(patternDoc(rows as string[], weaves as Record<string, string>));
   });
