@@ -5,13 +5,17 @@ import { singleKeyStub, warpKeyArrays, weftKeyArrays, type WovenDims } from './w
 
 /**
  * The points float-relaxation.ts checks for contacts: samples of every weft segment with an
- * auxiliary point at an end (they move with it), and of what stands still near them — the weft
+ * auxiliary point at an end, and of a float's short run with one a key beyond (the Hermite tangents at
+ * its ends look one key further: before, a run next to a moving dive kept its first shape in the
+ * measure while the dive bent it), and of what stands still near them — the weft
  * segments between two crossings, a float's run at its level between its two dives (float-levels.ts
  * keeps those clear of each other: they only need to be seen by the moving ones), and the warps.
  * Samples lie SAMPLE_SPACING yarn diameters apart along the curve as laid out; how far along a
  * weft is measured on them (next to a short chord a long float starts slowly in u).
  */
 export const SAMPLE_SPACING = 0.35;
+/** a float's run up to this many threads long moves with the dives beside it. */
+const SHORT_RUN = 2;
 /** a warp's samples per pick. */
 const WARP_SAMPLES = 8;
 
@@ -52,12 +56,17 @@ export function relaxationSamples(trajectories: readonly WeftTrajectory[], movab
       return;
     }
     const { points, tangents } = laid;
+    // a segment moves with its two keys; a float's short run, with the keys beyond them too (the
+    // tangents at its ends look one key further: a short run next to a dive bends as the dive moves;
+    // a long one hardly does away from its ends, and would cost many samples)
+    const run = (k: number): boolean => t.keys[k].back && t.keys[k + 1].back && chord(points, k) <= SHORT_RUN * Math.max(dims.sx, dims.sy);
+    const moves = (k: number): boolean => movable[w][k] || movable[w][k + 1] || (run(k) && ((k > 0 && movable[w][k - 1]) || (k + 2 < t.keys.length && movable[w][k + 2])));
     let arc = 0;
     for (let k = 0; k + 1 < t.keys.length; k++) {
       // (between two crossings the curve is a gentle crimp wave: its chord will do)
-      const length = movable[w][k] || movable[w][k + 1] || t.keys[k].back ? curveLength(points, tangents, k) : chord(points, k);
+      const length = moves(k) || t.keys[k].back ? curveLength(points, tangents, k) : chord(points, k);
       const count = Math.min(400, Math.max(4, Math.ceil(length / (SAMPLE_SPACING * 2 * r))));
-      if (movable[w][k] || movable[w][k + 1]) {
+      if (moves(k)) {
         // a segment's last sample is the next one's first: only the weft's last segment keeps it
         const end = k + 2 === t.keys.length ? count : count - 1;
         let along = arc;

@@ -116,15 +116,21 @@ describe('segment filling', () => {
     expectClear(patternDoc(rows as string[], weaves as Record<string, string>));
   });
 
+  // After the relaxation measured a float's short run next to a moving dive as it bends with it
+  // (relaxation-samples.ts): 0.87 before.
+  it('a band beside a two-row block, twill and satin', () => {
+    expectClear(patternDoc(['aaaaaaaaaaaaa', 'aaaaaaaaaaaaa', 'aaaaaaaaaaaaa', 'aaaaaaaaaaaaa', 'aaaaaaaaaaaaa', 'aaaaaaaaaaaaa', 'aaaaaaaaaaaaa', 'aaaaaaaacccaa', 'bbbbbaaacccaa', 'bbbbbaaacccaa', 'bbbbbaaacccaa', 'bbbbbaaaccbba', 'bbbbbaaaccbba', 'bbbbbaaacccac'], { b: 'twill 2/1', c: 'satin 5/2' }));
+  });
+
   // KNOWN DEFECTS, issue 10: of 1,080 seeded rectangle patterns up to 28 × 26 (npx tsx
-  // scripts/woven-clearance-scan.ts) three still measure below 0.9 × (r1 + r2), at 0.85–0.90 (at
-  // the start of this stop: 21, the worst 0.27). The relaxation's own measure, on its coarser
-  // samples, finds them clear (0.94–0.95), so no other layout is tried; a finer one would find them.
-  // Kept measuring: `it.fails` turns red the day one clears, and then its marker goes.
+  // scripts/woven-clearance-scan.ts) two still measure below 0.9 × (r1 + r2), at 0.85 and 0.899
+  // (at the start of this stop: 21, the worst 0.27). The first: two floats leaving one region's row
+  // from opposite sides and crossing behind it, each one's dive under the other's run, which no
+  // flip of a float end next to the contact parts. Kept measuring: `it.fails` turns red the day
+  // one clears, and then its marker goes.
   it.fails.each([
     ['two floats leaving one region\'s row from opposite sides (0.85)', ['aaaaaaaaaaaa', 'aaaaaaaaaaaa', 'aaaaaaaaaaaa', 'aaaaaaaaaaaa', 'aaaaaaaaaaaa', 'aaaaaaaaaaaa', 'aaaaaaaaaaaa', 'aaaaacccccca', 'aaaaacccccca', 'aaaaacccccca', 'aaaaacccccca', 'aaaaacccccca', 'aabbbaaaaaaa', 'aabbbaaaaaaa', 'aabbbaaaaaaa', 'aaaaaacccaaa', 'aaaaaacccaaa', 'aaaaaacccaaa', 'aaaaaacccaaa'], {}],
-    ['a band beside a two-row block, twill and satin (0.87)', ['aaaaaaaaaaaaa', 'aaaaaaaaaaaaa', 'aaaaaaaaaaaaa', 'aaaaaaaaaaaaa', 'aaaaaaaaaaaaa', 'aaaaaaaaaaaaa', 'aaaaaaaaaaaaa', 'aaaaaaaacccaa', 'bbbbbaaacccaa', 'bbbbbaaacccaa', 'bbbbbaaacccaa', 'bbbbbaaaccbba', 'bbbbbaaaccbba', 'bbbbbaaacccac'], { b: 'twill 2/1', c: 'satin 5/2' }],
-    ['one-end columns of two regions side by side, twill (0.90)', ['aaaabaaa', 'aaaaaaaa', 'aaaaaaaa', 'aaaaadaa', 'aaaaadaa', 'aaaaadaa', 'aaaaadbb', 'aaaaadbb', 'aaaaaaad', 'aaaaaaad', 'aaaaaaad'], { b: 'twill 2/1', c: 'satin 5/2' }],
+    ['one-end columns of two regions side by side, twill (0.899)', ['aaaabaaa', 'aaaaaaaa', 'aaaaaaaa', 'aaaaadaa', 'aaaaadaa', 'aaaaadaa', 'aaaaadbb', 'aaaaadbb', 'aaaaaaad', 'aaaaaaad', 'aaaaaaad'], { b: 'twill 2/1', c: 'satin 5/2' }],
   ])('%s', (_name, rows, weaves) => {
     expectClear(patternDoc(rows as string[], weaves as Record<string, string>));
   });
