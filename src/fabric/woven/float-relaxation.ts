@@ -52,6 +52,9 @@ const ALONG = 2.5;
 /** a key that moves less than this (threads, or crimp heights) in a pass stands still: its samples rest. */
 const STILL = 1e-4;
 
+/** The chords either side of two samples come at most this much nearer (× r1 + r2) than the samples: pairs further than the closest so far by more are not measured between chords. */
+const CHORD_GAIN = 0.2;
+
 /** Where the relaxation left the closest two yarns: their distance over r1 + r2, and the weft keys whose segments they are on (a warp has none). */
 export interface RelaxedContact {
   ratio: number;
@@ -177,11 +180,13 @@ export function relaxAuxiliaryPoints(trajectories: WeftTrajectory[], cells: Wove
     if (!anyMoved) break;
     layout.evaluate(pos, moved);
   }
-  // the closest contact as the keys now lie: every sample searched again, and measured between
-  // the chords either side of the two samples (two samples SAMPLE_SPACING apart miss a crossing
-  // between them by up to a tenth of r1 + r2)
-  active.fill(1);
+  // the closest contact as the keys now lie, measured between the chords either side of the two
+  // samples (two samples SAMPLE_SPACING apart miss a crossing between them by up to a tenth of
+  // r1 + r2): among the samples still in contact or moved since the last search (the rest were
+  // clear then and have not moved; what moved next to them is searched)
+  for (let i = 0; i < n; i++) active[i] = touched[i] || curveMoved(samples, i, offsets, movedSince);
   hash.build(pos, reach);
+  // (only contacts nearer than r1 + r2 count)
   const closest: RelaxedContact = { ratio: Infinity, keys: [] };
   const spacing = 2 * SAMPLE_SPACING * 2 * rMax;
   const movingCurve: Curve = { pos, weft: samples.weft, along: samples.along };
@@ -190,14 +195,20 @@ export function relaxAuxiliaryPoints(trajectories: WeftTrajectory[], cells: Wove
   for (let e = 0; e < all.length; e += 2) {
     const [i, j] = [all[e], all[e + 1]];
     if (samples.weft[i] === samples.weft[j]) continue;
-    const ratio = chordDistance(movingCurve, i, movingCurve, j, spacing) / (radius[samples.weft[i]] + radius[samples.weft[j]]);
+    const sum = radius[samples.weft[i]] + radius[samples.weft[j]];
+    const pointRatio = distance(pos, i, pos, j) / sum;
+    if (pointRatio - CHORD_GAIN >= Math.min(closest.ratio, 1)) continue;
+    const ratio = chordDistance(movingCurve, i, movingCurve, j, spacing) / sum;
     if (ratio < closest.ratio) Object.assign(closest, { ratio, keys: [sampleKey(samples, i), sampleKey(samples, j)] });
   }
   const still = activePairs(samples, pos, fixed, fixedHash, reach, radius, active, false, stamps[1]);
   for (let e = 0; e < still.length; e += 2) {
     const [i, j] = [still[e], still[e + 1]];
     if (fixed.weft[j] === samples.weft[i]) continue;
-    const ratio = chordDistance(movingCurve, i, fixed, j, spacing) / (radius[samples.weft[i]] + fixed.radius[j]);
+    const sum = radius[samples.weft[i]] + fixed.radius[j];
+    const pointRatio = distance(pos, i, fixed.pos, j) / sum;
+    if (pointRatio - CHORD_GAIN >= Math.min(closest.ratio, 1)) continue;
+    const ratio = chordDistance(movingCurve, i, fixed, j, spacing) / sum;
     // (a fixed sample on a weft names its segment too; a warp's names none)
     const other = fixed.weft[j] >= 0 ? [{ weft: fixed.weft[j], key: fixed.key[j] }] : [];
     if (ratio < closest.ratio) Object.assign(closest, { ratio, keys: [sampleKey(samples, i), ...other] });
@@ -227,21 +238,21 @@ function chordDistance(a: Curve, i: number, b: Curve, j: number, spacing: number
 
 /** The least distance between segments p[i]–p[i2] and q[j]–q[j2] (3-D; a segment may be a point). */
 function segmentsDistance(p: Float64Array, i: number, i2: number, q: Float64Array, j: number, j2: number): number {
-  const d1 = [p[3 * i2] - p[3 * i], p[3 * i2 + 1] - p[3 * i + 1], p[3 * i2 + 2] - p[3 * i + 2]];
-  const d2 = [q[3 * j2] - q[3 * j], q[3 * j2 + 1] - q[3 * j + 1], q[3 * j2 + 2] - q[3 * j + 2]];
-  const r = [p[3 * i] - q[3 * j], p[3 * i + 1] - q[3 * j + 1], p[3 * i + 2] - q[3 * j + 2]];
-  const dot = (x: number[], y: number[]): number => x[0] * y[0] + x[1] * y[1] + x[2] * y[2];
-  const [aa, ee, f] = [dot(d1, d1), dot(d2, d2), dot(d2, r)];
+  const [ux, uy, uz] = [p[3 * i2] - p[3 * i], p[3 * i2 + 1] - p[3 * i + 1], p[3 * i2 + 2] - p[3 * i + 2]];
+  const [vx, vy, vz] = [q[3 * j2] - q[3 * j], q[3 * j2 + 1] - q[3 * j + 1], q[3 * j2 + 2] - q[3 * j + 2]];
+  const [rx, ry, rz] = [p[3 * i] - q[3 * j], p[3 * i + 1] - q[3 * j + 1], p[3 * i + 2] - q[3 * j + 2]];
+  const aa = ux * ux + uy * uy + uz * uz;
+  const ee = vx * vx + vy * vy + vz * vz;
+  const f = vx * rx + vy * ry + vz * rz;
   const clamp = (v: number): number => Math.max(0, Math.min(1, v));
-  let s: number;
-  let t: number;
-  if (aa <= 1e-12 && ee <= 1e-12) [s, t] = [0, 0];
-  else if (aa <= 1e-12) [s, t] = [0, clamp(f / ee)];
-  else {
-    const c = dot(d1, r);
-    if (ee <= 1e-12) [s, t] = [clamp(-c / aa), 0];
+  let s = 0;
+  let t = 0;
+  if (aa <= 1e-12 && ee > 1e-12) t = clamp(f / ee);
+  else if (aa > 1e-12) {
+    const c = ux * rx + uy * ry + uz * rz;
+    if (ee <= 1e-12) s = clamp(-c / aa);
     else {
-      const bb = dot(d1, d2);
+      const bb = ux * vx + uy * vy + uz * vz;
       const den = aa * ee - bb * bb;
       s = den > 1e-12 ? clamp((bb * f - c * ee) / den) : 0;
       t = (bb * s + f) / ee;
@@ -249,7 +260,7 @@ function segmentsDistance(p: Float64Array, i: number, i2: number, q: Float64Arra
       else if (t > 1) [s, t] = [clamp((bb - c) / aa), 1];
     }
   }
-  return Math.hypot(r[0] + s * d1[0] - t * d2[0], r[1] + s * d1[1] - t * d2[1], r[2] + s * d1[2] - t * d2[2]);
+  return Math.hypot(rx + s * ux - t * vx, ry + s * uy - t * vy, rz + s * uz - t * vz);
 }
 
 function sampleKey(samples: MovingSamples, i: number): { weft: number; key: number } {
