@@ -55,7 +55,8 @@ export function wovenPlan(spec: WovenSpec, relax = true): WovenPlan {
 /**
  * A pattern's wefts laid out (segment-filling.ts), their float ends moved clear of other wefts'
  * turns (float-ends.ts), floats put on levels (float-levels.ts) and contacts relaxed
- * (float-relaxation.ts: a second or so for a 200 × 200 pattern). The last layout is kept: a
+ * (float-relaxation.ts: half a second or so for a 200 × 200 pattern), laid out again where two
+ * wefts are left too close (repairedLayout). The last layout is kept: a
  * rebuild that changes nothing it depends on — colours, appearance, fuzz, the mesh — reuses it.
  */
 let lastLayout: { key: string; trajectories: WeftTrajectory[] } | null = null;
@@ -74,15 +75,20 @@ function laidOutPattern(spec: WovenSpec, cells: WovenCells, dims: WovenDims): We
 
 /** Below this × (r1 + r2) after the relaxation, the wefts there are laid out again another way. */
 const REPAIR_BELOW = 0.92;
-/** at most this many layouts tried in all: each is a float-level pass and a relaxation of the whole cloth. */
+/**
+ * At most this many layouts tried in all, up to REPAIR_FULL_CELLS cells; fewer above (each is a
+ * float-level pass and a relaxation of the whole cloth: a 200 × 200 pattern tries at most 3, about
+ * a second more).
+ */
 const REPAIR_TRIALS = 12;
+const REPAIR_FULL_CELLS = 10_000;
 
 /**
  * Levels and relaxation (float-levels.ts, float-relaxation.ts); where two wefts are still left
  * closer than REPAIR_BELOW, which no level or push parts (two floats interlocked like chain links,
  * each one's dive under the other's run), a float end next to that contact goes to the other side
  * of its pick and the cloth is laid out again, keeping the best layout — a round at a time, a
- * float end flipped a round, until it clears or no flip helps (REPAIR_TRIALS in all).
+ * float end flipped a round, until it clears or no flip helps (REPAIR_TRIALS in all, fewer on a big cloth).
  */
 function repairedLayout(dodged: readonly WeftTrajectory[], cells: WovenCells, dims: WovenDims): WeftTrajectory[] {
   const trial = (flips: ReadonlyArray<{ weft: number; key: number }>): { trajectories: WeftTrajectory[]; contact: RelaxedContact } => {
@@ -91,10 +97,11 @@ function repairedLayout(dodged: readonly WeftTrajectory[], cells: WovenCells, di
     assignFloatLevels(trajectories, dims);
     return { trajectories, contact: relaxAuxiliaryPoints(trajectories, cells, dims) };
   };
+  const maxTrials = Math.max(2, Math.round(REPAIR_TRIALS * Math.min(1, REPAIR_FULL_CELLS / (cells.ends * cells.picks))));
   let flips: Array<{ weft: number; key: number }> = [];
   let best = trial(flips);
   let trials = 1;
-  while (best.contact.ratio < REPAIR_BELOW && trials < REPAIR_TRIALS) {
+  while (best.contact.ratio < REPAIR_BELOW && trials < maxTrials) {
     // the float ends on or next to the closest contact's segments, of both wefts
     const candidates: Array<{ weft: number; key: number }> = [];
     for (const { weft, key } of best.contact.keys) {
@@ -106,7 +113,7 @@ function repairedLayout(dodged: readonly WeftTrajectory[], cells: WovenCells, di
     let round: typeof best | null = null;
     let roundFlips = flips;
     for (const c of candidates) {
-      if (trials >= REPAIR_TRIALS) break;
+      if (trials >= maxTrials) break;
       const t = trial([...flips, c]);
       trials++;
       if (t.contact.ratio > (round ?? best).contact.ratio + 0.005) [round, roundFlips] = [t, [...flips, c]];
