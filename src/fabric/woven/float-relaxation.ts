@@ -18,7 +18,8 @@ import { crimp, weftKeyArrays, type WovenDims } from './woven-geometry';
  * relaxation does (contact-relaxation.ts: position-based, Jacobi, candidate pairs found again every
  * REFRESH passes), on the segments that touch an auxiliary point. It stops when nothing is closer
  * than TOUCHING, when no key moves, or when the closest contact has not improved for STALL searches
- * (the bounds hold it).
+ * (the bounds hold it). It returns the closest contact it leaves between two wefts, or a weft and a
+ * warp: where that is still too close, woven-plan.ts lays the cloth out again another way.
  */
 const CLEARANCE = 1.04;
 const ITERATIONS = 150;
