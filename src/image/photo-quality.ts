@@ -69,9 +69,12 @@ export function photoQuality(m: QualityMeasures): PhotoQuality {
   if (m.strandBeside) usable.push('A thread or yarn runs beside this one along its whole length: it was cut off the band, with any fuzz beyond the gap between them; for the best result, photograph the yarn on its own.');
   if (m.neighbourShare > NEIGHBOUR_SHARE) usable.push(`Something beside the yarn (${pct(m.neighbourShare)} of the band) was left out of the measures and the tile: for the best result, photograph the yarn on its own.`);
   const raised = m.thresholdRaised;
-  if (raised !== null && raised.halo === null) usable.push(`No solid core showed at the threshold ${raised.from}; ${raised.to} found one: check the diameter against the photo.`);
-  if (raised !== null && raised.halo !== null) {
-    usable.push(`The threshold ${raised.from} took in fuzz as dense as the core (only ${pct(raised.halo)} of that width repeats with the twist); ${raised.to} keeps the part that repeats: check the diameter against the photo.`);
+  if (raised !== null) {
+    usable.push(
+      raised.halo === null
+        ? `No solid core showed at the threshold ${raised.from}; ${raised.to} found one: check the diameter against the photo.`
+        : `The threshold ${raised.from} took in fuzz as dense as the core (only ${pct(raised.halo)} of that width repeats with the twist); ${raised.to} keeps the part that repeats: check the diameter against the photo.`,
+    );
   }
   if (m.repeatingCoreShare !== null && m.repeatingCoreShare < HALO_SHARE) {
     usable.push(`Only ${pct(m.repeatingCoreShare)} of the core's width repeats with the twist: fuzz as dense as the core may be counted in it, so the diameter may be high; check it against the photo, or raise the threshold.`);

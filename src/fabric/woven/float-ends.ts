@@ -31,14 +31,11 @@ export function dodgeTurns(trajectories: readonly WeftTrajectory[]): void {
   trajectories.forEach((t, weft) => {
     t.keys.forEach((k, i) => {
       if (k.kind === 'return' || k.kind === 'step') add(weft, k.x, k.y, k);
-      const crossing = [t.keys[i - 1], t.keys[i + 1]].find((q): q is KeyPoint => q !== undefined && q.kind === 'crossing');
-      if (!k.back || k.z > 0 || crossing === undefined || Math.abs(Math.abs(k.y - crossing.y) - FLOAT_OFFSET) > 1e-9) return;
+      const at = floatEndAt(t.keys, i);
+      if (at === null) return;
+      const crossing = t.keys[at.crossing];
       add(weft, (k.x + crossing.x) / 2, k.y, k);
-      // the float's other end
-      const step = t.keys[i - 1] === crossing ? 1 : -1;
-      let f = i;
-      while (t.keys[f + step]?.back) f += step;
-      floatEnds.push({ weft, end: k, crossing, far: t.keys[f] });
+      floatEnds.push({ weft, end: k, crossing, far: t.keys[at.far] });
     });
   });
   // something of another weft in the gap between these two ends, at pick y
@@ -108,24 +105,31 @@ function moveEnds(keys: KeyPoint[], a: number, b: number, yFirst: number, yLast:
 }
 
 /**
- * Whether key k of a weft is a float's end next to its crossing, FLOAT_OFFSET off that crossing's
- * pick (a float behind the cloth, not a carry in front of it): the float's first or last key.
+ * Key k of a weft as a float's end next to its crossing, FLOAT_OFFSET off that crossing's pick (a
+ * float behind the cloth, not a carry in front of it): that crossing's index and the float's other
+ * end's; null when k is no such end.
  */
-export function isFloatEnd(keys: readonly KeyPoint[], k: number): boolean {
+function floatEndAt(keys: readonly KeyPoint[], k: number): { crossing: number; far: number } | null {
   const key = keys[k];
-  if (!key.back || key.z > 0) return false;
-  const crossing = [keys[k - 1], keys[k + 1]].find((q) => q !== undefined && q.kind === 'crossing');
-  return crossing !== undefined && Math.abs(Math.abs(key.y - crossing.y) - FLOAT_OFFSET) < 1e-9;
+  if (!key.back || key.z > 0) return null;
+  const step = keys[k - 1]?.kind === 'crossing' ? 1 : keys[k + 1]?.kind === 'crossing' ? -1 : 0;
+  if (step === 0 || Math.abs(Math.abs(key.y - keys[k - step].y) - FLOAT_OFFSET) > 1e-9) return null;
+  let far = k;
+  while (keys[far + step]?.back) far += step;
+  return { crossing: k - step, far };
+}
+
+/** Whether key k of a weft is a float's end next to its crossing (floatEndAt). */
+export function isFloatEnd(keys: readonly KeyPoint[], k: number): boolean {
+  return floatEndAt(keys, k) !== null;
 }
 
 /** Move float end k to the other side of its crossing's pick, the float's keys between following (they stay on its run). */
 export function flipFloatEnd(keys: KeyPoint[], k: number): void {
-  const step = keys[k - 1]?.kind === 'crossing' ? 1 : -1;
-  const crossing = keys[k - step];
-  let far = k;
-  while (keys[far + step]?.back) far += step;
-  const [a, b] = step > 0 ? [k, far] : [far, k];
-  const flipped = 2 * crossing.y - keys[k].y;
+  const at = floatEndAt(keys, k);
+  if (at === null) return;
+  const [a, b] = at.far > k ? [k, at.far] : [at.far, k];
+  const flipped = 2 * keys[at.crossing].y - keys[k].y;
   if (a === b) keys[k].y = flipped;
   else moveEnds(keys, a, b, k === a ? flipped : keys[a].y, k === b ? flipped : keys[b].y);
 }

@@ -191,28 +191,20 @@ export function relaxAuxiliaryPoints(trajectories: WeftTrajectory[], cells: Wove
   const closest: RelaxedContact = { ratio: Infinity, keys: [] };
   const spacing = 2 * SAMPLE_SPACING * 2 * rMax;
   const movingCurve: Curve = { pos, weft: samples.weft, along: samples.along };
+  // (two wefts, or a weft and a warp: a weft's own turn round its edge end is its own business;
+  // `other` names the second sample's weft key, a warp's none)
+  const consider = (i: number, b: Curve, j: number, sum: number, other: { weft: number; key: number } | null): void => {
+    if (b.weft[j] === samples.weft[i]) return;
+    if (distance(pos, i, b.pos, j) / sum - CHORD_GAIN >= Math.min(closest.ratio, 1)) return;
+    const ratio = chordDistance(movingCurve, i, b, j, spacing) / sum;
+    if (ratio < closest.ratio) Object.assign(closest, { ratio, keys: other ? [sampleKey(samples, i), other] : [sampleKey(samples, i)] });
+  };
   const all = activePairs(samples, pos, movingCurve, hash, reach, radius, active, true, stamps[0]);
-  // (two wefts, or a weft and a warp: a weft's own turn round its edge end is its own business)
-  for (let e = 0; e < all.length; e += 2) {
-    const [i, j] = [all[e], all[e + 1]];
-    if (samples.weft[i] === samples.weft[j]) continue;
-    const sum = radius[samples.weft[i]] + radius[samples.weft[j]];
-    const pointRatio = distance(pos, i, pos, j) / sum;
-    if (pointRatio - CHORD_GAIN >= Math.min(closest.ratio, 1)) continue;
-    const ratio = chordDistance(movingCurve, i, movingCurve, j, spacing) / sum;
-    if (ratio < closest.ratio) Object.assign(closest, { ratio, keys: [sampleKey(samples, i), sampleKey(samples, j)] });
-  }
+  for (let e = 0; e < all.length; e += 2) consider(all[e], movingCurve, all[e + 1], radius[samples.weft[all[e]]] + radius[samples.weft[all[e + 1]]], sampleKey(samples, all[e + 1]));
   const still = activePairs(samples, pos, fixed, fixedHash, reach, radius, active, false, stamps[1]);
   for (let e = 0; e < still.length; e += 2) {
-    const [i, j] = [still[e], still[e + 1]];
-    if (fixed.weft[j] === samples.weft[i]) continue;
-    const sum = radius[samples.weft[i]] + fixed.radius[j];
-    const pointRatio = distance(pos, i, fixed.pos, j) / sum;
-    if (pointRatio - CHORD_GAIN >= Math.min(closest.ratio, 1)) continue;
-    const ratio = chordDistance(movingCurve, i, fixed, j, spacing) / sum;
-    // (a fixed sample on a weft names its segment too; a warp's names none)
-    const other = fixed.weft[j] >= 0 ? [{ weft: fixed.weft[j], key: fixed.key[j] }] : [];
-    if (ratio < closest.ratio) Object.assign(closest, { ratio, keys: [sampleKey(samples, i), ...other] });
+    const j = still[e + 1];
+    consider(still[e], fixed, j, radius[samples.weft[still[e]]] + fixed.radius[j], fixed.weft[j] >= 0 ? { weft: fixed.weft[j], key: fixed.key[j] } : null);
   }
   return closest;
 }

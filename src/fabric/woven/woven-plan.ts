@@ -105,8 +105,8 @@ function repairedLayout(dodged: readonly WeftTrajectory[], cells: WovenCells, di
     // the float ends on or next to the closest contact's segments, of both wefts
     const candidates: Array<{ weft: number; key: number }> = [];
     for (const { weft, key } of best.contact.keys) {
+      const keys = dodged[weft].keys;
       for (let k = key - 2; k <= key + 3; k++) {
-        const keys = dodged[weft].keys;
         if (k > 0 && k < keys.length - 1 && isFloatEnd(keys, k) && !flips.some((f) => f.weft === weft && f.key === k)) candidates.push({ weft, key: k });
       }
     }
