@@ -30,7 +30,8 @@ interface Float {
   /**
    * its keys' projection on the cloth, mm (x, y pairs); that of the keys between its first and
    * last (null when none); and its two dives', each in the half next to its end (still near the
-   * cloth) and the half next to its level (a float with no keys between is all near the cloth).
+   * cloth, from the crossing it leaves) and the half next to its level (a float with no keys
+   * between is all near the cloth).
    */
   xy: Float64Array;
   inner: Float64Array | null;
@@ -137,7 +138,11 @@ function backFloats(trajectories: readonly WeftTrajectory[], dims: WovenDims): F
       const n = xy.length;
       const mid = (p: number, q: number): [number, number] => [(xy[p] + xy[q]) / 2, (xy[p + 1] + xy[q + 1]) / 2];
       const [m1, m2] = [mid(0, 2), mid(n - 4, n - 2)];
-      const shallowDives = inner ? [Float64Array.of(xy[0], xy[1], ...m1), Float64Array.of(...m2, xy[n - 2], xy[n - 1])] : [xy];
+      // a dive starts where the weft leaves its crossing, not at its first key behind the cloth: a
+      // run passing over that first stretch passes the weft still near the cloth
+      const onCloth = (i: number): number[] => (i >= 0 && i < keys.length ? [keys[i].x * dims.sx, keys[i].y * dims.sy] : []);
+      const [before, after] = [onCloth(k - 1), onCloth(to + 1)];
+      const shallowDives = inner ? [Float64Array.of(...before, xy[0], xy[1], ...m1), Float64Array.of(...m2, xy[n - 2], xy[n - 1], ...after)] : [Float64Array.of(...before, ...xy, ...after)];
       const deepDives = inner ? [Float64Array.of(...m1, xy[2], xy[3]), Float64Array.of(xy[n - 4], xy[n - 3], ...m2)] : [];
       out.push({ weft, from: k, to, xy, inner, shallowDives, deepDives, length, radius: dims.classHalfWidth[t.cls] });
       k = to;

@@ -122,15 +122,13 @@ describe('segment filling', () => {
     expectClear(patternDoc(['aaaaaaaaaaaaa', 'aaaaaaaaaaaaa', 'aaaaaaaaaaaaa', 'aaaaaaaaaaaaa', 'aaaaaaaaaaaaa', 'aaaaaaaaaaaaa', 'aaaaaaaaaaaaa', 'aaaaaaaacccaa', 'bbbbbaaacccaa', 'bbbbbaaacccaa', 'bbbbbaaacccaa', 'bbbbbaaaccbba', 'bbbbbaaaccbba', 'bbbbbaaacccac'], { b: 'twill 2/1', c: 'satin 5/2' }));
   });
 
-  // KNOWN DEFECTS, issue 10: of 1,080 seeded rectangle patterns up to 28 × 26 (npx tsx
-  // scripts/woven-clearance-scan.ts) two still measure below 0.9 × (r1 + r2), at 0.85 and 0.899
-  // (at the start of this stop: 21, the worst 0.27). The first: two floats leaving one region's row
-  // from opposite sides and crossing behind it, each one's dive under the other's run, which no
-  // flip of a float end next to the contact parts. Kept measuring: `it.fails` turns red the day
-  // one clears, and then its marker goes.
-  it.fails.each([
-    ['two floats leaving one region\'s row from opposite sides (0.85)', ['aaaaaaaaaaaa', 'aaaaaaaaaaaa', 'aaaaaaaaaaaa', 'aaaaaaaaaaaa', 'aaaaaaaaaaaa', 'aaaaaaaaaaaa', 'aaaaaaaaaaaa', 'aaaaacccccca', 'aaaaacccccca', 'aaaaacccccca', 'aaaaacccccca', 'aaaaacccccca', 'aabbbaaaaaaa', 'aabbbaaaaaaa', 'aabbbaaaaaaa', 'aaaaaacccaaa', 'aaaaaacccaaa', 'aaaaaacccaaa', 'aaaaaacccaaa'], {}],
-    ['one-end columns of two regions side by side, twill (0.899)', ['aaaabaaa', 'aaaaaaaa', 'aaaaaaaa', 'aaaaadaa', 'aaaaadaa', 'aaaaadaa', 'aaaaadbb', 'aaaaadbb', 'aaaaaaad', 'aaaaaaad', 'aaaaaaad'], { b: 'twill 2/1', c: 'satin 5/2' }],
+  // A float's run passing over the stretch where another weft leaves its crossing for its own
+  // float: 0.85 and 0.899 before a dive was taken to start at that crossing (float-levels.ts
+  // backFloats), so that the run passing over it lies off the first level. Since, none of the
+  // 1,080 seeded patterns of scripts/woven-clearance-scan.ts is below 0.9 (the least 0.914).
+  it.each([
+    ['two floats leaving one region\'s row from opposite sides', ['aaaaaaaaaaaa', 'aaaaaaaaaaaa', 'aaaaaaaaaaaa', 'aaaaaaaaaaaa', 'aaaaaaaaaaaa', 'aaaaaaaaaaaa', 'aaaaaaaaaaaa', 'aaaaacccccca', 'aaaaacccccca', 'aaaaacccccca', 'aaaaacccccca', 'aaaaacccccca', 'aabbbaaaaaaa', 'aabbbaaaaaaa', 'aabbbaaaaaaa', 'aaaaaacccaaa', 'aaaaaacccaaa', 'aaaaaacccaaa', 'aaaaaacccaaa'], {}],
+    ['one-end columns of two regions side by side, twill', ['aaaabaaa', 'aaaaaaaa', 'aaaaaaaa', 'aaaaadaa', 'aaaaadaa', 'aaaaadaa', 'aaaaadbb', 'aaaaadbb', 'aaaaaaad', 'aaaaaaad', 'aaaaaaad'], { b: 'twill 2/1', c: 'satin 5/2' }],
   ])('%s', (_name, rows, weaves) => {
     expectClear(patternDoc(rows as string[], weaves as Record<string, string>));
   });
