@@ -283,6 +283,9 @@ export function findYarn(image: RgbaImage, name: string, options: FindYarnOption
   }
   const contrast = (fit.meanHigh - fit.meanLow) / Math.max(1, fit.model.noise);
   const blank = `${name} shows no yarn: nothing in it stands out from the background (photograph one yarn across a plain background).`;
+  // two classes well apart, yet the "background" as varied as they are: one texture edge to edge
+  const filled = `${name} seems to be filled edge to edge with one texture (a fabric, a yarn so close that neither of its edges shows, or a patterned background), with no plain background around a strand: photograph one yarn across a plain background, with background on both sides of it.`;
+  if (fit.model.kind !== 'alpha' && fit.meanHigh - fit.meanLow >= 12 && contrast < 6) throw new PhotoError(filled);
   if (fit.model.kind !== 'alpha' && (contrast < 6 || fit.meanHigh - fit.meanLow < 12)) throw new PhotoError(blank);
   if (fgCount < 0.001 * mask.length) throw new PhotoError(blank);
 

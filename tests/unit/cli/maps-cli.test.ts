@@ -72,6 +72,7 @@ describe('yarnlab maps', () => {
       [['maps', PHOTO, '--out', join(dir, 'x'), '--px-per-mm', '0'], /--px-per-mm must be a positive number/],
       // a photo of a knitted fabric, not of one strand: refused, saying what it seems to show
       [['maps', join(import.meta.dirname, '../../fixtures/photos/knitted-jersey.jpg'), '--out', join(dir, 'x')], /knitted-jersey\.jpg seems to show a fabric, a coil or a ball of yarn/],
+      [['maps', join(import.meta.dirname, '../../fixtures/photos/real-cable-swatch.jpg'), '--out', join(dir, 'x')], /real-cable-swatch\.jpg seems to be filled edge to edge with one texture/],
     ];
     for (const [args, pattern] of cases) {
       const { code, stderr } = await yarnlab(...args);

@@ -127,6 +127,13 @@ describe('photo bad input', () => {
     refuses(() => analyzeYarnPhoto(decodePhotoFile(bytes, 'jersey.jpg'), { name: 'jersey.jpg' }), /^jersey\.jpg seems to show a fabric, a coil or a ball of yarn \(yarn over \d+ % of it\), not one strand/);
   });
 
+  // a real machine-knitted swatch filling the frame (tests/fixtures/photos/README.md): before, "shows
+  // no yarn: nothing in it stands out from the background", which blamed the wrong thing
+  it('refuses a real photo of a knitted swatch filling the frame, saying it is one texture edge to edge', () => {
+    const bytes = readFileSync(join(import.meta.dirname, '../../fixtures/photos/real-cable-swatch.jpg'));
+    refuses(() => analyzeYarnPhoto(decodePhotoFile(bytes, 'swatch.jpg'), { name: 'swatch.jpg' }), /^swatch\.jpg seems to be filled edge to edge with one texture \(a fabric, a yarn so close that neither of its edges shows, or a patterned background\)/);
+  });
+
   it('refuses a coil of rope (five strands side by side)', () => {
     const D = 80;
     const coil = [-2, -1, 1, 2].map((k) => ({ kind: 'yarn' as const, b: k * (D + 6), size: D, color: [0.75, 0.4, 0.3] as [number, number, number] }));
