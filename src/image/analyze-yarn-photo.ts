@@ -21,7 +21,7 @@ import { removeNeighbours } from './neighbour-mask';
 import { periodicCore, type PeriodicCore } from './periodic-core';
 import { firstWithCore, repeatMatch, thresholdsAbove } from './threshold-candidates';
 import { findRepeatPeriod } from './repeat-period';
-import { alongTexture, coreWidthVariation, TEXTURED } from './band-measures';
+import { alongTexture, coreGapShare, coreWidthVariation, TEXTURED } from './band-measures';
 import { fuzzExtentRows, refineAngle } from './band-fit';
 import { HALO_SHARE, photoQuality, type PhotoQuality } from './photo-quality';
 import { fittingHalfHeight, resampleBand, sourceFor, type Band, type BandGeometry } from './rotate-crop';
@@ -301,6 +301,8 @@ export function analyzeYarnPhoto(image: RgbaImage, options: AnalyzeYarnPhotoOpti
     textured: alongTexture(lum, band2, mid2, coreRows2) > TEXTURED,
     seamMismatch: plan.mismatch,
     coreWidthVariation: coreWidthVariation(cov2, band2, mid2, coreRows2),
+    // at the lower of T and Otsu's: a core left patchy by a threshold raised over a halo is not missing
+    coreGapShare: coreGapShare(T > autoThreshold ? coverage(band2, levels2, autoThreshold) : cov2, band2, d2.centerRow, d2.diameterRows),
     // the room the photo (or crop) leaves beside the core, where its edge held the band in
     roomBesideCorePx: half1 < wanted - 1 ? half1 - coreDiameterPx / 2 : null,
     neighbourShare: Math.max(beside1.removed, beside2.removed),

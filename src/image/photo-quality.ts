@@ -22,6 +22,8 @@ export interface QualityMeasures {
   seamMismatch: number;
   /** how much the core's width varies along the yarn: median absolute deviation over the median width. */
   coreWidthVariation: number;
+  /** the share of the band's length where the core is missing at the axis (band-measures.ts coreGapShare). */
+  coreGapShare: number;
   /** photo px of room beside the core when the photo's (or crop's) edge limited the band, else null. */
   roomBesideCorePx: number | null;
   /** the share of the band left out as something beside the yarn (neighbour-mask.ts). */
@@ -43,6 +45,8 @@ const PERIOD_STRENGTH = { poor: 0.3, usable: 0.5 };
 /** seam mismatch (mean |Δ(opacity × luminance)| of the blended strips, luminance 0–255): 1–18 on generated photos of every fuzz, 26–42 on photos of no single strand (issue 11). */
 const SEAM = { poor: 22, usable: 12 };
 const WIDTH_VARIATION = { poor: 0.2, usable: 0.1 };
+/** the core missing at the axis over this share of the band's length: 0 on every photo of one strand in the accuracy table. */
+const CORE_GAPS = { poor: 0.1, usable: 0.02 };
 /** the rows that repeat with the twist cover at least this share of a core measured right (periodic-core.ts: 0.8–1 on the generated photos, 0.69 on a bouclé; 0.4–0.55 where a dense halo joins the core and it comes out 40–130 % wide). */
 export const HALO_SHARE = 0.6;
 /** a neighbour left out over less than this share of the band (a stray fibre clump) is not worth a word. */
@@ -63,6 +67,8 @@ export function photoQuality(m: QualityMeasures): PhotoQuality {
   else if (m.seamMismatch > SEAM.usable) usable.push(`The tile's seam shows a little (mismatch ${m.seamMismatch.toFixed(1)}).`);
   if (m.coreWidthVariation > WIDTH_VARIATION.poor) poor.push(`The core's width varies by ${pct(m.coreWidthVariation)} along the yarn: something touches it, or it is not one strand.`);
   else if (m.coreWidthVariation > WIDTH_VARIATION.usable) usable.push(`The core's width varies by ${pct(m.coreWidthVariation)} along the yarn.`);
+  if (m.coreGapShare > CORE_GAPS.poor) poor.push(`The core is missing over ${pct(m.coreGapShare)} of the yarn's length: the photo shows separate things in a row, or a yarn cut or hidden part of the way; photograph one unbroken strand.`);
+  else if (m.coreGapShare > CORE_GAPS.usable) usable.push(`The core is missing over ${pct(m.coreGapShare)} of the yarn's length (cut, thin or hidden there).`);
   if (m.roomBesideCorePx !== null && m.roomBesideCorePx < ROOM_BESIDE_CORE * m.corePx) {
     usable.push(`The photo leaves only ${Math.max(0, m.roomBesideCorePx).toFixed(0)} px beside the core: fuzz reaching farther is cut off, and the fuzz is measured from what is visible; leave more background around the yarn.`);
   }

@@ -6,7 +6,7 @@
 import { describe, expect, it } from 'vitest';
 import { photoQuality, type QualityMeasures } from '../../../src/image/photo-quality';
 
-const CLEAN: QualityMeasures = { corePx: 80, periodStrength: 0.95, textured: true, seamMismatch: 3, coreWidthVariation: 0.02, roomBesideCorePx: null, neighbourShare: 0, strandBeside: false, thresholdRaised: null, repeatingCoreShare: 1 };
+const CLEAN: QualityMeasures = { corePx: 80, periodStrength: 0.95, textured: true, seamMismatch: 3, coreWidthVariation: 0.02, coreGapShare: 0, roomBesideCorePx: null, neighbourShare: 0, strandBeside: false, thresholdRaised: null, repeatingCoreShare: 1 };
 
 describe('photo quality', () => {
   it('a clean photo is good, with no reasons', () => {
@@ -22,6 +22,8 @@ describe('photo quality', () => {
     ['a seam that shows a little', { seamMismatch: 15 }, 'usable', /^The tile's seam shows a little/],
     ['a core width that varies by a third', { coreWidthVariation: 0.33 }, 'poor', /varies by 33 % along the yarn: something touches it, or it is not one strand/],
     ['a core width that varies by 15 %', { coreWidthVariation: 0.15 }, 'usable', /varies by 15 % along the yarn\.$/],
+    ['the core missing over 40 % of the band', { coreGapShare: 0.4 }, 'poor', /^The core is missing over 40 % of the yarn's length: the photo shows separate things in a row, or a yarn cut or hidden part of the way; photograph one unbroken strand\.$/],
+    ['the core missing over 5 % of the band', { coreGapShare: 0.05 }, 'usable', /^The core is missing over 5 % of the yarn's length \(cut, thin or hidden there\)\.$/],
     ['20 px beside an 80 px core', { roomBesideCorePx: 20 }, 'usable', /^The photo leaves only 20 px beside the core: fuzz reaching farther is cut off/],
     ['a dense halo joined to the core', { repeatingCoreShare: 0.5 }, 'usable', /^Only 50 % of the core's width repeats with the twist: fuzz as dense as the core may be counted in it, so the diameter may be high/],
     ['no core at Otsu\'s threshold', { thresholdRaised: { from: 60, to: 130, halo: null } }, 'usable', /^No solid core showed at the threshold 60; 130 found one: check the diameter/],
