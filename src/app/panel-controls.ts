@@ -3,8 +3,10 @@
  * replication, the first yarn, rendering. Each is a definition — id, section, label, range or
  * options, and how it reads and writes a spec — and a row builder; the Panel puts the rows in
  * its sections and reads them all into a spec on every edit. Wales and courses (a woven cloth's
- * ends and picks) have a slider for the usual sizes and a number field for typing up to 1000.
+ * ends and picks) have a slider for the usual sizes and a number field for typing any size the
+ * spec takes (SPEC_LIMITS.size: the limit shown is the limit enforced).
  */
+import { SPEC_LIMITS } from '../fabric/spec-limits';
 import type { CommonSpec, LightingPreset, ReplicateMode, ViewName, WeftKnitSpec, YarnModel } from '../fabric/spec-types';
 import { MODEL_OPTIONS } from './yarn-list-editor';
 
@@ -49,8 +51,8 @@ export interface ColorDef {
 const weft = (s: CommonSpec) => s as WeftKnitSpec;
 
 export const RANGES: RangeDef[] = [
-  { id: 'wales', section: 'Fabric', label: 'Wales', wovenLabel: 'Ends', unit: '', min: 1, max: 50, step: 1, typedMax: 1000, get: (s) => s.wales, set: (s, v) => { s.wales = Math.round(v); } },
-  { id: 'courses', section: 'Fabric', label: 'Courses', wovenLabel: 'Picks', unit: '', min: 1, max: 50, step: 1, typedMax: 1000, get: (s) => s.courses, set: (s, v) => { s.courses = Math.round(v); } },
+  { id: 'wales', section: 'Fabric', label: 'Wales', wovenLabel: 'Ends', unit: '', min: 1, max: 50, step: 1, typedMax: SPEC_LIMITS.size.max, get: (s) => s.wales, set: (s, v) => { s.wales = Math.round(v); } },
+  { id: 'courses', section: 'Fabric', label: 'Courses', wovenLabel: 'Picks', unit: '', min: 1, max: 50, step: 1, typedMax: SPEC_LIMITS.size.max, get: (s) => s.courses, set: (s, v) => { s.courses = Math.round(v); } },
   { id: 'loop-width', section: 'Fabric', label: 'Loop width', unit: 'mm', min: 0.5, max: 12, step: 0.05, weftOnly: true, get: (s) => weft(s).loop.width, set: (s, v) => { weft(s).loop.width = v; } },
   { id: 'loop-height', section: 'Fabric', label: 'Loop height', unit: 'mm', min: 0.5, max: 12, step: 0.05, weftOnly: true, get: (s) => weft(s).loop.height, set: (s, v) => { weft(s).loop.height = v; } },
   { id: 'loop-depth', section: 'Fabric', label: 'Loop depth', unit: 'mm', min: 0, max: 6, step: 0.05, weftOnly: true, get: (s) => weft(s).loop.depth, set: (s, v) => { weft(s).loop.depth = v; } },

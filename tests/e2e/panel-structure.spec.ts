@@ -219,6 +219,14 @@ test.describe('size and replication', () => {
     await expect(page.locator('#wales-value')).toHaveText('64');
     await waitForState(page, 'ready');
     expect((await stats(page))?.loops).toBe(64 * 6);
+    // the limit the field shows is the one the spec enforces (issue 12: it said 1000, the spec took 2000)
+    await expect(page.locator('#wales-number')).toHaveAttribute('max', '2000');
+    await expect(page.locator('#wales-number')).toHaveAttribute('aria-label', 'Wales (up to 2000)');
+    await page.locator('#wales-number').fill('2001');
+    await expect(page.locator('#message')).toContainText('2000');
+    expect((await stats(page))?.loops).toBe(64 * 6);
+    await page.locator('#wales-number').fill('64');
+    await waitForState(page, 'ready');
 
     // the slider drives the number field
     await page.locator('#courses').fill('3');
