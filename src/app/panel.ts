@@ -20,6 +20,7 @@
  */
 import { parseSpec } from '../fabric/spec';
 import { isWeftKnit, type CommonSpec, type FabricSpec, type WeftKnitSpec, type WovenSpec, type YarnModel } from '../fabric/spec-types';
+import { defaultWeftLoop } from '../fabric/weft-knit/weft-loop';
 import { REGISTERED_APPEARANCES } from '../image/appearance-registry';
 import { ChartEditor } from './chart-editor';
 import { COLORS, RANGES, choiceRow, choices, colorRow, labelRange, rangeRow, rangeText, type ChoiceDef, type ColorDef, type RangeDef, type SectionName } from './panel-controls';
@@ -47,6 +48,11 @@ export class Panel {
   private readonly sections = new Map<string, HTMLFieldSetElement>();
   /** the yarn picker changed since the last applied spec: its fuzz width follows the new yarn. */
   private appearancePicked = false;
+  /**
+   * the weft knit's loop follows the thickest core (weft-loop.ts defaultWeftLoop, as a spec with
+   * no `loop` gets) until the user moves a loop slider, or a spec brings a loop of its own.
+   */
+  private loopFollowsCore = true;
   private structure!: HTMLSelectElement;
   private chart!: ChartEditor;
   private warp!: WarpDesigner;
@@ -85,7 +91,7 @@ export class Panel {
     section('Rendering');
     const parentOf = (name: SectionName) => this.sections.get(name) as HTMLFieldSetElement;
     fabric.append(this.structureRow());
-    for (const d of RANGES) parentOf(d.section).append(rangeRow(d, () => this.emit()));
+    for (const d of RANGES) parentOf(d.section).append(rangeRow(d, () => this.rangeEdited(d)));
     for (const d of this.choiceDefs) {
       parentOf(d.section).append(
         choiceRow(d, () => {
@@ -112,6 +118,7 @@ export class Panel {
       }),
       onChange: () => {
         this.syncYarns();
+        this.followCore();
         this.emit();
       },
       // only the mode on screen edits these yarns (the other modes keep their own lists)
@@ -231,6 +238,7 @@ export class Panel {
     }
     if (isWeftKnit(spec)) {
       this.bases['weft-knit'] = structuredClone(spec);
+      this.loopFollowsCore = isDefaultLoop(spec);
       this.reflectCommon(spec);
       this.chart.reflect(spec.chart);
       this.layout.reflect(spec);
@@ -365,10 +373,36 @@ export class Panel {
     this.root.dataset.structure = this.mode;
   }
 
+  private rangeEdited(d: RangeDef): void {
+    if (d.weftOnly) this.loopFollowsCore = false;
+    if (d.id === 'core-diameter') this.followCore();
+    this.emit();
+  }
+
+  /** A weft knit's loop sliders take the default loop of the thickest core, unless the user set them. */
+  private followCore(): void {
+    if (this.mode !== 'weft-knit' || !this.loopFollowsCore) return;
+    const spec = this.read() as WeftKnitSpec | null;
+    if (!spec) return;
+    const loop = defaultWeftLoop(Math.max(...spec.yarns.map((y) => y.coreDiameter)));
+    for (const d of RANGES) {
+      if (!d.weftOnly) continue;
+      const key = d.id.slice('loop-'.length) as keyof typeof loop;
+      this.reflectRange(d, Number((Math.round(loop[key] / d.step) * d.step).toFixed(4)));
+    }
+  }
+
   private emit(): void {
     const spec = this.read();
     if (spec) this.onChange(spec);
   }
+}
+
+/** A weft knit whose loop is the one its thickest core gets by default (a spec with no `loop`), to the loop sliders' step. */
+function isDefaultLoop(spec: WeftKnitSpec): boolean {
+  const loop = defaultWeftLoop(Math.max(...spec.yarns.map((y) => y.coreDiameter)));
+  const near = (a: number, b: number): boolean => Math.abs(a - b) <= 0.026;
+  return near(spec.loop.width, loop.width) && near(spec.loop.height, loop.height) && near(spec.loop.depth, loop.depth);
 }
 
 /** The spec a woven document parses to (for the automatic sett it shows), or null. */

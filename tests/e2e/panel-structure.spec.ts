@@ -250,3 +250,32 @@ test.describe('size and replication', () => {
     expect((await stats(page))?.loops).toBe(64 * 12);
   });
 });
+
+test.describe('loop size', () => {
+  // issue 12: a 2 mm core on the 4 mm default loop packed into scales
+  test('follows the core diameter until a loop slider is moved', async ({ page }) => {
+    await openSmall(page);
+    const loop = async () => (await spec(page))?.loop;
+    await expect.poll(loop).toEqual({ width: 4, height: 3.3, depth: 1 });
+    await page.locator('#core-diameter').fill('2');
+    await expect.poll(loop).toEqual({ width: 8, height: 6.6, depth: 2 });
+    await expect(page.locator('#loop-width-value')).toHaveText('8 mm');
+    await waitForState(page, 'ready');
+
+    // the user's loop stays when the core changes again
+    await page.locator('#loop-width').fill('6');
+    await expect.poll(async () => (await loop())?.width).toBe(6);
+    await page.locator('#core-diameter').fill('1.5');
+    await expect.poll(async () => (await spec(page))?.yarns[0].coreDiameter).toBe(1.5);
+    expect(await loop()).toEqual({ width: 6, height: 6.6, depth: 2 });
+    await waitForState(page, 'ready');
+  });
+
+  test('a spec with a loop of its own keeps it when the core changes', async ({ page }) => {
+    await openSmall(page, { ...SMALL, loop: { width: 5, height: 4, depth: 1.2 } });
+    await page.locator('#core-diameter').fill('1.5');
+    await expect.poll(async () => (await spec(page))?.yarns[0].coreDiameter).toBe(1.5);
+    expect((await spec(page))?.loop).toEqual({ width: 5, height: 4, depth: 1.2 });
+    await waitForState(page, 'ready');
+  });
+});
