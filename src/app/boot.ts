@@ -16,6 +16,7 @@ import { setPageState, userMessage } from './page-state';
 import { PhotoController } from './photo-controller';
 import type { PhotoHooks } from './photo-controller';
 import { specFromUrl } from './url-spec';
+import { installViewReset } from './view-reset';
 import { DraftController } from './woven-files';
 import type { DraftHooks } from './woven-files';
 
@@ -43,9 +44,8 @@ export function boot(canvas: HTMLCanvasElement, hooks: ControllerHooks = {}, pho
     await controller.load(defaultSpec(REGISTERED_APPEARANCES)).catch(() => undefined);
     controller.reportError(userMessage(error));
   });
-  window.addEventListener('resize', () => {
-    if (viewer.resize()) viewer.requestRender();
-  });
+  window.addEventListener('resize', () => viewer.fitToSize());
+  installViewReset(viewer, canvas);
   // (replaceState, which keeps the address bar in step, fires no hashchange)
   window.addEventListener('hashchange', () => {
     const text = specFromUrl();

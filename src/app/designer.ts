@@ -138,9 +138,8 @@ const photoPanelRoot = document.getElementById('photo-panel') as HTMLElement;
 const photoPanel = new PhotoPanel(photoPanelRoot, photos, (visible) => {
   document.body.classList.toggle('with-photo', visible);
   showButton.hidden = visible || photos.viewFor(controller.current?.yarns[0].appearance ?? '') === null;
-  // the canvas changed width: frame the fabric again for its new aspect
-  const spec = controller.current;
-  if (viewer.resize() && spec) viewer.setRenderSpec(spec.render);
+  // the canvas changed width: frame the fabric again for its new aspect (unless the user moved the camera)
+  viewer.fitToSize();
 });
 showButton.addEventListener('click', () => photoPanel.setVisible(true));
 

@@ -27,6 +27,10 @@ export class FabricViewer {
   private frameRequested = 0;
   private renderSpec: RenderSpec | null = null;
   private readonly resizeObserver: ResizeObserver | null = null;
+  /** the user turned, panned or zoomed the camera since the view was last fitted: a resize keeps their camera. */
+  private moved = false;
+  /** told when the camera leaves its fitted view (true) or is fitted again (false). */
+  onCameraMoved: ((moved: boolean) => void) | null = null;
   /** frames drawn so far (tests and the page API can tell a new frame happened). */
   frames = 0;
   /** draw calls of the last frame: shadow pass, VSM blur passes and the scene. */
@@ -38,13 +42,48 @@ export class FabricViewer {
     this.rig = createLightRig();
     this.scene.add(this.fabricScene.group, this.rig.group, this.backdrop.mesh);
     this.controls = createControls(this.camera, canvas, () => this.requestRender());
+    // (a click with no drag starts and ends without a change: the camera did not move)
+    let interacting = false;
+    this.controls.addEventListener('start', () => (interacting = true));
+    this.controls.addEventListener('end', () => (interacting = false));
+    this.controls.addEventListener('change', () => {
+      if (interacting) this.setMoved(true);
+    });
+    // a double click puts the fitted view back (the embed has no panel to pick a view with)
+    canvas.addEventListener('dblclick', () => this.resetView());
     this.resize();
     if (typeof ResizeObserver !== 'undefined') {
-      this.resizeObserver = new ResizeObserver(() => {
-        if (this.resize()) this.requestRender();
-      });
+      this.resizeObserver = new ResizeObserver(() => this.fitToSize());
       this.resizeObserver.observe(canvas);
     }
+  }
+
+  get cameraMoved(): boolean {
+    return this.moved;
+  }
+
+  /**
+   * After the canvas may have changed size: the drawing buffer follows it and, unless the user
+   * has moved the camera, the fabric is framed again for the new aspect (narrowing the window
+   * used to crop it).
+   */
+  fitToSize(): void {
+    if (!this.resize()) return;
+    const fabric = this.fabricScene.current;
+    if (!this.moved && fabric && this.renderSpec) this.applyRenderSpec(this.renderSpec, fabric);
+    else this.requestRender();
+  }
+
+  /** The fitted view of the current render settings, whatever the user did with the camera. */
+  resetView(): void {
+    const fabric = this.fabricScene.current;
+    if (fabric && this.renderSpec) this.applyRenderSpec(this.renderSpec, fabric);
+  }
+
+  private setMoved(moved: boolean): void {
+    if (this.moved === moved) return;
+    this.moved = moved;
+    this.onCameraMoved?.(moved);
   }
 
   get fabric(): BuiltFabric | null {
@@ -85,6 +124,7 @@ export class FabricViewer {
     applyView(this.camera, fitted);
     this.controls.target.copy(fitted.target);
     this.controls.update();
+    this.setMoved(false);
     const vsm = render.lighting === 'vsm';
     const receiver = this.backdrop.place(fabric.bounds, render.view, vsm);
     applyLighting(this.rig, render.lighting, fabric.bounds, fitted.frame, receiver);

@@ -1,0 +1,76 @@
+/**
+ * The view re-fits when the window is resized (issue 12, item 5: narrowing the window cropped the
+ * fabric, the resize updated only the camera's aspect), in the designer and the embed, unless the
+ * user has moved the camera: then their camera stays, and "Reset view" (or a double click) puts
+ * the fitted view back. "Fitted" is checked against a page opened at that size from the start.
+ */
+import { expect, test } from '@playwright/test';
+import type { Page } from '@playwright/test';
+import { diffImages } from './golden';
+import { canvasShot, openPage, waitForState } from './page-helpers';
+
+const SMALL = {
+  version: 1,
+  wales: 10,
+  courses: 6,
+  yarns: [{ id: 'a', model: 'tube', coreDiameter: 1, appearance: 'builtin:smooth' }],
+  mesh: { samplesPerLoop: 12, radialSegments: 6 },
+  replicate: 'never',
+  render: { view: 'front', lighting: 'ambient' },
+};
+const url = (page: string) => `${page}?spec=${encodeURIComponent(JSON.stringify(SMALL))}`;
+const frames = (page: Page) => page.evaluate(() => new Promise<void>((r) => requestAnimationFrame(() => requestAnimationFrame(() => r()))));
+
+/** The canvas of `path` opened at width × height from the start. */
+async function fittedAt(page: Page, path: string, width: number, height: number): Promise<Buffer> {
+  await page.setViewportSize({ width, height });
+  await openPage(page, url(path));
+  await waitForState(page, 'ready');
+  await frames(page);
+  return canvasShot(page);
+}
+
+async function drag(page: Page): Promise<void> {
+  const box = (await page.locator('#viewport').boundingBox())!;
+  const [x, y] = [box.x + box.width / 2, box.y + box.height / 2];
+  await page.mouse.move(x, y);
+  await page.mouse.down();
+  await page.mouse.move(x + 60, y + 20, { steps: 5 });
+  await page.mouse.up();
+}
+
+for (const [path, wide, narrow] of [['embed.html', [640, 360], [300, 360]], ['index.html', [1280, 800], [800, 600]]] as const) {
+  test(`${path}: a resize frames the fabric again, unless the user moved the camera`, async ({ page, browser }) => {
+    const fresh = await browser.newPage();
+    const expected = await fittedAt(fresh, path, narrow[0], narrow[1]);
+    await fresh.close();
+
+    await page.setViewportSize({ width: wide[0], height: wide[1] });
+    await openPage(page, url(path));
+    await waitForState(page, 'ready');
+    await page.setViewportSize({ width: narrow[0], height: narrow[1] });
+    await frames(page);
+    expect(diffImages(await canvasShot(page), expected).fraction, 'resized = opened at that size').toBeLessThan(0.01);
+    await expect(page.locator('#view-reset')).toBeHidden();
+
+    // the user's camera stays through a resize; Reset view frames the fabric again
+    await drag(page);
+    await expect(page.locator('#view-reset')).toBeVisible();
+    await page.setViewportSize({ width: wide[0], height: wide[1] });
+    await page.setViewportSize({ width: narrow[0], height: narrow[1] });
+    await frames(page);
+    await page.locator('#view-reset').click();
+    await expect(page.locator('#view-reset')).toBeHidden();
+    await frames(page);
+    expect(diffImages(await canvasShot(page), expected).fraction, 'reset = fitted').toBeLessThan(0.01);
+
+    // (while moved, the resize kept the user's camera: not the fitted view)
+    await drag(page);
+    await frames(page);
+    expect(diffImages(await canvasShot(page), expected).fraction, 'moved').toBeGreaterThan(0.02);
+    await page.locator('#viewport').dblclick();
+    await expect(page.locator('#view-reset')).toBeHidden();
+    await frames(page);
+    expect(diffImages(await canvasShot(page), expected).fraction, 'double click = fitted').toBeLessThan(0.01);
+  });
+}
