@@ -16,7 +16,6 @@ import { setPageState, userMessage } from './page-state';
 import { PhotoController } from './photo-controller';
 import type { PhotoHooks } from './photo-controller';
 import { specFromUrl } from './url-spec';
-import { installViewReset } from './view-reset';
 import { DraftController } from './woven-files';
 import type { DraftHooks } from './woven-files';
 
@@ -45,7 +44,6 @@ export function boot(canvas: HTMLCanvasElement, hooks: ControllerHooks = {}, pho
     controller.reportError(userMessage(error));
   });
   window.addEventListener('resize', () => viewer.fitToSize());
-  installViewReset(viewer, canvas);
   // (replaceState, which keeps the address bar in step, fires no hashchange)
   window.addEventListener('hashchange', () => {
     const text = specFromUrl();

@@ -125,9 +125,10 @@ const photoRow = document.createElement('div');
 photoRow.className = 'row photo-open';
 photoRow.innerHTML =
   '<span class="label">Photo</span>' +
-  '<label class="button" for="photo-input">Open photo…</label>' +
-  '<input type="file" id="photo-input" class="visually-hidden" accept="image/jpeg,image/png,image/webp" />' +
-  '<button type="button" id="photo-panel-show" hidden title="Show the photo panel">Details</button>';
+  // (the two buttons wrap rather than push the section past the panel)
+  '<span class="photo-buttons"><label class="button" for="photo-input">Open photo…</label>' +
+  '<button type="button" id="photo-panel-show" hidden title="Show the photo panel">Details</button></span>' +
+  '<input type="file" id="photo-input" class="visually-hidden" accept="image/jpeg,image/png,image/webp" />';
 const photoHint = document.createElement('p');
 photoHint.className = 'hint';
 photoHint.textContent = '…or drop a JPEG, PNG or WebP photo of one yarn on the fabric.';
@@ -170,12 +171,7 @@ void photos.samples().then((list) => {
   updatePicker();
 });
 
-document.getElementById('reset-view')?.addEventListener('click', () => {
-  const spec = controller.current;
-  if (spec) {
-    viewer.setRenderSpec(spec.render);
-  }
-});
+document.getElementById('reset-view')?.addEventListener('click', () => viewer.resetView());
 document.getElementById('copy-link')?.addEventListener('click', () => {
   const spec = controller.current;
   if (spec) void navigator.clipboard?.writeText(urlForSpec(spec));

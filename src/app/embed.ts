@@ -8,10 +8,13 @@
 import { boot } from './boot';
 import { BuildProgress } from './build-progress';
 import { isSuperseded } from './fabric-controller';
+import { installViewReset } from './view-reset';
 
 const canvas = document.getElementById('viewport') as HTMLCanvasElement;
 const progress = new BuildProgress(document.getElementById('build-progress'));
-const { controller } = boot(canvas, { onBuildProgress: (fraction) => progress.set(fraction) });
+const { controller, viewer } = boot(canvas, { onBuildProgress: (fraction) => progress.set(fraction) });
+// the embed has no panel: its Reset view button shows over the canvas once the camera is moved
+installViewReset(viewer, canvas);
 
 window.addEventListener('message', (event: MessageEvent) => {
   const data = event.data as { type?: unknown; spec?: unknown } | null;

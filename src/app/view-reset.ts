@@ -1,7 +1,7 @@
 /**
- * The "Reset view" button over the canvas (designer and embed): shown once the user has turned,
- * panned or zoomed the camera, it puts the fitted view back, as a double click on the canvas
- * does. While it shows, a resize keeps the user's camera (FabricViewer.fitToSize).
+ * The embed's "Reset view" button over the canvas (the designer has one in its panel): shown once
+ * the user has turned, panned or zoomed the camera, it puts the fitted view back, as a double
+ * click on the canvas does. While it shows, a resize keeps the user's camera (FabricViewer.fitToSize).
  */
 import type { FabricViewer } from '../render/fabric-viewer';
 

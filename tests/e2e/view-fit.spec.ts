@@ -1,8 +1,9 @@
 /**
  * The view re-fits when the window is resized (issue 12, item 5: narrowing the window cropped the
  * fabric, the resize updated only the camera's aspect), in the designer and the embed, unless the
- * user has moved the camera: then their camera stays, and "Reset view" (or a double click) puts
- * the fitted view back. "Fitted" is checked against a page opened at that size from the start.
+ * user has moved the camera: then their camera stays, and "Reset view" (the designer's panel
+ * button; in the embed a button over the canvas that shows once the camera moved) or a double
+ * click puts the fitted view back. "Fitted" is checked against a page opened at that size from the start.
  */
 import { expect, test } from '@playwright/test';
 import type { Page } from '@playwright/test';
@@ -39,7 +40,7 @@ async function drag(page: Page): Promise<void> {
   await page.mouse.up();
 }
 
-for (const [path, wide, narrow] of [['embed.html', [640, 360], [300, 360]], ['index.html', [1280, 800], [800, 600]]] as const) {
+for (const [path, wide, narrow, reset] of [['embed.html', [640, 360], [300, 360], '#view-reset'], ['index.html', [1280, 800], [800, 600], '#reset-view']] as const) {
   test(`${path}: a resize frames the fabric again, unless the user moved the camera`, async ({ page, browser }) => {
     const fresh = await browser.newPage();
     const expected = await fittedAt(fresh, path, narrow[0], narrow[1]);
@@ -51,16 +52,16 @@ for (const [path, wide, narrow] of [['embed.html', [640, 360], [300, 360]], ['in
     await page.setViewportSize({ width: narrow[0], height: narrow[1] });
     await frames(page);
     expect(diffImages(await canvasShot(page), expected).fraction, 'resized = opened at that size').toBeLessThan(0.01);
-    await expect(page.locator('#view-reset')).toBeHidden();
+    if (reset === '#view-reset') await expect(page.locator(reset)).toBeHidden();
 
     // the user's camera stays through a resize; Reset view frames the fabric again
     await drag(page);
-    await expect(page.locator('#view-reset')).toBeVisible();
+    await expect(page.locator(reset)).toBeVisible();
     await page.setViewportSize({ width: wide[0], height: wide[1] });
     await page.setViewportSize({ width: narrow[0], height: narrow[1] });
     await frames(page);
-    await page.locator('#view-reset').click();
-    await expect(page.locator('#view-reset')).toBeHidden();
+    await page.locator(reset).click();
+    if (reset === '#view-reset') await expect(page.locator(reset)).toBeHidden();
     await frames(page);
     expect(diffImages(await canvasShot(page), expected).fraction, 'reset = fitted').toBeLessThan(0.01);
 
@@ -69,7 +70,7 @@ for (const [path, wide, narrow] of [['embed.html', [640, 360], [300, 360]], ['in
     await frames(page);
     expect(diffImages(await canvasShot(page), expected).fraction, 'moved').toBeGreaterThan(0.02);
     await page.locator('#viewport').dblclick();
-    await expect(page.locator('#view-reset')).toBeHidden();
+    if (reset === '#view-reset') await expect(page.locator(reset)).toBeHidden();
     await frames(page);
     expect(diffImages(await canvasShot(page), expected).fraction, 'double click = fitted').toBeLessThan(0.01);
   });
