@@ -41,7 +41,7 @@ export function boot(canvas: HTMLCanvasElement, hooks: ControllerHooks = {}, pho
     // newer load() replaced it: that one owns the screen now).
     if (fromUrl === null || isSuperseded(error)) return;
     await controller.load(defaultSpec(REGISTERED_APPEARANCES)).catch(() => undefined);
-    controller.reportError(userMessage(error));
+    controller.reportError(userMessage(error), error);
   });
   window.addEventListener('resize', () => viewer.fitToSize());
   // (replaceState, which keeps the address bar in step, fires no hashchange)

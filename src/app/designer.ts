@@ -11,10 +11,15 @@
  * (the photo pipeline names what it cannot read), and elsewhere it is ignored.
  */
 import { BUILTIN_YARNS } from '../image/procedural-yarn';
+import { SpecError } from '../fabric/spec-error';
 import type { FabricStats } from '../fabric/spec-types';
+import { WifError } from '../fabric/woven/wif/wif-sections';
+import { PatternError } from '../image/pattern-image';
+import { PhotoError } from '../image/photo-error';
 import { boot } from './boot';
 import { BuildProgress } from './build-progress';
 import { installDropTarget, installPageDrop } from './file-drop';
+import { designerWords } from './designer-words';
 import { Panel } from './panel';
 import type { AppearanceGroup, PanelSpec } from './panel';
 import { PhotoPanel } from './photo-panel';
@@ -52,6 +57,7 @@ function showProgress(p: PhotoProgress | null): void {
   if (progressText) progressText.textContent = `${p.name}: ${p.stage}…`;
 }
 
+let panelReady: Panel | null = null;
 const booted = boot(
   canvas,
   {
@@ -72,6 +78,7 @@ const booted = boot(
       }, 400);
     },
     onBuildProgress: (fraction) => buildProgress.set(fraction),
+    onMessage: (message, cause) => showPanelMessage(message, cause),
   },
   {
     onProgress: showProgress,
@@ -108,8 +115,37 @@ const panel = new Panel(
       }
     });
   },
-  { onWifFile: openWif, onPatternFile: openPattern, onInvalid: (message) => controller.reportError(message) },
+  { onWifFile: openWif, onPatternFile: openPattern, onInvalid: (message) => controller.reportError(message, { place: 'Warp and weft' }) },
 );
+panelReady = panel;
+
+/**
+ * A message in the panel (issue 12, item 5): in its own line under the control it is about (a
+ * spec error by its JSON path; a photo's under the photo row; a draft's or pattern's under the
+ * weave), never over other controls, and a spec error in the designer's words (designer-words.ts;
+ * the page API's rejection keeps the path). With no control to name, it goes under the buttons.
+ */
+function showPanelMessage(message: string | null, cause?: unknown): void {
+  // (also called while boot() loads the first spec, before the panel exists)
+  const messageEl = document.getElementById('message') as HTMLElement;
+  const messageHome = document.querySelector('#panel > .buttons') as HTMLElement;
+  if (message === null) {
+    messageEl.hidden = true;
+    messageEl.textContent = '';
+    return;
+  }
+  const error = cause instanceof Error && !(cause instanceof SpecError) && cause.cause !== undefined ? cause.cause : cause;
+  const path =
+    error instanceof SpecError ? error.path
+    : error instanceof PhotoError ? 'photo'
+    : error instanceof WifError || error instanceof PatternError ? 'Weave'
+    : typeof error === 'object' && error !== null && 'place' in error ? String((error as { place: unknown }).place)
+    : '';
+  messageEl.textContent = error instanceof SpecError ? designerWords(message) : message;
+  (panelReady?.messageAnchor(path) ?? messageHome).after(messageEl);
+  messageEl.hidden = false;
+  messageEl.scrollIntoView({ block: 'nearest' });
+}
 
 function updatePicker(): void {
   const groups: AppearanceGroup[] = [

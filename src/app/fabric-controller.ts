@@ -43,6 +43,12 @@ export interface ControllerHooks {
   onSpec?(spec: FabricSpec, live: boolean): void;
   /** a worker build's share done (0..1) while it runs; null when none runs (hide the bar). */
   onBuildProgress?(fraction: number | null): void;
+  /**
+   * shows the one sentence (null: clears it) instead of #message as it is; `cause` is the error
+   * behind it (a SpecError names its JSON path), when there is one. The designer words it and
+   * puts it under the control it is about.
+   */
+  onMessage?(message: string | null, cause?: unknown): void;
 }
 
 export interface ControllerOptions {
@@ -149,10 +155,15 @@ export class FabricController {
     return true;
   }
 
-  /** Shows an error without touching the fabric (e.g. a ?spec= that is not JSON). */
-  reportError(message: string): void {
-    showMessage(message);
+  /** Shows an error without touching the fabric (e.g. a ?spec= that is not JSON); `cause`: the error behind it. */
+  reportError(message: string, cause?: unknown): void {
+    this.showMessage(message, cause);
     setPageState('error');
+  }
+
+  private showMessage(message: string | null, cause?: unknown): void {
+    if (this.hooks.onMessage) this.hooks.onMessage(message, cause);
+    else showMessage(message);
   }
 
   private async run(input: unknown, gen: number, live: boolean): Promise<FabricStats> {
@@ -264,7 +275,7 @@ export class FabricController {
   /** Shows the one sentence, sets data-state=error; returns the Error to throw. */
   private fail(error: unknown): Error {
     const message = userMessage(error);
-    this.reportError(message);
+    this.reportError(message, error);
     return new Error(message, { cause: error });
   }
 
@@ -317,7 +328,7 @@ export class FabricController {
 
   private accept(spec: FabricSpec, live: boolean): void {
     this.spec = spec;
-    showMessage(null);
+    this.showMessage(null);
     this.hooks.onSpec?.(spec, live);
   }
 }

@@ -373,6 +373,34 @@ export class Panel {
     this.root.dataset.structure = this.mode;
   }
 
+  /**
+   * The element a message about `path` (a spec's JSON path, a section, or "photo") goes after: the
+   * row of the control it is about, else its section; null when that is not on screen.
+   */
+  messageAnchor(path: string): HTMLElement | null {
+    const rowOf = (id: string): HTMLElement | null => (document.getElementById(id)?.closest('.row') as HTMLElement | null) ?? null;
+    const YARN_KEYS: Record<string, string> = { coreDiameter: 'core-diameter', fuzzWidth: 'fuzz-width', model: 'yarn-model', appearance: 'appearance', color: 'yarn-color' };
+    const first = /^yarns\[0\]\.(\w+)/.exec(path);
+    const loop = /^loop\.(width|height|depth)/.exec(path);
+    const render = /^render\.(view|lighting)/.exec(path);
+    const anchor =
+      path === 'photo' ? rowOf('photo-input')
+      : /^chart/.test(path) ? (document.getElementById('chart-rows')?.parentElement ?? null)
+      : /^(stripes|blocks)/.test(path) ? this.layout.element
+      : first ? (YARN_KEYS[first[1]] ? rowOf(YARN_KEYS[first[1]]) : this.sections.get('Yarn'))
+      : /^yarns/.test(path) ? this.sections.get('More yarns')
+      : /^(wales|ends)$/.test(path) ? rowOf('wales')
+      : /^(courses|picks)$/.test(path) ? rowOf('courses')
+      : loop ? rowOf(`loop-${loop[1]}`)
+      : path === 'replicate' ? rowOf('replicate')
+      : render ? rowOf(render[1])
+      : /^(bars|beds|spacer|spline)/.test(path) ? this.sections.get('Guide bars')
+      : /^(weave|regions)/.test(path) ? this.sections.get('Weave')
+      : /^(warp|weft)/.test(path) ? this.sections.get('Warp and weft')
+      : (this.sections.get(path as SectionName) ?? null);
+    return anchor && anchor.offsetParent !== null ? anchor : null;
+  }
+
   private rangeEdited(d: RangeDef): void {
     if (d.weftOnly) this.loopFollowsCore = false;
     if (d.id === 'core-diameter') this.followCore();

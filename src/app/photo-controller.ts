@@ -334,7 +334,7 @@ export class PhotoController {
   private report(error: unknown): Error {
     if (error instanceof PhotoCancelledError) return error;
     const message = error instanceof Error ? error.message.split('\n')[0] : String(error);
-    this.fabric.reportError(message);
+    this.fabric.reportError(message, error instanceof PhotoError ? error : new PhotoError(message));
     return new PhotoError(message);
   }
 }

@@ -135,7 +135,7 @@ export class DraftController {
     if (error instanceof PatternCancelledError || isSuperseded(error) || gen !== this.generation) return error instanceof Error ? error : new PatternCancelledError();
     const known = error instanceof WifError || error instanceof PatternError;
     const message = phrase(known ? (error as Error).message : userMessage(error));
-    this.fabric.reportError(message);
+    this.fabric.reportError(message, error);
     return new Error(message, { cause: error });
   }
 }

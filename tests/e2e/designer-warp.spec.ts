@@ -85,7 +85,8 @@ test('warp-knit mode: a preset, a bad chain kept with its message, and the weft 
   await waitForState(page, 'error');
   const message = page.locator('#message');
   await expect(message).toBeVisible();
-  await expect(message).toContainText('bars[0].chain (GB1)');
+  // in the designer's words (the page API keeps "bars[0].chain"), under the Guide bars section
+  await expect(message).toContainText("Guide bar 1's chain (GB1)");
   expect(await message.textContent()).toMatch(/^[^\n]+[.!?]$/);
   await expect(chain).toHaveValue('1-0/1-x//');
   expect(await stats(page)).toEqual(good);
@@ -106,7 +107,7 @@ test('warp-knit mode: a preset, a bad chain kept with its message, and the weft 
   await structure.selectOption('warp-knit');
   await waitForState(page, 'error');
   await expect(chain).toHaveValue('1-0/1-x//');
-  await expect(message).toContainText('bars[0].chain (GB1)');
+  await expect(message).toContainText("Guide bar 1's chain (GB1)");
   await chain.fill('1-0/1-2//');
   await expect.poll(async () => (await stats(page))?.kind).toBe('warp-knit');
   await waitForState(page, 'ready');

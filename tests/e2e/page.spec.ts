@@ -85,8 +85,11 @@ test.describe('designer page', () => {
     expect(error).toMatch(/^[^\n]+[.!?]$/);
     await waitForState(page, 'error');
     await expect(page.locator('#message')).toBeVisible();
-    await expect(page.locator('#message')).toHaveText(error!);
+    // the page API keeps the JSON path; the designer says it in its words, under the Wales row (issue 12)
+    expect(error).toBe('wales must be an integer 1–2000, got -3.');
+    await expect(page.locator('#message')).toHaveText('Wales must be an integer 1–2000, got -3.');
     await expect(page.locator('#message')).toHaveAttribute('role', 'alert');
+    await expect(page.locator('.row:has(#wales) + #message')).toBeVisible();
     expect(await stats(page)).toEqual(good);
     const after = await canvasShot(page);
     expect(diffImages(after, before).fraction).toBeLessThan(0.001);
@@ -123,7 +126,7 @@ test.describe('designer page', () => {
   test('an invalid ?spec= shows its message over the default sample', async ({ page }) => {
     await openPage(page, `index.html?spec=${encodeURIComponent('{"version":1,"wales":"many"}')}`);
     await waitForState(page, 'error');
-    await expect(page.locator('#message')).toContainText('wales');
+    await expect(page.locator('#message')).toContainText('Wales must be an integer');
     expect((await stats(page))?.loops).toBeGreaterThan(1);
     expect(pixelStats(await canvasShot(page)).foreground).toBeGreaterThan(0.2);
   });

@@ -70,9 +70,10 @@ test.describe('chart', () => {
     await waitForState(page, 'error');
     const message = page.locator('#message');
     await expect(message).toBeVisible();
-    await expect(message).toContainText('row 1 from the bottom');
-    await expect(message).toContainText('column 3');
+    // in the designer's words (row and stitch, not chart.rows[1] and column), under the chart
+    await expect(message).toContainText('Row 1 of the chart (line 2 as typed), stitch 3');
     await expect(message).toContainText('"x"');
+    await expect(page.locator('.chart-editor + #message')).toBeVisible();
     expect(await message.textContent()).toMatch(/^[^\n]+[.!?]$/);
     expect(await stats(page)).toEqual(good);
     expect((await spec(page))?.chart.rows).toEqual(['kp']);
@@ -88,7 +89,7 @@ test.describe('chart', () => {
     await chart.fill('kkp\nkkpp');
     await waitForState(page, 'error');
     await expect(message).toContainText('every row needs the same width');
-    await expect(message).toContainText('row 1 from the bottom');
+    await expect(message).toContainText('Row 1 of the chart');
     expect(await stats(page)).toEqual(good);
     await expect(chart).toHaveValue('kkp\nkkpp');
 
@@ -132,7 +133,7 @@ test.describe('yarns', () => {
     await stripes.fill('a, c');
     await waitForState(page, 'error');
     await expect(page.locator('#message')).toContainText('"c"');
-    await expect(page.locator('#message')).toContainText('stripes[1]');
+    await expect(page.locator('#message')).toContainText('Stripe 2');
     expect(await stats(page)).toEqual(good);
     await expect(stripes).toHaveValue('a, c');
 
@@ -241,7 +242,8 @@ test.describe('size and replication', () => {
     await expect(replicate).toHaveValue('never');
     await replicate.selectOption('always');
     // 64 × 6 is too short for a tile between its border strips: one sentence, the fabric stays
-    await expect(page.locator('#message')).toContainText('replicate "always" cannot tile a 64 × 6 fabric');
+    await expect(page.locator('#message')).toContainText('Replicate "always" cannot tile a 64 × 6 fabric');
+    await expect(page.locator('.row:has(#replicate) + #message')).toBeVisible(); // under the control it is about
     expect((await stats(page))?.loops).toBe(64 * 6);
     await page.locator('#courses-number').fill('12');
     await expect.poll(async () => (await spec(page))?.replicate).toBe('always');

@@ -121,6 +121,7 @@ test.describe('yarn photos in the designer', () => {
     await page.locator('#photo-input').setInputFiles({ name: 'notes.txt', mimeType: 'text/plain', buffer: Buffer.from('not a photo\n') });
     await waitForState(page, 'error');
     await expect(page.locator('#message')).toHaveText(/^notes\.txt is not a PNG, JPEG or WebP image[^\n]*\.$/);
+    await expect(page.locator('.row.photo-open + #message')).toBeVisible(); // under the photo row (issue 12)
 
     const jpeg = readFileSync('public/samples/cotton.jpg');
     const cases: Array<[string, Buffer, RegExp]> = [
