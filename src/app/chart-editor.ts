@@ -10,6 +10,8 @@
 import { CHART_PRESETS, CHART_PRESET_NAMES } from '../fabric/weft-knit/chart/chart-presets';
 import type { ChartPreset } from '../fabric/weft-knit/chart/chart-presets';
 import type { ChartSpecValue, WeftKnitSpec } from '../fabric/spec-types';
+import { chartOf } from '../fabric/weft-knit/chart/chart-spec';
+import { cutCablesNotice } from '../fabric/weft-knit/chart/tiled-chart';
 import { TextDraft } from './text-draft-editor';
 
 /** the stitch select's value for a chart that is not one of the presets. */
@@ -41,6 +43,8 @@ export class ChartEditor {
   private readonly select: HTMLSelectElement;
   private readonly textarea: HTMLTextAreaElement;
   private readonly draft: TextDraft;
+  /** says when the fabric's edge cuts a cable, knitted plain (tiled-chart.ts cutCablesNotice). */
+  private readonly notice: HTMLParagraphElement;
 
   constructor(parent: HTMLElement, private readonly onChange: () => void) {
     const row = document.createElement('div');
@@ -77,7 +81,10 @@ export class ChartEditor {
     const hint = document.createElement('p');
     hint.className = 'hint';
     hint.textContent = 'A run of 2n R or L cells is an n/n cable cross (RRRR = 2/2). The chart repeats over the fabric.';
-    parent.append(row, label, editor, hint);
+    this.notice = document.createElement('p');
+    Object.assign(this.notice, { id: 'chart-notice', className: 'hint notice', hidden: true });
+    this.notice.setAttribute('role', 'status');
+    parent.append(row, label, editor, this.notice, hint);
 
     this.draft = new TextDraft(this.textarea, (text) => chartRows(text).join('\n'));
     this.select.addEventListener('input', () => {
@@ -104,13 +111,21 @@ export class ChartEditor {
     this.draft.accept(chart.rows.join('\n'));
   }
 
-  /** Puts the chart of the controls into `spec`. */
+  /** The notice for the fabric on screen: cables its edge cuts, knitted plain (none with "cutCables": "error"). */
+  showNotice(spec: WeftKnitSpec): void {
+    const text = spec.chart.cutCables === 'error' ? null : cutCablesNotice(chartOf(spec.chart), spec.wales);
+    this.notice.textContent = text ?? '';
+    this.notice.hidden = text === null;
+  }
+
+  /** Puts the chart of the controls into `spec` (a loaded spec's "cutCables" stays). */
   write(spec: WeftKnitSpec): void {
     const rows = chartRows(this.textarea.value);
     const preset = this.select.value === CUSTOM_CHART ? null : this.select.value;
+    const strict = spec.chart?.cutCables === 'error' ? { cutCables: 'error' as const } : {};
     // a spec document names the preset only when there is one ({ rows } alone is a user chart);
     // with both keys the parser keeps the name only if the rows are the preset's.
-    spec.chart = (preset === null ? { rows } : { preset, rows }) as ChartSpecValue;
+    spec.chart = (preset === null ? { rows, ...strict } : { preset, rows, ...strict }) as ChartSpecValue;
   }
 
   private showRows(rows: readonly string[], replace: boolean): void {

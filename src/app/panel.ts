@@ -180,6 +180,7 @@ export class Panel {
     if (spec.kind !== this.mode) return; // a build of another mode that finished after a switch
     if (isWeftKnit(spec)) {
       this.chart.accept(spec.chart);
+      this.chart.showNotice(spec);
       this.layout.accept(spec);
     } else if (spec.kind === 'warp-knit') {
       this.warp.accept(spec);
@@ -241,6 +242,7 @@ export class Panel {
       this.loopFollowsCore = isDefaultLoop(spec);
       this.reflectCommon(spec);
       this.chart.reflect(spec.chart);
+      this.chart.showNotice(spec);
       this.layout.reflect(spec);
     } else if (spec.kind === 'warp-knit') {
       const doc = warpDocument(spec);

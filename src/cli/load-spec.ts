@@ -2,7 +2,9 @@ import { readFile, stat } from 'node:fs/promises';
 import { extname } from 'node:path';
 import { applyOverrides, parseSpec } from '../fabric/spec';
 import { parseJsonDocument } from '../fabric/spec-json';
-import type { FabricSpec } from '../fabric/spec-types';
+import { isWeftKnit, type FabricSpec } from '../fabric/spec-types';
+import { chartOf } from '../fabric/weft-knit/chart/chart-spec';
+import { cutCablesNotice } from '../fabric/weft-knit/chart/tiled-chart';
 import { UsageError } from './cli-error';
 import { registerSampleAppearances } from './sample-appearances';
 import { REGISTERED_APPEARANCES, appearanceById } from '../image/appearance-registry';
@@ -22,7 +24,11 @@ export async function loadSpecFile(path: string, overrides: readonly string[]): 
   // overrides go on one checked copy (a file holding a non-object is reported by parseSpec)
   const document = overrides.length > 0 ? applyOverrides(parsed, overrides) : parsed;
   await registerSampleAppearances(document);
-  return { spec: parseSpec(document, REGISTERED_APPEARANCES), document };
+  const spec = parseSpec(document, REGISTERED_APPEARANCES);
+  // a cable the fabric's edge cuts is knitted plain: said, not refused ("cutCables": "error" refuses)
+  const notice = isWeftKnit(spec) && spec.chart.cutCables !== 'error' ? cutCablesNotice(chartOf(spec.chart), spec.wales) : null;
+  if (notice) process.stderr.write(`warning: ${path}: ${notice}\n`);
+  return { spec, document };
 }
 
 const baseMean = (): [number, number, number] => appearanceById(TINTED_BASE).meanColor;

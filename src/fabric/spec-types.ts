@@ -63,6 +63,8 @@ export interface ChartSpecValue {
   preset: string | null;
   /** chart rows as drawn (top row first, spaces removed). */
   rows: string[];
+  /** "error": a cable the fabric's edge cuts is an error; absent: it is knitted plain, with a notice (tiled-chart.ts). */
+  cutCables?: 'error';
 }
 
 /** Per-stitch yarns (intarsia-like colour blocks), the spec's `blocks` key. */

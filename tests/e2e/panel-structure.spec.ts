@@ -210,6 +210,23 @@ test.describe('yarns', () => {
   });
 });
 
+test.describe('a chart its fabric cuts', () => {
+  // issue 12, item 4: cable-6 (10 wide) on 16 wales was refused
+  test('cable-6 on 16 wales builds with its cut cross knitted plain, and a notice says so', async ({ page }) => {
+    await openSmall(page, { ...SMALL, wales: 16, courses: 8 });
+    await expect(page.locator('#chart-notice')).toBeHidden();
+    await page.locator('#stitch').selectOption('cable-6');
+    await expect.poll(async () => (await spec(page))?.chart.preset).toBe('cable-6');
+    await waitForState(page, 'ready');
+    await expect(page.locator('#message')).toBeHidden();
+    expect((await stats(page))?.loops).toBe(16 * 8);
+    await expect(page.locator('#chart-notice')).toHaveText(/^A cable cross at wale 13–16 \(chart row 4 from the bottom\) would run off the fabric's edge, so it is knitted plain; make wales a multiple of the chart width 10 to keep it\.$/);
+    await page.locator('#wales-number').fill('20');
+    await waitForState(page, 'ready');
+    await expect(page.locator('#chart-notice')).toBeHidden();
+  });
+});
+
 test.describe('size and replication', () => {
   test('wales and courses can be typed beyond the slider; replication has its select', async ({ page }) => {
     await openSmall(page);

@@ -25,7 +25,7 @@ export interface KnitCenterlines {
 }
 
 export function knitCenterlines(chart: ChartSpecValue, wales: number, courses: number, loop: WeftLoopParams, samplesPerLoop: number): KnitCenterlines {
-  const topology = knitTopology(tiledChart(chartOf(chart), wales, courses));
+  const topology = knitTopology(tiledChart(chartOf(chart), wales, courses, chart.cutCables ?? 'plain'));
   const sampler = createUniformLoopSampler({ samplesPerLoop });
   const pointsPerCourse = courseControlPointCount(wales);
   const samplesPerCourse = sampler.sampleCount(wales);

@@ -23,7 +23,7 @@ export function readWeftKnitSection(top: JsonObject, common: CommonSpec): WeftKn
   const maxCore = Math.max(...yarns.map((y) => y.coreDiameter));
   const loop = readLoop(top, maxCore);
   const spec: WeftKnitSpec = { ...common, kind: 'weft-knit', chart, ...(stripes ? { stripes } : {}), ...(blocks ? { blocks } : {}), loop };
-  tiledChart(chartOf(chart), wales, courses); // a cable cut by the fabric's edge is an error
+  tiledChart(chartOf(chart), wales, courses, chart.cutCables ?? 'plain'); // with "cutCables": "error", a cable cut by the fabric's edge is an error
   checkSize(spec, knitPlan(spec));
   return spec;
 }

@@ -27,6 +27,17 @@ describe('yarnlab build', () => {
     expect(stats).toMatchObject({ kind: 'weft-knit', loops: 400, controlPoints: 3220, replicated: false, tile: null });
   });
 
+  // issue 12, item 4: the default everywhere, the CLI included; "cutCables": "error" refuses
+  it('a cable the fabric\'s edge cuts is knitted plain, with a warning line (exit 0), or refused with "cutCables": "error"', async () => {
+    const { code, stdout, stderr } = await yarnlab('build', specPath, '--stats', '--set', 'wales=16', '--set', 'chart.preset="cable-6"');
+    expect(code).toBe(0);
+    expect(JSON.parse(stdout).loops).toBe(320);
+    expect(stderr.trimEnd().split('\n')).toEqual([expect.stringMatching(/^warning: .*minimal\.json: A cable cross at wale 13–16 \(chart row 4 from the bottom\) would run off the fabric's edge, so it is knitted plain; make wales a multiple of the chart width 10 to keep it\.$/)]);
+    const strict = await yarnlab('build', specPath, '--stats', '--set', 'wales=16', '--set', 'chart.preset="cable-6"', '--set', 'chart.cutCables="error"');
+    expect(strict.code).toBe(2);
+    expect(strict.stderr).toMatch(/^error: .*chart\.rows\[4\] \(chart row 4 from the bottom\), columns 3–8: the cable runs off the fabric's edge at wale 16/);
+  });
+
   it('applies --set overrides', async () => {
     const { stdout } = await yarnlab('build', specPath, '--stats', '--set', 'wales=50', '--set', 'courses=50');
     expect(JSON.parse(stdout).controlPoints).toBe(20050);

@@ -110,8 +110,11 @@ function maxDumpDifference(a: BuiltFabric, b: BuiltFabric): number {
 const DUMP_STEP = 1e-4 + 1e-9;
 
 const CASES: Array<[string, Record<string, unknown>]> = [
-  // (the honeycomb's 8-wide chart needs a multiple of 8 wales: its cables may not run off the edge)
+  // (the honeycomb's 8-wide chart whole at 32 wales)
   ...CHART_PRESET_NAMES.map((preset): [string, Record<string, unknown>] => [preset, { chart: { preset }, ...(preset === 'honeycomb' ? { wales: 32 } : {}) }]),
+  // cables the fabric's right edge cuts, knitted plain there (issue 12, item 4)
+  ['honeycomb cut by the edge (30 wales)', { chart: { preset: 'honeycomb' } }],
+  ['cable-6 cut by the edge (26 wales)', { chart: { preset: 'cable-6' }, wales: 26 }],
   ['tuck and miss', { chart: { rows: ['kkkk', 'ktks', 'kkkk', 'kskt'] } }],
   ['stripes a a b', { stripes: ['a', 'a', 'b'] }],
   ['colour blocks', { chart: { preset: 'rib-2x2' }, blocks: { rows: ['aabb', 'abba', 'bbaa'], key: { a: 'a', b: 'b' } } }],
