@@ -11,7 +11,7 @@ import { CHART_PRESETS, CHART_PRESET_NAMES } from '../fabric/weft-knit/chart/cha
 import type { ChartPreset } from '../fabric/weft-knit/chart/chart-presets';
 import type { ChartSpecValue, WeftKnitSpec } from '../fabric/spec-types';
 import { chartOf } from '../fabric/weft-knit/chart/chart-spec';
-import { cutCablesNotice } from '../fabric/weft-knit/chart/tiled-chart';
+import { chartEdgeNotice } from '../fabric/weft-knit/chart/tiled-chart';
 import { TextDraft } from './text-draft-editor';
 
 /** the stitch select's value for a chart that is not one of the presets. */
@@ -43,7 +43,7 @@ export class ChartEditor {
   private readonly select: HTMLSelectElement;
   private readonly textarea: HTMLTextAreaElement;
   private readonly draft: TextDraft;
-  /** says when the fabric's edge cuts a cable, knitted plain (tiled-chart.ts cutCablesNotice). */
+  /** says when the fabric's edge cuts a cable, knitted plain (tiled-chart.ts chartEdgeNotice). */
   private readonly notice: HTMLParagraphElement;
 
   constructor(parent: HTMLElement, private readonly onChange: () => void) {
@@ -111,9 +111,9 @@ export class ChartEditor {
     this.draft.accept(chart.rows.join('\n'));
   }
 
-  /** The notice for the fabric on screen: cables its edge cuts, knitted plain (none with "cutCables": "error"). */
+  /** The notice for the fabric on screen: a chart its edge cuts, cables knitted plain there (with "cutCables": "error" those are refused instead). */
   showNotice(spec: WeftKnitSpec): void {
-    const text = spec.chart.cutCables === 'error' ? null : cutCablesNotice(chartOf(spec.chart), spec.wales);
+    const text = chartEdgeNotice(chartOf(spec.chart), spec.wales);
     this.notice.textContent = text ?? '';
     this.notice.hidden = text === null;
   }

@@ -4,7 +4,7 @@ import { applyOverrides, parseSpec } from '../fabric/spec';
 import { parseJsonDocument } from '../fabric/spec-json';
 import { isWeftKnit, type FabricSpec } from '../fabric/spec-types';
 import { chartOf } from '../fabric/weft-knit/chart/chart-spec';
-import { cutCablesNotice } from '../fabric/weft-knit/chart/tiled-chart';
+import { chartEdgeNotice } from '../fabric/weft-knit/chart/tiled-chart';
 import { UsageError } from './cli-error';
 import { registerSampleAppearances } from './sample-appearances';
 import { REGISTERED_APPEARANCES, appearanceById } from '../image/appearance-registry';
@@ -25,8 +25,8 @@ export async function loadSpecFile(path: string, overrides: readonly string[]): 
   const document = overrides.length > 0 ? applyOverrides(parsed, overrides) : parsed;
   await registerSampleAppearances(document);
   const spec = parseSpec(document, REGISTERED_APPEARANCES);
-  // a cable the fabric's edge cuts is knitted plain: said, not refused ("cutCables": "error" refuses)
-  const notice = isWeftKnit(spec) && spec.chart.cutCables !== 'error' ? cutCablesNotice(chartOf(spec.chart), spec.wales) : null;
+  // a chart the fabric's edge cuts, and its cables knitted plain there: said, not refused ("cutCables": "error" refuses those)
+  const notice = isWeftKnit(spec) ? chartEdgeNotice(chartOf(spec.chart), spec.wales) : null;
   if (notice) process.stderr.write(`warning: ${path}: ${notice}\n`);
   return { spec, document };
 }

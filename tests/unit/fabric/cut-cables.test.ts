@@ -9,7 +9,7 @@ import { parseSpec } from '../../../src/fabric/spec';
 import type { WeftKnitSpec } from '../../../src/fabric/spec-types';
 import { chartOf } from '../../../src/fabric/weft-knit/chart/chart-spec';
 import { parseChartRows } from '../../../src/fabric/weft-knit/chart/stitch-chart';
-import { cutCablesNotice, cutCablesOf, tiledChart } from '../../../src/fabric/weft-knit/chart/tiled-chart';
+import { chartEdgeNotice, cutCablesOf, tiledChart } from '../../../src/fabric/weft-knit/chart/tiled-chart';
 import { REGISTERED_APPEARANCES } from '../../../src/image/appearance-registry';
 import { buildFabric, releaseFabric } from '../../../src/image/registered-build';
 import { minClearance } from './yarn-clearance';
@@ -31,12 +31,12 @@ describe('a cable cut by the fabric\'s edge', () => {
     const cut = cutCablesOf(chart, 16);
     expect(cut.length).toBeGreaterThan(0);
     expect(cut.every((c) => c.wale === 10 + c.column && c.wale + 2 * c.half > 16)).toBe(true);
-    expect(cutCablesNotice(chart, 16)).toMatch(/^(A cable cross|\d+ cable crosses) at wale 13–16 \(chart rows? [\d, ]+ from the bottom\) would run off the fabric's edge, so (it is|they are) knitted plain; make wales a multiple of the chart width 10 to keep (it|them)\.$/);
+    expect(chartEdgeNotice(chart, 16)).toMatch(/^(A cable cross|\d+ cable crosses) at wale 13–16 \(chart rows? [\d, ]+ from the bottom\) would run off the fabric's edge, so (it is|they are) knitted plain; make wales a multiple of the chart width 10 to keep (it|them)\.$/);
   });
 
   it('no notice where every cross fits (20 wales), nor for a chart without cables', () => {
-    expect(cutCablesNotice(chartOf(knit({ wales: 20, chart: { preset: 'cable-6' } }).chart), 20)).toBeNull();
-    expect(cutCablesNotice(parseChartRows(['kkpp'], 'chart.rows'), 7)).toBeNull();
+    expect(chartEdgeNotice(chartOf(knit({ wales: 20, chart: { preset: 'cable-6' } }).chart), 20)).toBeNull();
+    expect(chartEdgeNotice(parseChartRows(['kkpp'], 'chart.rows'), 7)).toBeNull();
   });
 
   it('a chart wider than the whole fabric is cut at whole stitches: a 10-wide cable chart on 5 wales', () => {
@@ -44,7 +44,8 @@ describe('a cable cut by the fabric\'s edge', () => {
     const f = buildFabric(spec);
     expect(f.stats.loops).toBe(40);
     releaseFabric(f);
-    expect(cutCablesNotice(chartOf(spec.chart), 5)).toMatch(/^A cable cross at wale 3–5 \(chart row 4 from the bottom\) would run off/);
+    expect(chartEdgeNotice(chartOf(spec.chart), 5)).toMatch(/^The chart is 10 stitches wide and the fabric 5 wales: only its first 5 stitches are knitted\. A cable cross at wale 3–5 \(chart row 4 from the bottom\) would run off/);
+    expect(chartEdgeNotice(parseChartRows(['kkkkpppp'], 'chart.rows'), 6)).toBe('The chart is 8 stitches wide and the fabric 6 wales: only its first 6 stitches are knitted.');
   });
 
   it('"cutCables": "error" asks for the strict error, naming the chart row and columns', () => {

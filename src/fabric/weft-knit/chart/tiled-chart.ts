@@ -59,10 +59,17 @@ export function cutCablesOf(chart: StitchChart, wales: number): CutCable[] {
 }
 
 /**
- * The designer's and the CLI's short notice for cut cables, or null: which chart rows and
- * wales, knitted plain, and how to keep them.
+ * The designer's and the CLI's short notice where the fabric's edge cuts the chart, or null: a
+ * chart wider than the whole fabric, and cut cables (which chart rows and wales, knitted plain,
+ * and how to keep them).
  */
-export function cutCablesNotice(chart: StitchChart, wales: number): string | null {
+export function chartEdgeNotice(chart: StitchChart, wales: number): string | null {
+  const wider = chart.width > wales ? `The chart is ${chart.width} stitches wide and the fabric ${wales} wales: only its first ${wales} stitches are knitted.` : null;
+  const cables = cutCablesNotice(chart, wales);
+  return wider && cables ? `${wider} ${cables}` : (wider ?? cables);
+}
+
+function cutCablesNotice(chart: StitchChart, wales: number): string | null {
   const cut = cutCablesOf(chart, wales);
   if (cut.length === 0) return null;
   const rows = [...new Set(cut.map((c) => c.row + 1))].sort((a, b) => a - b);
