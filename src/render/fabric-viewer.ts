@@ -58,10 +58,6 @@ export class FabricViewer {
     }
   }
 
-  get cameraMoved(): boolean {
-    return this.moved;
-  }
-
   /**
    * After the canvas may have changed size: the drawing buffer follows it and, unless the user
    * has moved the camera, the fabric is framed again for the new aspect (narrowing the window

@@ -12,6 +12,17 @@ export interface PageStats {
   triangles: number;
 }
 
+/** A small tube fabric, loop by loop with ambient light: quick in SwiftShader (the panel's and the view's tests). */
+export const SMALL_TUBE = {
+  version: 1,
+  wales: 8,
+  courses: 6,
+  yarns: [{ id: 'a', model: 'tube', coreDiameter: 1, appearance: 'builtin:smooth' }],
+  mesh: { samplesPerLoop: 12, radialSegments: 6 },
+  replicate: 'never',
+  render: { view: 'front', lighting: 'ambient' },
+};
+
 export async function waitForState(page: Page, state: 'ready' | 'error'): Promise<void> {
   await expect(page.locator('html')).toHaveAttribute('data-state', state, { timeout: 60_000 });
 }

@@ -6,16 +6,9 @@
  */
 import { expect, test } from '@playwright/test';
 import type { Page } from '@playwright/test';
-import { openPage, waitForState } from './page-helpers';
+import { SMALL_TUBE, openPage, waitForState } from './page-helpers';
 
-const SMALL = {
-  version: 1,
-  wales: 8,
-  courses: 6,
-  yarns: [{ id: 'a', model: 'tube', coreDiameter: 1, appearance: 'builtin:smooth' }],
-  mesh: { samplesPerLoop: 12, radialSegments: 6 },
-  render: { view: 'front', lighting: 'ambient' },
-};
+const SMALL = SMALL_TUBE;
 
 interface Box { what: string; left: number; right: number; top: number; bottom: number }
 

@@ -8,17 +8,9 @@ import { expect, test } from '@playwright/test';
 import type { Page } from '@playwright/test';
 import type { WeftKnitSpec } from '../../src/fabric/spec-types';
 import { diffImages } from './golden';
-import { canvasShot, loadSpec, openPage, waitForState } from './page-helpers';
+import { SMALL_TUBE, canvasShot, loadSpec, openPage, waitForState } from './page-helpers';
 
-const SMALL = {
-  version: 1,
-  wales: 8,
-  courses: 6,
-  yarns: [{ id: 'a', model: 'tube', coreDiameter: 1, appearance: 'builtin:smooth' }],
-  mesh: { samplesPerLoop: 12, radialSegments: 6 },
-  replicate: 'never',
-  render: { view: 'front', lighting: 'ambient' },
-};
+const SMALL = SMALL_TUBE;
 
 async function openSmall(page: Page, spec: object = SMALL): Promise<void> {
   await openPage(page, `index.html?spec=${encodeURIComponent(JSON.stringify(spec))}`);

@@ -8,17 +8,9 @@
 import { expect, test } from '@playwright/test';
 import type { Page } from '@playwright/test';
 import { diffImages } from './golden';
-import { canvasShot, openPage, waitForState } from './page-helpers';
+import { SMALL_TUBE, canvasShot, openPage, waitForState } from './page-helpers';
 
-const SMALL = {
-  version: 1,
-  wales: 10,
-  courses: 6,
-  yarns: [{ id: 'a', model: 'tube', coreDiameter: 1, appearance: 'builtin:smooth' }],
-  mesh: { samplesPerLoop: 12, radialSegments: 6 },
-  replicate: 'never',
-  render: { view: 'front', lighting: 'ambient' },
-};
+const SMALL = { ...SMALL_TUBE, wales: 10 };
 const url = (page: string) => `${page}?spec=${encodeURIComponent(JSON.stringify(SMALL))}`;
 const frames = (page: Page) => page.evaluate(() => new Promise<void>((r) => requestAnimationFrame(() => requestAnimationFrame(() => r()))));
 
