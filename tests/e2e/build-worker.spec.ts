@@ -193,10 +193,10 @@ test('an invalid spec after a good one keeps the good one, also while a big buil
   await open(page); // SMALL is on screen
 
   const bad = await loadSpec(page, { ...SMALL, wales: 0 });
-  expect(bad.error).toMatch(/wales/);
+  expect(bad.error).toBe('wales must be an integer 1–2000, got 0.');
   await waitForState(page, 'error');
   await expect(page.locator('#message')).toBeVisible();
-  await expect(page.locator('#message')).toHaveText(bad.error as string);
+  await expect(page.locator('#message')).toHaveText('Wales must be an integer 1–2000, got 0.'); // the designer's words
   expect(await page.evaluate(() => window.yarnlab!.stats()?.loops)).toBe(20);
 
   // a big build in flight, then an invalid spec: the big one is cancelled, the good one stays.
