@@ -61,7 +61,7 @@ export const RANGES: RangeDef[] = [
 ];
 
 const REPLICATE_OPTIONS: { value: ReplicateMode; label: string }[] = [
-  { value: 'auto', label: 'Auto (over 500 loops)' },
+  { value: 'auto', label: 'Auto (> 500 loops)' },
   { value: 'never', label: 'Never' },
   { value: 'always', label: 'Always' },
 ];
