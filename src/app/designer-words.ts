@@ -40,8 +40,10 @@ function pathWords(path: string): string {
   if (m) return m[2] ? `guide bar ${Number(m[1]) + 1}'s ${keyWords(m[2])}` : `guide bar ${Number(m[1]) + 1}`;
   m = /^stripes\[(\d+)\]$/.exec(path);
   if (m) return `stripe ${Number(m[1]) + 1}`;
-  m = /^blocks\.rows\[(\d+)\]$/.exec(path);
-  if (m) return `line ${Number(m[1]) + 1} of the blocks`;
+  m = /^(blocks|regions|weave)\.rows\[(\d+)\]$/.exec(path);
+  if (m) return `line ${Number(m[2]) + 1} of the ${m[1] === 'weave' ? 'weave' : m[1]}`;
+  m = /^(warp|weft)\.yarns\[(\d+)\]$/.exec(path);
+  if (m) return `thread ${Number(m[2]) + 1} of the ${m[1]} order`;
   m = /^chart\.rows\[(\d+)\]$/.exec(path);
   if (m) return `line ${Number(m[1]) + 1} of the chart`;
   m = /^(?:loop|mesh|spline)\.(\w+)$/.exec(path);

@@ -19,6 +19,8 @@ describe('designer words', () => {
     ['render.view must be one of "front", "back", "side", "iso", got "top".', 'The view must be one of "front", "back", "side", "iso", got "top".'],
     ['bars[0].chain (GB1), character 1: expected a needle number, got "x".', "Guide bar 1's chain (GB1), character 1: expected a needle number, got \"x\"."],
     ['weave.rows: row 1, column 1 is "x"; cells are "+" (weft over, 1), "-" (weft under, −1) or "." (absent, 0).', 'The weave rows: row 1, column 1 is "x"; cells are "+" (weft over, 1), "-" (weft under, −1) or "." (absent, 0).'],
+    ['regions.rows[2] has 5 symbols, row 1 has 6; every row needs the same width.', 'Line 3 of the regions has 5 symbols, row 1 has 6; every row needs the same width.'],
+    ['warp.yarns[3] "q" is not a yarn id; the spec\'s yarns are "a", "b".', 'Thread 4 of the warp order "q" is not a yarn id; the spec\'s yarns are "a", "b".'],
     ['mesh.samplesPerLoop must be an integer 4–128, got 2.', 'The samples per loop must be an integer 4–128, got 2.'],
     ['regions.key must map each region symbol to { "yarn": id, "weave": … }, e.g. { "a": { "yarn": "red", "weave": "plain" } }.', 'The weaves of the regions must map each region symbol to { "yarn": id, "weave": … }, e.g. { "a": { "yarn": "red", "weave": "plain" } }.'],
   ])('%s', (message, words) => {
