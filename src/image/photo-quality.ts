@@ -45,7 +45,7 @@ const PERIOD_STRENGTH = { poor: 0.3, usable: 0.5 };
 /** seam mismatch (mean |Δ(opacity × luminance)| of the blended strips, luminance 0–255): 1–18 on generated photos of every fuzz, 26–42 on photos of no single strand (issue 11). */
 const SEAM = { poor: 22, usable: 12 };
 const WIDTH_VARIATION = { poor: 0.2, usable: 0.1 };
-/** the core missing at the axis over this share of the band's length: 0 on every photo of one strand in the accuracy table. */
+/** the core missing at the axis over this share of the band's length: 0–0.4 % on every photo of one strand in the accuracy table, 40 % on a figure of a chart beside a swatch photo. */
 const CORE_GAPS = { poor: 0.1, usable: 0.02 };
 /** the rows that repeat with the twist cover at least this share of a core measured right (periodic-core.ts: 0.8–1 on the generated photos, 0.69 on a bouclé; 0.4–0.55 where a dense halo joins the core and it comes out 40–130 % wide). */
 export const HALO_SHARE = 0.6;
