@@ -269,6 +269,35 @@ describe('stitch presets: no yarn–yarn interpenetration beyond 10% of the core
     });
   }
 
+  // One n/n right cross between purl borders every 8 rows (cable-6's frame): the 3/3 cross, whose
+  // shape table was relaxed on cable-6, keeps clear.
+  const CROSS = (n: number): string[] => {
+    const frame = (mid: string): string => `pp${mid}pp`;
+    const rows = Array.from({ length: 7 }, () => frame('k'.repeat(2 * n)));
+    rows.splice(3, 0, frame('R'.repeat(2 * n)));
+    return rows;
+  };
+  it('a 3/3 cross in that frame: centerlines ≥ 0.9·D apart', () => {
+    const { min, where } = clearance(fabric(CROSS(3), defaultWeftLoop(1)), 2.2, 1.5);
+    expect(min, `closest at ${where}`).toBeGreaterThanOrEqual(0.9);
+  });
+
+  // KNOWN DEFECTS, issue 12 item 2: the other cross sizes in that frame, and double moss, come
+  // closer than 0.9·D, measured 1/1 0.16, 2/2 0.09 (its table was relaxed on the honeycomb's
+  // alternating crosses, not a lone one), 4/4 0.08, 5/5 0.05, 6/6 0.01, double moss 0.73. Kept
+  // measuring: `it.fails` turns red the day one clears, and then its marker goes.
+  it.fails.each([
+    ['a 1/1 cross', CROSS(1)],
+    ['a 2/2 cross', CROSS(2)],
+    ['a 4/4 cross', CROSS(4)],
+    ['a 5/5 cross', CROSS(5)],
+    ['a 6/6 cross', CROSS(6)],
+    ['double moss', ['kkpp', 'kkpp', 'ppkk', 'ppkk']],
+  ])('%s: centerlines ≥ 0.9·D apart', (name, rows) => {
+    const { min, where } = clearance(fabric(rows, defaultWeftLoop(1)), 2.2, 1.5);
+    expect(min, `${name}: closest at ${where}`).toBeGreaterThanOrEqual(0.9);
+  });
+
   it('the check can fail: shallow loops collide', () => {
     const f = fabric(presetRows('rib-1x1'), { ...defaultWeftLoop(1), depth: 0.3 });
     expect(clearance(f, 2.2, 1.5).min).toBeLessThan(0.9);
