@@ -386,6 +386,7 @@ export class Panel {
     const loop = /^loop\.(width|height|depth)/.exec(path);
     const render = /^render\.(view|lighting)/.exec(path);
     const bar = /^bars\[(\d+)\]\.(\w+)/.exec(path);
+    const barRow = bar ? rowOf(`bar-${Number(bar[1]) + 1}-${bar[2]}`) : null;
     const anchor =
       path === 'photo' ? rowOf('photo-input')
       : /^chart/.test(path) ? (document.getElementById('chart-rows')?.parentElement ?? null)
@@ -397,7 +398,7 @@ export class Panel {
       : loop ? rowOf(`loop-${loop[1]}`)
       : path === 'replicate' ? rowOf('replicate')
       : render ? rowOf(render[1])
-      : bar && rowOf(`bar-${Number(bar[1]) + 1}-${bar[2]}`) ? rowOf(`bar-${Number(bar[1]) + 1}-${bar[2]}`)
+      : barRow ? barRow
       : /^(bars|beds|spacer|spline)/.test(path) ? this.sections.get('Guide bars')
       : /^weave/.test(path) && document.getElementById('weave-rows') ? (document.getElementById('weave-rows')?.parentElement ?? null)
       : /^(weave|regions)/.test(path) ? this.sections.get('Weave')

@@ -21,18 +21,16 @@ export type CutCables = 'plain' | 'error';
  * naming the chart row and columns.
  */
 export function tiledChart(chart: StitchChart, wales: number, courses: number, cutCables: CutCables = 'plain'): StitchSource {
+  const cut = cutCables === 'error' ? cutCablesOf(chart, wales)[0] : undefined;
+  if (cut) throw cutCableError(chart, cut, wales);
   const perRow: CableCross[][] = [];
   for (let row = 0; row < chart.height; row++) {
     const list: CableCross[] = [];
     for (let start = 0; start < wales; start += chart.width) {
       for (const cross of chart.cables[row] ?? []) {
         const column = start + cross.column;
-        if (column >= wales) continue;
-        if (column + 2 * cross.half > wales) {
-          if (cutCables === 'error') throw cutCableError(chart, { row, column: cross.column, half: cross.half, wale: column }, wales);
-          continue;
-        }
-        list.push({ ...cross, column });
+        // only whole crosses: one the edge cuts (cutCablesOf) is knitted plain
+        if (column + 2 * cross.half <= wales) list.push({ ...cross, column });
       }
     }
     perRow.push(list);
