@@ -51,11 +51,19 @@ export interface MeshSpec {
   radialSegments: number;
 }
 
+/**
+ * How fuzz is drawn: "soft" — graded transparency (an opaque core pass, then the fuzz
+ * alpha-blended) with soft fuzz shadows; "cutout" — one alpha-to-coverage pass, cheaper, with a
+ * crisp rim at fabric scale.
+ */
+export type FuzzRendering = 'soft' | 'cutout';
+
 export interface RenderSpec {
   view: ViewName;
   lighting: LightingPreset;
   /** CSS colour of the background. */
   background: string;
+  fuzz: FuzzRendering;
 }
 
 export interface ChartSpecValue {

@@ -4,7 +4,7 @@ import { SpecError, describeValue } from './spec-error';
 import { SPEC_LIMITS } from './spec-limits';
 import { checkSpecDepth } from './spec-override';
 import { isObject, join, readEnum, readInteger, readNumber, readObject, readString, type JsonObject } from './spec-reader';
-import type { CommonSpec, FabricSpec, LightingPreset, ReplicateMode, ViewName, YarnModel, YarnSpec } from './spec-types';
+import type { CommonSpec, FabricSpec, FuzzRendering, LightingPreset, ReplicateMode, ViewName, YarnModel, YarnSpec } from './spec-types';
 
 export { SpecError } from './spec-error';
 export { applyOverride, applyOverrides, MAX_SPEC_DEPTH } from './spec-override';
@@ -17,10 +17,11 @@ const YARN_KEYS = ['id', 'model', 'coreDiameter', 'flatness', 'fuzzWidth', 'appe
 /** Plies of a "plied" yarn: two to eight circles fit round an axis and still read as plies. */
 const PLIES = { min: 2, max: 8, fallback: 3 } as const;
 const MESH_KEYS = ['samplesPerLoop', 'radialSegments'] as const;
-const RENDER_KEYS = ['view', 'lighting', 'background'] as const;
+const RENDER_KEYS = ['view', 'lighting', 'background', 'fuzz'] as const;
 const MODELS: readonly YarnModel[] = ['tube', 'ribbon', 'grooved-ribbon', 'plied'];
 const VIEWS: readonly ViewName[] = ['front', 'back', 'side', 'iso'];
 const LIGHTINGS: readonly LightingPreset[] = ['none', 'ambient', 'directional', 'vsm'];
+const FUZZ_RENDERINGS: readonly FuzzRendering[] = ['soft', 'cutout'];
 const REPLICATE: readonly ReplicateMode[] = ['auto', 'never', 'always'];
 const HEX_COLOR = /^#[0-9a-fA-F]{6}$/;
 
@@ -33,7 +34,7 @@ export const DEFAULT_SPEC_INPUT = {
   kind: 'weft-knit',
   wales: 16,
   courses: 12,
-  yarns: [{ id: 'mohair', model: 'grooved-ribbon', coreDiameter: 1.0, fuzzWidth: 0.7, appearance: 'builtin:fuzzy' }],
+  yarns: [{ id: 'mohair', model: 'grooved-ribbon', coreDiameter: 1.0, fuzzWidth: 1.0, appearance: 'builtin:fuzzy' }],
   mesh: { samplesPerLoop: 24, radialSegments: 8 },
   replicate: 'auto',
   seed: 1,
@@ -158,6 +159,7 @@ function readRender(top: JsonObject): FabricSpec['render'] {
     view: readEnum(o, 'view', 'render', VIEWS, 'front'),
     lighting: readEnum(o, 'lighting', 'render', LIGHTINGS, 'vsm'),
     background: readString(o, 'background', 'render', HEX_COLOR, 'a hex colour like "#1e2226"', '#1e2226'),
+    fuzz: readEnum(o, 'fuzz', 'render', FUZZ_RENDERINGS, 'soft'),
   };
 }
 

@@ -634,6 +634,8 @@ export const BUILTIN_YARNS: Record<string, Partial<ProceduralYarnOptions> & { la
   'builtin:fuzzy': {
     label: 'Fuzzy mohair, off-white',
     seed: 3,
+    fuzzDensity: 2.2,
+    fuzzLength: 1.3,
   },
   'builtin:smooth': {
     label: 'Smooth cotton, light blue',

@@ -15,11 +15,13 @@
 import { Box3, BufferAttribute, BufferGeometry, Group, InstancedBufferAttribute, InstancedMesh, Mesh, Sphere, Vector3 } from 'three';
 import { releaseFabric } from '../fabric/build';
 import type { BuiltFabric, BuiltYarn, YarnInstances } from '../fabric/built-fabric';
+import type { FuzzRendering } from '../fabric/spec-types';
 import type { MeshData } from '../yarn/mesh-data';
 import type { YarnAppearance } from '../yarn/appearance';
 import { TextureCache } from './textures';
-import { createYarnMaterial, disposeYarnMaterial } from './yarn-material';
+import { YARN_MATERIAL_DEFAULTS, createYarnMaterial, disposeYarnMaterial } from './yarn-material';
 import type { YarnMaterialSet } from './yarn-material';
+import type { Material } from 'three';
 
 export type AppearanceResolver = (id: string) => YarnAppearance;
 
@@ -73,6 +75,8 @@ export interface FabricGeometryInfo {
   meshes: number;
   /** instanced meshes (one instanced draw each). */
   instancedMeshes: number;
+  /** soft fuzz: meshes of the blended fuzz pass (one more draw each, sharing the yarn's geometry and copies). */
+  fuzzMeshes: number;
   /** copies drawn by the instanced meshes, all together. */
   instances: number;
   /** distinct BufferGeometries (a MeshData shared by several built yarns is uploaded once). */
@@ -87,10 +91,18 @@ export interface FabricGeometryInfo {
   bytes: number;
 }
 
-/** A drawn yarn: the built yarn it shows (for material swaps) and its mesh. */
+/** A drawn yarn: the built yarn it shows (for material swaps), its mesh and its fuzz-pass mesh. */
 interface DrawnYarn {
   yarn: BuiltYarn;
   mesh: Mesh | InstancedMesh;
+  /** soft fuzz: the same geometry (and instances) drawn again with the blended fuzz material. */
+  fuzz: Mesh | InstancedMesh | null;
+}
+
+/** How the yarns are drawn: Fig. 9a unlit or lit, and how the fuzz is drawn. */
+export interface YarnLook {
+  unlit: boolean;
+  fuzz: FuzzRendering;
 }
 
 /** material keys start with the appearance id (ids never contain '|'). */
@@ -105,7 +117,7 @@ export class FabricScene {
   private drawn: DrawnYarn[] = [];
   /** one geometry per distinct MeshData of the current fabric. */
   private geometries = new Map<MeshData, BufferGeometry>();
-  private unlit = false;
+  private look: YarnLook = { unlit: false, fuzz: 'soft' };
   private fabric: BuiltFabric | null = null;
 
   constructor(private readonly resolveAppearance: AppearanceResolver) {
@@ -121,57 +133,85 @@ export class FabricScene {
     return this.drawn.map((d) => d.mesh);
   }
 
-  /** Replaces the meshes with those of `fabric`; `unlit` selects the Fig. 9a material. */
-  setFabric(fabric: BuiltFabric, unlit: boolean): void {
+  /** The fuzz-pass meshes (soft fuzz), in the same order; a yarn without a fuzz band has none. */
+  get fuzzMeshes(): readonly (Mesh | InstancedMesh)[] {
+    return this.drawn.flatMap((d) => (d.fuzz ? [d.fuzz] : []));
+  }
+
+  /** Replaces the meshes with those of `fabric`, drawn with `look`. */
+  setFabric(fabric: BuiltFabric, look: YarnLook): void {
     const previous = this.fabric;
     this.clearMeshes();
     // The old geometry is disposed: its typed arrays go back to the pool for the next rebuild
     // (fresh memory is what makes a live slider rebuild slow, see typed-array-pool.ts).
     if (previous && previous !== fabric) releaseFabric(previous);
     this.fabric = fabric;
-    this.unlit = unlit;
+    this.look = { ...look };
     const box = new Box3(new Vector3(...fabric.bounds.min), new Vector3(...fabric.bounds.max));
     const sphere = box.getBoundingSphere(new Sphere());
     const used = new Set<string>();
     for (const y of fabric.yarns) {
       if (y.mesh.indices.length === 0) continue;
       if (y.instances && y.instances.count <= 0) continue;
-      const { key, set } = this.materialFor(y, unlit);
+      const { key, set } = this.materialFor(y, look);
       used.add(key);
       let mesh: Mesh | InstancedMesh;
+      let fuzz: Mesh | InstancedMesh | null = null;
       if (y.instances) {
         // a tile patch: its own bounds (raycasts test each copy against them); the copies
         // together span the fabric, and culling (camera and shadow frustum) uses that box.
         const geometry = this.geometryFor(y.mesh, null);
-        const im = new InstancedMesh(geometry, set.material, 0);
-        im.instanceMatrix = new InstancedBufferAttribute(instanceMatrices(y.instances), 16);
-        im.count = y.instances.count;
-        im.boundingBox = box.clone();
-        im.boundingSphere = sphere.clone();
-        mesh = im;
+        const matrices = new InstancedBufferAttribute(instanceMatrices(y.instances), 16);
+        const instanced = (material: Material): InstancedMesh => {
+          const im = new InstancedMesh(geometry, material, 0);
+          im.instanceMatrix = matrices; // the fuzz pass shares the copies' matrices
+          im.count = y.instances!.count;
+          im.boundingBox = box.clone();
+          im.boundingSphere = sphere.clone();
+          return im;
+        };
+        mesh = instanced(set.material);
+        if (set.fuzz) fuzz = instanced(set.fuzz);
       } else {
-        mesh = new Mesh(this.geometryFor(y.mesh, box), set.material);
+        const geometry = this.geometryFor(y.mesh, box);
+        mesh = new Mesh(geometry, set.material);
+        if (set.fuzz) fuzz = new Mesh(geometry, set.fuzz);
       }
       mesh.name = `yarn:${y.yarn.id}`;
       mesh.customDepthMaterial = set.depth;
       mesh.customDistanceMaterial = set.distance;
       mesh.castShadow = true;
       mesh.receiveShadow = true;
-      this.drawn.push({ yarn: y, mesh });
       this.group.add(mesh);
+      if (fuzz) {
+        // the opaque pass casts the whole yarn's shadow (hashed fuzz included)
+        fuzz.name = `yarn:${y.yarn.id}:fuzz`;
+        fuzz.castShadow = false;
+        fuzz.receiveShadow = true;
+        this.group.add(fuzz);
+      }
+      this.drawn.push({ yarn: y, mesh, fuzz });
     }
     this.pruneMaterials(used);
   }
 
-  /** Swaps lit/unlit materials without rebuilding geometry. */
-  setUnlit(unlit: boolean): void {
-    if (!this.fabric || unlit === this.unlit) return;
-    this.unlit = unlit;
-    for (const { yarn, mesh } of this.drawn) {
-      const { set } = this.materialFor(yarn, unlit);
+  /**
+   * Swaps lit/unlit materials without rebuilding geometry; a change of fuzz rendering adds or
+   * drops the fuzz-pass meshes (the geometry is kept).
+   */
+  setLook(look: YarnLook): void {
+    if (!this.fabric || (look.unlit === this.look.unlit && look.fuzz === this.look.fuzz)) return;
+    if (look.fuzz !== this.look.fuzz) {
+      this.setFabric(this.fabric, look);
+      return;
+    }
+    this.look = { ...look };
+    for (const { yarn, mesh, fuzz } of this.drawn) {
+      const { set } = this.materialFor(yarn, look);
       mesh.material = set.material;
       mesh.customDepthMaterial = set.depth;
       mesh.customDistanceMaterial = set.distance;
+      if (fuzz && set.fuzz) fuzz.material = set.fuzz;
     }
   }
 
@@ -180,6 +220,7 @@ export class FabricScene {
     const info: FabricGeometryInfo = {
       meshes: 0,
       instancedMeshes: 0,
+      fuzzMeshes: 0,
       instances: 0,
       geometries: this.geometries.size,
       vertexBytes: 0,
@@ -191,7 +232,7 @@ export class FabricScene {
       for (const a of Object.values(g.attributes)) info.vertexBytes += a.array.byteLength;
       if (g.index) info.indexBytes += g.index.array.byteLength;
     }
-    for (const { mesh } of this.drawn) {
+    for (const { mesh, fuzz } of this.drawn) {
       if (mesh instanceof InstancedMesh) {
         info.instancedMeshes++;
         info.instances += mesh.count;
@@ -199,6 +240,7 @@ export class FabricScene {
       } else {
         info.meshes++;
       }
+      if (fuzz) info.fuzzMeshes++;
     }
     info.bytes = info.vertexBytes + info.indexBytes + info.instanceBytes;
     return info;
@@ -214,8 +256,9 @@ export class FabricScene {
     return g;
   }
 
-  private materialFor(y: BuiltYarn, unlit: boolean): { key: string; set: YarnMaterialSet } {
-    const key = `${y.yarn.appearance}|${y.yarn.model}|${y.yarn.color}|${unlit ? 'unlit' : 'lit'}`;
+  private materialFor(y: BuiltYarn, look: YarnLook): { key: string; set: YarnMaterialSet } {
+    const { unlit, fuzz } = look;
+    const key = `${y.yarn.appearance}|${y.yarn.model}|${y.yarn.color}|${unlit ? 'unlit' : 'lit'}|${fuzz}`;
     let set = this.materials.get(key);
     if (!set) {
       const appearance = this.resolveAppearance(y.yarn.appearance);
@@ -226,7 +269,7 @@ export class FabricScene {
         meanColor: appearance.meanColor,
         coreRatio: appearance.coreRatio,
         unlit,
-      });
+      }, { ...YARN_MATERIAL_DEFAULTS, alphaMode: fuzz });
       this.materials.set(key, set);
     } else {
       // refresh LRU order
@@ -263,10 +306,15 @@ export class FabricScene {
   }
 
   private clearMeshes(): void {
-    for (const { mesh } of this.drawn) {
+    for (const { mesh, fuzz } of this.drawn) {
       this.group.remove(mesh);
-      // an InstancedMesh's dispose frees its instance-matrix buffer on the GPU.
+      // an InstancedMesh's dispose frees its instance-matrix buffer on the GPU (the fuzz
+      // pass shares it: disposing twice is harmless).
       mesh.dispose();
+      if (fuzz) {
+        this.group.remove(fuzz);
+        fuzz.dispose();
+      }
     }
     for (const g of this.geometries.values()) g.dispose();
     this.drawn = [];

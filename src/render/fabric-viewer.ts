@@ -10,11 +10,16 @@ import type { BuiltFabric } from '../fabric/built-fabric';
 import type { RenderSpec } from '../fabric/spec-types';
 import { Backdrop } from './backdrop';
 import { FabricScene } from './fabric-scene';
-import type { AppearanceResolver, FabricGeometryInfo } from './fabric-scene';
+import type { AppearanceResolver, FabricGeometryInfo, YarnLook } from './fabric-scene';
 import { applyLighting, createLightRig, shadowMapTypeFor } from './lights';
 import type { LightRig } from './lights';
 import { createControls, createRenderer } from './renderer';
 import { applyView, fitView, framingBounds } from './views';
+
+/** Lighting "none" is the unlit Fig. 9a material; the fuzz key picks soft or cut-out fuzz. */
+function lookOf(render: RenderSpec): YarnLook {
+  return { unlit: render.lighting === 'none', fuzz: render.fuzz };
+}
 
 export class FabricViewer {
   readonly renderer: WebGLRenderer;
@@ -100,7 +105,7 @@ export class FabricViewer {
 
   /** Shows `fabric` with `render` settings; refits the camera to the new bounds. */
   show(fabric: BuiltFabric, render: RenderSpec = fabric.spec.render): void {
-    this.fabricScene.setFabric(fabric, render.lighting === 'none');
+    this.fabricScene.setFabric(fabric, lookOf(render));
     this.applyRenderSpec(render, fabric);
   }
 
@@ -108,7 +113,7 @@ export class FabricViewer {
   setRenderSpec(render: RenderSpec): void {
     const fabric = this.fabricScene.current;
     if (!fabric) return;
-    this.fabricScene.setUnlit(render.lighting === 'none');
+    this.fabricScene.setLook(lookOf(render));
     this.applyRenderSpec(render, fabric);
   }
 

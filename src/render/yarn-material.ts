@@ -1,37 +1,46 @@
 /**
  * Yarn materials driven by the PBR map set (§5.1 of the fuzzy-yarn paper): albedo (tinted by
  * the yarn colour), roughness, metalness, normal and AO maps on a MeshPhysicalMaterial whose
- * sheen gives the soft rim highlight of fibres. The fuzz is a cut-out: the opacity map goes
- * through alphaMap, and nothing is sorted. The same cut-out is used when the yarn is drawn into
- * the shadow map, so shadows carry the fuzz holes (§5.2).
+ * sheen gives the soft rim highlight of fibres.
+ *
+ * The fuzz (Fig. 10–11: a soft translucent halo) is graded transparency in two passes, the
+ * usual split for hair: the opaque pass draws the texels whose (gained) opacity reaches
+ * `opaqueCut` — the core and dense hair — with depth writes; the fuzz pass draws every texel
+ * below it alpha-blended, without depth writes, after all opaque yarns. Mip-mapped opacity turns
+ * the fine hairs seen from afar into their mean coverage, so at fabric scale the halo is a
+ * graded veil instead of a few crisp one-pixel hairs. The fuzz pass needs no sorting to look
+ * right: it is depth-tested against every core, and faint hairs of one yarn blended in either
+ * order differ by little. The shadow pass keeps each texel with probability equal to its
+ * opacity (hashed alpha) and the VSM blur averages that into a soft, partial fuzz shadow (§5.2).
  *
  * Tubes are closed surfaces and render single-sided; ribbon and grooved-ribbon sections are
  * open surfaces (Fig. 6) and render double-sided.
  */
 import { Color, DoubleSide, FrontSide, MeshBasicMaterial, MeshDepthMaterial, MeshDistanceMaterial, MeshPhysicalMaterial, RGBADepthPacking, Vector2 } from 'three';
 import type { Material, Side } from 'three';
-import type { YarnModel } from '../fabric/spec-types';
+import type { FuzzRendering, YarnModel } from '../fabric/spec-types';
 import { applyFuzzShading } from './fuzz-shading';
 import { addShaderPatch, replaceInShader } from './shader-patch';
 import type { YarnTextures } from './textures';
 
 /**
- * How the opacity map is applied. Both are order-independent:
- * `cutout`   — alphaTest: a texel is yarn or background;
- * `coverage` — alpha-to-coverage on the MSAA buffer: the fine, anti-aliased hairs of the map
- *              (mostly 5–30 % opaque) cover that share of each pixel's samples, so fuzz reads
- *              as a soft halo instead of vanishing under a 50 % cut. Below `alphaTest` a texel
- *              is still discarded.
+ * How the opacity map is applied (`render.fuzz` of the spec):
+ * `soft`   — the two passes above: graded transparency, soft fuzz shadows;
+ * `cutout` — one pass, alpha-to-coverage on the MSAA buffer: each texel covers its (gained)
+ *            share of a pixel's samples. Cheaper, but at fabric scale a 4-sample pixel rounds
+ *            the faint mean coverage of the hairs to nothing: a crisp rim, not a halo.
  */
-export type AlphaMode = 'cutout' | 'coverage';
+export type AlphaMode = FuzzRendering;
 
 export interface YarnMaterialOptions {
   alphaMode: AlphaMode;
   /** opacity below this is background: discarded. */
   alphaTest: number;
-  /** coverage mode: alpha is multiplied by this before it becomes coverage (thin hairs read denser). */
+  /** opacity is multiplied by this before it is used (thin hairs read denser). */
   coverageGain: number;
-  /** opacity below this lets light through in the shadow map (shadows carry the fuzz holes). */
+  /** soft mode: gained opacity from which a texel is drawn opaque (below: the blended fuzz pass). */
+  opaqueCut: number;
+  /** cutout mode: opacity below this lets light through in the shadow map (shadows carry the fuzz holes). */
   shadowAlphaTest: number;
   /** strength of the tangent-space normal map. */
   normalScale: number;
@@ -46,9 +55,10 @@ export interface YarnMaterialOptions {
 }
 
 export const YARN_MATERIAL_DEFAULTS: YarnMaterialOptions = {
-  alphaMode: 'coverage',
+  alphaMode: 'soft',
   alphaTest: 0.02,
   coverageGain: 2.5,
+  opaqueCut: 0.9,
   shadowAlphaTest: 0.25,
   normalScale: 0.9,
   sheen: 0.6,
@@ -59,8 +69,10 @@ export const YARN_MATERIAL_DEFAULTS: YarnMaterialOptions = {
 };
 
 export interface YarnMaterialSet {
-  /** the material used for drawing. */
+  /** the material used for drawing (soft mode: the opaque pass). */
   material: Material;
+  /** soft mode, fuzzy models: the blended fuzz pass, drawn with the same geometry; else null. */
+  fuzz: Material | null;
   /** depth material for directional/spot shadow maps, with the same alpha cut-out. */
   depth: MeshDepthMaterial;
   /** distance material for point-light shadows, with the same alpha cut-out. */
@@ -84,45 +96,62 @@ export interface YarnMaterialInput {
   unlit: boolean;
 }
 
+/** Closed sections show only the core (Fig. 7a/d): they have no fuzz band. */
+function hasFuzzBand(model: YarnModel): boolean {
+  return model !== 'tube' && model !== 'plied';
+}
+
 export function createYarnMaterial(input: YarnMaterialInput, options: YarnMaterialOptions = YARN_MATERIAL_DEFAULTS): YarnMaterialSet {
   const { textures: t, model } = input;
   const side = sideForModel(model);
-  const tint = new Color(input.color);
-  let material: Material;
-  if (input.unlit) {
-    // Fig. 9a "no lighting": the albedo as it is, no shading, no tone mapping.
-    material = new MeshBasicMaterial({ map: t.albedo, color: tint, alphaMap: t.opacity, alphaTest: options.alphaTest, side, toneMapped: false });
+  const soft = options.alphaMode === 'soft' && hasFuzzBand(model);
+  const material = baseMaterial(input, options);
+  let fuzz: Material | null = null;
+  if (soft) {
+    addOpaquePass(material, options.coverageGain, options.opaqueCut);
+    fuzz = baseMaterial(input, options);
+    addFuzzPass(fuzz, options.coverageGain, options.alphaTest, options.opaqueCut, !input.unlit);
   } else {
-    const m = new MeshPhysicalMaterial({
-      map: t.albedo,
-      color: tint,
-      alphaMap: t.opacity,
-      alphaTest: options.alphaTest,
-      roughnessMap: t.roughness,
-      roughness: 1,
-      metalnessMap: t.metalness,
-      metalness: 1,
-      normalMap: t.normal,
-      normalScale: new Vector2(options.normalScale, options.normalScale),
-      aoMap: t.ao,
-      aoMapIntensity: options.aoIntensity,
-      sheen: options.sheen,
-      sheenRoughness: options.sheenRoughness,
-      sheenColor: sheenColorFor(input.meanColor, tint),
-      specularIntensity: options.specularIntensity,
-      side,
-    });
-    addRoughnessFloor(m, options.minRoughness);
-    // the tube shows only the core (Fig. 7a/d): no fuzz band to light differently.
-    if (model !== 'tube' && model !== 'plied') applyFuzzShading(m, input.coreRatio);
-    material = m;
+    addCoverageAlpha(material, options.coverageGain);
   }
-  if (options.alphaMode === 'coverage') addCoverageAlpha(material, options.coverageGain);
   material.name = `yarn:${t.albedo.name.replace(/:albedo$/, '')}:${model}${input.unlit ? ':unlit' : ''}`;
-  const { depth, distance } = shadowMaterials(t, side, options.shadowAlphaTest);
+  if (fuzz) fuzz.name = `${material.name}:fuzz`;
+  const { depth, distance } = soft ? hashedShadowMaterials(t, side, options.coverageGain) : shadowMaterials(t, side, options.shadowAlphaTest);
   depth.name = `${material.name}:depth`;
   distance.name = `${material.name}:distance`;
-  return { material, depth, distance };
+  return { material, fuzz, depth, distance };
+}
+
+function baseMaterial(input: YarnMaterialInput, options: YarnMaterialOptions): Material {
+  const { textures: t, model } = input;
+  const side = sideForModel(model);
+  const tint = new Color(input.color);
+  if (input.unlit) {
+    // Fig. 9a "no lighting": the albedo as it is, no shading, no tone mapping.
+    return new MeshBasicMaterial({ map: t.albedo, color: tint, alphaMap: t.opacity, alphaTest: options.alphaTest, side, toneMapped: false });
+  }
+  const m = new MeshPhysicalMaterial({
+    map: t.albedo,
+    color: tint,
+    alphaMap: t.opacity,
+    alphaTest: options.alphaTest,
+    roughnessMap: t.roughness,
+    roughness: 1,
+    metalnessMap: t.metalness,
+    metalness: 1,
+    normalMap: t.normal,
+    normalScale: new Vector2(options.normalScale, options.normalScale),
+    aoMap: t.ao,
+    aoMapIntensity: options.aoIntensity,
+    sheen: options.sheen,
+    sheenRoughness: options.sheenRoughness,
+    sheenColor: sheenColorFor(input.meanColor, tint),
+    specularIntensity: options.specularIntensity,
+    side,
+  });
+  addRoughnessFloor(m, options.minRoughness);
+  if (hasFuzzBand(model)) applyFuzzShading(m, input.coreRatio);
+  return m;
 }
 
 /** Sheen takes the yarn's own hue, brightened: dyed fibres scatter their colour at the rim. */
@@ -156,6 +185,75 @@ function addCoverageAlpha(material: Material, gain: number): void {
   });
 }
 
+/** Soft mode, opaque pass: only texels whose gained opacity reaches `cut`, drawn solid. */
+function addOpaquePass(material: Material, gain: number, cut: number): void {
+  addShaderPatch(material, 'yarn-opaque-pass', (shader) => {
+    shader.uniforms.coverageGain = { value: gain };
+    shader.uniforms.opaqueCut = { value: cut };
+    let fs = replaceInShader(shader.fragmentShader, '#include <common>', '#include <common>\nuniform float coverageGain;\nuniform float opaqueCut;');
+    fs = replaceInShader(fs, '#include <alphatest_fragment>', 'if ( diffuseColor.a * coverageGain < opaqueCut ) discard;\ndiffuseColor.a = 1.0;');
+    shader.fragmentShader = fs;
+  });
+}
+
+/**
+ * Soft mode, fuzz pass: the texels the opaque pass left out, alpha-blended over what lies
+ * behind them. No depth writes, so hairs never hide other hairs; depth-tested, so a core in
+ * front hides them. Lit, the fuzz band is a thin layer of hair, not a sheet: a ray crossing it
+ * at an angle meets 1/cos θ times as many hairs (Beer–Lambert), so α becomes 1 − (1 − α)^(1/cos θ)
+ * with cos θ = |N·V| of the fuzz surface. That is why fuzz reads as a halo at the silhouette,
+ * where the fuzz wings are seen edge-on (Fig. 10–11), and as a light veil where seen face-on.
+ */
+function addFuzzPass(material: Material, gain: number, floor: number, cut: number, pathLength: boolean): void {
+  material.transparent = true;
+  material.depthWrite = false;
+  addShaderPatch(material, pathLength ? 'yarn-fuzz-pass-lit' : 'yarn-fuzz-pass', (shader) => {
+    shader.uniforms.coverageGain = { value: gain };
+    shader.uniforms.opaqueCut = { value: cut };
+    shader.uniforms.fuzzFloor = { value: floor };
+    let fs = replaceInShader(shader.fragmentShader, '#include <common>', '#include <common>\nuniform float coverageGain;\nuniform float opaqueCut;\nuniform float fuzzFloor;');
+    const slant = pathLength
+      ? // the face's own normal from screen derivatives of the view position (cheap, per triangle)
+        '\nfloat fuzzFacing = abs( dot( normalize( cross( dFdx( vViewPosition ), dFdy( vViewPosition ) ) ), normalize( vViewPosition ) ) );' +
+        '\ndiffuseColor.a = 1.0 - pow( 1.0 - diffuseColor.a, 1.0 / max( fuzzFacing, MIN_FUZZ_FACING ) );'
+      : '';
+    fs = replaceInShader(
+      fs,
+      '#include <alphatest_fragment>',
+      'diffuseColor.a *= coverageGain;\nif ( diffuseColor.a >= opaqueCut || diffuseColor.a < fuzzFloor ) discard;' + slant,
+    );
+    shader.fragmentShader = `#define MIN_FUZZ_FACING ${MIN_FUZZ_FACING.toFixed(3)}\n` + fs;
+  });
+}
+
+/** the path-length boost stops at 1/this (a wing seen exactly edge-on would turn opaque). */
+const MIN_FUZZ_FACING = 0.35;
+
+/**
+ * Soft mode, shadow pass: a texel casts shadow with probability equal to its gained opacity
+ * (hashed alpha, a fixed hash of the shadow-map texel), so a fuzz band 20 % opaque blocks about
+ * 20 % of the texels under it and the VSM blur turns that into a light, soft fuzz shadow rather
+ * than the hard-edged holes of a cut.
+ */
+function hashedShadowMaterials(t: YarnTextures, side: Side, gain: number): { depth: MeshDepthMaterial; distance: MeshDistanceMaterial } {
+  const depth = new MeshDepthMaterial({ depthPacking: RGBADepthPacking, alphaMap: t.opacity, alphaTest: 0.01, side });
+  const distance = new MeshDistanceMaterial({ alphaMap: t.opacity, alphaTest: 0.01, side });
+  for (const m of [depth, distance]) {
+    addShaderPatch(m, 'yarn-shadow-hashed', (shader) => {
+      shader.uniforms.shadowGain = { value: gain };
+      let fs = replaceInShader(shader.fragmentShader, '#include <common>', '#include <common>\nuniform float shadowGain;');
+      fs = replaceInShader(
+        fs,
+        '#include <alphatest_fragment>',
+        'float shadowHash = fract( 52.9829189 * fract( dot( floor( gl_FragCoord.xy ), vec2( 0.06711056, 0.00583715 ) ) ) );\n' +
+          'if ( diffuseColor.a * shadowGain <= shadowHash ) discard;',
+      );
+      shader.fragmentShader = fs;
+    });
+  }
+  return { depth, distance };
+}
+
 /**
  * Shadow-pass materials with the yarn's alpha cut-out. three.js copies alphaMap and alphaTest
  * from the drawing material into these before each shadow draw (and forces 0.5 when that
@@ -177,6 +275,7 @@ function shadowMaterials(t: YarnTextures, side: Side, cut: number): { depth: Mes
 
 export function disposeYarnMaterial(set: YarnMaterialSet): void {
   set.material.dispose();
+  set.fuzz?.dispose();
   set.depth.dispose();
   set.distance.dispose();
 }

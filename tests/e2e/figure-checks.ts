@@ -5,7 +5,8 @@
  *  - geometry: the same scene with the loop 10 % taller;
  *  - colour and light: the shot with its yarn ×0.9 and ×1.1 as bright and hue-shifted by
  *    R+20/B−20 (of 255); the scene with the VSM shadow off (lighting "directional"); the
- *    scene without its fuzz layer (every fuzz width 0).
+ *    scene without its fuzz layer (every fuzz width 0), and with its fuzz drawn as a hard
+ *    cut-out (`render.fuzz: "cutout"`) instead of the soft halo.
  * Every golden shows its own scene: two names for one spec fail (a duplicate proves nothing).
  */
 import { expect } from '@playwright/test';
@@ -90,5 +91,8 @@ export async function checkColourNegatives(page: Page, info: TestInfo, name: str
   if (normalized.yarns.some((y) => y.model !== 'tube' && y.fuzzWidth > 0)) {
     const bald = await render(page, { ...spec, yarns: normalized.yarns.map((y) => ({ ...y, fuzzWidth: 0 })) });
     expectRejected(info, name, 'fuzz layer off', compareWithExistingGolden(name, bald));
+    // the soft halo is part of the picture: the same fuzz as a hard cut-out is not the golden
+    const cut = await render(page, { ...spec, render: { ...normalized.render, fuzz: 'cutout' } });
+    expectRejected(info, name, 'fuzz as a hard cut-out', compareWithExistingGolden(name, cut));
   }
 }

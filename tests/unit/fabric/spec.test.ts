@@ -33,7 +33,7 @@ describe('FabricSpec v1', () => {
     // fuzzWidth "auto": from the appearance's core ratio k (builtin:fuzzy, k = 0.34): D·(1/k − 1)/2
     expect(spec.yarns[0].fuzzWidth).toBeCloseTo((1 / 0.34 - 1) / 2, 2);
     expect((spec as WeftKnitSpec).loop).toEqual({ width: 4, height: 3.3, depth: 1 });
-    expect(spec.render).toEqual({ view: 'front', lighting: 'vsm', background: '#1e2226' });
+    expect(spec.render).toEqual({ view: 'front', lighting: 'vsm', background: '#1e2226', fuzz: 'soft' });
   });
 
   it('takes the fuzz width from the appearance unless given: same core, longer fuzz, wider yarn', () => {

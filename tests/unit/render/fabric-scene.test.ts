@@ -11,9 +11,9 @@ import type { BuiltFabric, BuiltYarn, YarnInstances } from '../../../src/fabric/
 import type { FabricSpec, YarnSpec } from '../../../src/fabric/spec-types';
 import type { YarnAppearance, RgbaImage } from '../../../src/yarn/appearance';
 import type { MeshData } from '../../../src/yarn/mesh-data';
-import { FabricScene, instanceMatrices } from '../../../src/render/fabric-scene';
+import { FabricScene, instanceMatrices, type YarnLook } from '../../../src/render/fabric-scene';
 import { framingBounds, fitView } from '../../../src/render/views';
-import { createYarnMaterial } from '../../../src/render/yarn-material';
+import { YARN_MATERIAL_DEFAULTS, createYarnMaterial } from '../../../src/render/yarn-material';
 import { createYarnTextures } from '../../../src/render/textures';
 import { REGISTERED_APPEARANCES } from '../../../src/image/appearance-registry';
 
@@ -102,6 +102,10 @@ function fabricOf(s: FabricSpec, yarns: BuiltYarn[], bounds: BuiltFabric['bounds
   };
 }
 
+/** lit, one cut-out pass per yarn (the scene-graph tests below count one mesh per yarn). */
+const CUTOUT: YarnLook = { unlit: false, fuzz: 'cutout' };
+const SOFT: YarnLook = { unlit: false, fuzz: 'soft' };
+
 const OFFSETS = [
   [0, 0, 0],
   [4, 0, 0],
@@ -124,7 +128,7 @@ describe('FabricScene', () => {
   it('draws a yarn with instances as one InstancedMesh with a translation per instance', () => {
     const scene = new FabricScene(resolve);
     const fabric = mixedFabric();
-    scene.setFabric(fabric, false);
+    scene.setFabric(fabric, CUTOUT);
     const meshes = scene.meshes;
     expect(meshes).toHaveLength(2);
     expect(scene.group.children).toEqual(meshes);
@@ -164,11 +168,12 @@ describe('FabricScene', () => {
   it('reports geometry counts and bytes, sharing a MeshData used by two built yarns', () => {
     const scene = new FabricScene(resolve);
     const fabric = mixedFabric();
-    scene.setFabric(fabric, false);
+    scene.setFabric(fabric, CUTOUT);
     const quadBytes = 4 * 12 + 4 * 12 + 4 * 8 + 4 * 6;
     expect(scene.geometryInfo()).toEqual({
       meshes: 1,
       instancedMeshes: 1,
+      fuzzMeshes: 0,
       instances: 3,
       geometries: 2,
       vertexBytes: 2 * (4 * 12 + 4 * 12 + 4 * 8),
@@ -180,7 +185,7 @@ describe('FabricScene', () => {
     // an edge strip and a corner that reuse one stored mesh upload it once.
     const s = spec();
     const shared = quad(0);
-    scene.setFabric(fabricOf(s, [builtYarn(s.yarns[0], shared, instances(OFFSETS)), builtYarn(s.yarns[0], shared, instances([[0, 10, 0]]))], { min: [0, 0, 0], max: [9, 11, 0.5] }), false);
+    scene.setFabric(fabricOf(s, [builtYarn(s.yarns[0], shared, instances(OFFSETS)), builtYarn(s.yarns[0], shared, instances([[0, 10, 0]]))], { min: [0, 0, 0], max: [9, 11, 0.5] }), CUTOUT);
     const info = scene.geometryInfo();
     expect(info.geometries).toBe(1);
     expect(info.instancedMeshes).toBe(2);
@@ -193,7 +198,7 @@ describe('FabricScene', () => {
   it('draws a yarn without instances as a plain Mesh', () => {
     const scene = new FabricScene(resolve);
     const s = spec();
-    scene.setFabric(fabricOf(s, [builtYarn(s.yarns[0], quad(0), null)], { min: [0, 0, 0], max: [1, 1, 0] }), false);
+    scene.setFabric(fabricOf(s, [builtYarn(s.yarns[0], quad(0), null)], { min: [0, 0, 0], max: [1, 1, 0] }), CUTOUT);
     expect(scene.meshes).toHaveLength(1);
     expect(scene.meshes[0]).not.toBeInstanceOf(InstancedMesh);
     expect(scene.geometryInfo().instancedMeshes).toBe(0);
@@ -202,7 +207,7 @@ describe('FabricScene', () => {
 
   it('disposes the geometries and instance buffers a new fabric replaces', () => {
     const scene = new FabricScene(resolve);
-    scene.setFabric(mixedFabric(), false);
+    scene.setFabric(mixedFabric(), CUTOUT);
     const old = scene.meshes.slice();
     const disposed: string[] = [];
     old.forEach((m, i) => {
@@ -210,7 +215,7 @@ describe('FabricScene', () => {
       m.addEventListener('dispose', () => disposed.push(`mesh${i}`));
     });
     // (an InstancedMesh's 'dispose' event is what makes three free its instance-matrix buffer)
-    scene.setFabric(mixedFabric(), false);
+    scene.setFabric(mixedFabric(), CUTOUT);
     expect(disposed.sort()).toEqual(['geometry0', 'geometry1', 'mesh0', 'mesh1']);
     for (const m of old) expect(scene.group.children).not.toContain(m);
     expect(scene.meshes).toHaveLength(2);
@@ -220,16 +225,16 @@ describe('FabricScene', () => {
 
   it('swaps lit and unlit materials per drawn yarn, skipping empty ones', () => {
     const scene = new FabricScene(resolve);
-    scene.setFabric(mixedFabric(), false);
+    scene.setFabric(mixedFabric(), CUTOUT);
     const lit = scene.meshes.map((m) => m.material as Material);
-    scene.setUnlit(true);
+    scene.setLook({ unlit: true, fuzz: 'cutout' });
     const [im, plain] = scene.meshes;
     for (const m of [im, plain]) expect(m.material).toBeInstanceOf(MeshBasicMaterial);
     // each mesh got its own yarn's material: a's is white, b's red.
     expect((im.material as MeshBasicMaterial).color.getHexString()).toBe('ffffff');
     expect((plain.material as MeshBasicMaterial).color.getHexString()).toBe('ff0000');
     expect(im.customDepthMaterial).not.toBe(plain.customDepthMaterial);
-    scene.setUnlit(false);
+    scene.setLook(CUTOUT);
     expect(scene.meshes.map((m) => m.material)).toEqual(lit);
     scene.dispose();
   });
@@ -267,6 +272,80 @@ function patchedShaders(material: Material): { vertex: string; fragment: string 
   return { vertex: resolveIncludes(shader.vertexShader), fragment: resolveIncludes(shader.fragmentShader) };
 }
 
+describe('FabricScene, soft fuzz', () => {
+  it('draws a fuzzy yarn twice over one geometry: an opaque pass, then a blended fuzz pass; a tube once', () => {
+    const scene = new FabricScene(resolve);
+    const fabric = mixedFabric();
+    scene.setFabric(fabric, SOFT);
+    // yarn a is a tube (no fuzz band): no fuzz pass; yarn b (ribbon) has one.
+    expect(scene.meshes).toHaveLength(2);
+    const fuzz = scene.fuzzMeshes;
+    expect(fuzz).toHaveLength(1);
+    const [, plain] = scene.meshes;
+    expect(fuzz[0].name).toBe('yarn:b:fuzz');
+    expect(fuzz[0].geometry).toBe(plain.geometry);
+    expect(scene.group.children).toEqual([scene.meshes[0], plain, fuzz[0]]);
+    const m = fuzz[0].material as Material;
+    expect(m.transparent).toBe(true);
+    expect(m.depthWrite).toBe(false);
+    expect((plain.material as Material).transparent).toBe(false);
+    expect((plain.material as Material).alphaToCoverage).toBe(false);
+    // the opaque pass casts the shadow; the fuzz pass only receives it.
+    expect(plain.castShadow).toBe(true);
+    expect(fuzz[0].castShadow).toBe(false);
+    expect(fuzz[0].receiveShadow).toBe(true);
+    expect(scene.geometryInfo().fuzzMeshes).toBe(1);
+    scene.dispose();
+    expect(scene.group.children).toHaveLength(0);
+  });
+
+  it('gives an instanced fuzzy tile a fuzz pass drawing the same copies', () => {
+    const s = spec();
+    const b = s.yarns[1];
+    const scene = new FabricScene(resolve);
+    scene.setFabric(fabricOf(s, [builtYarn(b, quad(0), instances(OFFSETS))], { min: [0, 0, 0], max: [9, 4.3, 0.5] }), SOFT);
+    const [im] = scene.meshes as InstancedMesh[];
+    const [fz] = scene.fuzzMeshes as InstancedMesh[];
+    expect(fz).toBeInstanceOf(InstancedMesh);
+    expect(fz.instanceMatrix).toBe(im.instanceMatrix);
+    expect(fz.count).toBe(3);
+    expect(fz.geometry).toBe(im.geometry);
+    expect(fz.boundingBox!.max.toArray()).toEqual([9, 4.3, 0.5]);
+    scene.dispose();
+  });
+
+  it('adds and drops the fuzz pass when the fuzz rendering changes, keeping the geometry', () => {
+    const scene = new FabricScene(resolve);
+    scene.setFabric(mixedFabric(), CUTOUT);
+    const geometry = scene.meshes[1].geometry;
+    expect(scene.fuzzMeshes).toHaveLength(0);
+    scene.setLook(SOFT);
+    expect(scene.fuzzMeshes).toHaveLength(1);
+    expect(scene.meshes[1].geometry.getAttribute('position').array).toBe(geometry.getAttribute('position').array);
+    scene.setLook({ unlit: true, fuzz: 'soft' });
+    expect(scene.fuzzMeshes[0].material).toBeInstanceOf(MeshBasicMaterial);
+    expect((scene.fuzzMeshes[0].material as Material).transparent).toBe(true);
+    scene.setLook(CUTOUT);
+    expect(scene.fuzzMeshes).toHaveLength(0);
+    expect(scene.group.children).toEqual(scene.meshes);
+    scene.dispose();
+  });
+
+  it('patches the opaque, fuzz and hashed-shadow shaders', () => {
+    const set = createYarnMaterial(
+      { textures: createYarnTextures(appearance('builtin:test')), model: 'grooved-ribbon', color: '#ffffff', meanColor: [0.5, 0.5, 0.5], coreRatio: 0.6, unlit: false },
+      { ...YARN_MATERIAL_DEFAULTS, alphaMode: 'soft' },
+    );
+    expect(patchedShaders(set.material).fragment).toMatch(/diffuseColor\.a \* coverageGain < opaqueCut \) discard;\s*diffuseColor\.a = 1\.0;/);
+    expect(patchedShaders(set.fuzz!).fragment).toMatch(/diffuseColor\.a >= opaqueCut \|\| diffuseColor\.a < fuzzFloor \) discard;/);
+    for (const m of [set.depth, set.distance]) expect(patchedShaders(m).fragment).toMatch(/diffuseColor\.a \* shadowGain <= shadowHash \) discard;/);
+    // a tube has no fuzz band: one cut-out pass even in soft mode.
+    const tube = createYarnMaterial({ textures: createYarnTextures(appearance('builtin:test')), model: 'tube', color: '#ffffff', meanColor: [0.5, 0.5, 0.5], coreRatio: 0.6, unlit: false });
+    expect(tube.fuzz).toBeNull();
+    expect(tube.material.alphaToCoverage).toBe(true);
+  });
+});
+
 describe('yarn materials under instancing', () => {
   it.each([
     ['lit grooved ribbon', 'grooved-ribbon', false],
@@ -274,7 +353,7 @@ describe('yarn materials under instancing', () => {
     ['unlit ribbon', 'ribbon', true],
   ] as const)('%s: drawing, depth and distance shaders apply instanceMatrix to positions (and normals)', (_, model, unlit) => {
     const set = createYarnMaterial({ textures: createYarnTextures(appearance('builtin:test')), model, color: '#ffffff', meanColor: [0.5, 0.5, 0.5], coreRatio: 0.6, unlit });
-    for (const material of [set.material, set.depth, set.distance]) {
+    for (const material of [set.material, ...(set.fuzz ? [set.fuzz] : []), set.depth, set.distance]) {
       const { vertex, fragment } = patchedShaders(material);
       // project_vertex: the clip-space position goes through the instance matrix.
       expect(vertex, material.type).toMatch(/#ifdef USE_INSTANCING\s+mvPosition = instanceMatrix \* mvPosition;/);
@@ -284,7 +363,7 @@ describe('yarn materials under instancing', () => {
       }
       if (material.type === 'MeshPhysicalMaterial') expect(vertex).toMatch(/USE_INSTANCING[\s\S]*instanceMatrix[\s\S]*transformedNormal/);
       // our fragment patches took (the cut-outs of the drawing and shadow passes).
-      expect(fragment).toMatch(material === set.material ? /coverageGain/ : /shadowAlphaCut/);
+      expect(fragment).toMatch(material === set.material || material === set.fuzz ? /coverageGain/ : /shadowAlphaCut|shadowGain/);
     }
   });
 });
