@@ -3,7 +3,7 @@ import { open, writeFile } from 'node:fs/promises';
 import { parseArgs, type ParseArgsConfig } from 'node:util';
 import { buildFabric } from '../image/registered-build';
 import type { BuiltFabric } from '../fabric/built-fabric';
-import { MAX_DUMP_POINTS, centerlineDumpPoints, centerlineEntries } from '../fabric/centerline-dump';
+import { MAX_DUMP_POINTS, centerlineChains, centerlineDumpPoints } from '../fabric/centerline-dump';
 import { objChunks } from '../fabric/obj-export';
 import { ExportLimitError, glbBytes } from '../fabric/glb-export';
 import { centerlineCsvChunks } from '../fabric/centerline-csv';
@@ -175,18 +175,30 @@ function checkDumpSize(fabric: BuiltFabric): void {
   }
 }
 
-/** The dump as the same bytes as JSON.stringify of the whole object, written a chunk at a time with backpressure. */
+/**
+ * The dump as the same bytes as JSON.stringify of the whole object, written a chunk at a time
+ * with backpressure; a yarn's points are made as they are written (one continuous yarn can be
+ * the whole fabric).
+ */
 async function streamCenterlines(fabric: BuiltFabric): Promise<void> {
   const CHUNK = 1 << 20;
   let buffer = '{"yarns":[';
-  let first = true;
-  for (const entry of centerlineEntries(fabric, (id) => appearanceById(id).meanColor)) {
-    buffer += (first ? '' : ',') + JSON.stringify(entry);
-    first = false;
-    if (buffer.length >= CHUNK) {
-      if (!process.stdout.write(buffer)) await once(process.stdout, 'drain');
-      buffer = '';
+  const flush = async (): Promise<void> => {
+    if (!process.stdout.write(buffer)) await once(process.stdout, 'drain');
+    buffer = '';
+  };
+  let firstYarn = true;
+  for (const chain of centerlineChains(fabric, (id) => appearanceById(id).meanColor)) {
+    buffer += (firstYarn ? '' : ',') + JSON.stringify(chain.head).slice(0, -1) + ',"points":[';
+    firstYarn = false;
+    let firstPoint = true;
+    for (const [x, y, z] of chain.points()) {
+      // String(n) is JSON's number text for every finite number
+      buffer += `${firstPoint ? '' : ','}[${x},${y},${z}]`;
+      firstPoint = false;
+      if (buffer.length >= CHUNK) await flush();
     }
+    buffer += ']}';
   }
   process.stdout.write(buffer + ']}\n');
 }

@@ -54,52 +54,136 @@ export function centerlineDumpPoints(fabric: BuiltFabric): number {
   return points;
 }
 
+/** Parts of one course that follow each other along one yarn (a turn is a run of its own). */
+interface DumpRun {
+  parts: DumpPart[];
+  carry: boolean;
+  /** the fabric-mm points at its two ends, as keys. */
+  startKey: string;
+  endKey: string;
+}
+
+/** One continuous yarn of the dump: its runs in order, each maybe walked backwards. */
+export interface DumpChain {
+  head: Omit<DumpEntry, 'points'>;
+  /** its points in order, mm (rounded as printed); a joint between runs is printed once. */
+  points(): Generator<[number, number, number]>;
+}
+
+function pointKey(id: string, part: DumpPart, sample: number): string {
+  const l = part.line;
+  return `${id}|${round(l[3 * sample] + part.dx)}|${round(l[3 * sample + 1] + part.dy)}|${round(l[3 * sample + 2])}`;
+}
+
+/** The runs of every course (parts of one course that continue each other joined), in fabric order. */
+function dumpRuns(fabric: BuiltFabric): DumpRun[] {
+  const runs: DumpRun[] = [];
+  // per yarn id, the run the next part of its course may continue
+  const open = new Map<string, { course: number; end: number; run: DumpRun }>();
+  for (const part of dumpParts(fabric)) {
+    const id = part.yarn.yarn.id;
+    const samples = part.line.length / 3;
+    const prev = open.get(id);
+    // A part that continues a run (same course and yarn, starting on its last sample) joins it.
+    if (!part.carry && prev !== undefined && prev.course === part.course && prev.end === part.first) {
+      prev.run.parts.push(part);
+      prev.run.endKey = pointKey(id, part, samples - 1);
+      prev.end = part.first + samples - 1;
+      continue;
+    }
+    const run: DumpRun = { parts: [part], carry: part.carry, startKey: pointKey(id, part, 0), endKey: pointKey(id, part, samples - 1) };
+    runs.push(run);
+    if (!part.carry) open.set(id, { course: part.course, end: part.first + samples - 1, run });
+  }
+  return runs;
+}
+
 /**
- * One entry per continuous yarn piece of the whole fabric (a course, or a run of stitches of one
- * yarn within a course), in fabric order: by course, then along it. Replicated patches are
- * expanded (each instance's translation added) and the parts of one course that lie in
- * neighbouring patches are joined again, so the dump is the same whichever way the fabric was
- * built. A block's yarn carried up to the next course (intarsia) is an entry of its own after
- * the run it leaves. `color` is the yarn's effective colour: the appearance's mean colour times the spec's
- * tint, as sRGB hex. Entries are yielded a course at a time (a run never continues into the next
- * course), so a large dump streams in memory of one course.
+ * Every continuous yarn of the whole fabric, in fabric order (by the course it starts in, then
+ * along it). Replicated patches are expanded (each instance's translation added) and the parts
+ * of one course that lie in neighbouring patches are joined again, so the dump is the same
+ * whichever way the fabric was built. A turn (a yarn carried up to a later course: a selvedge, an
+ * intarsia block's edge, a stripe's yarn carried up the side) joins the run it leaves to the run
+ * it enters, which is walked backwards when it was stored the other way (courses are stored left
+ * to right, knitted both ways): a weft knit with selvedges of one yarn is one entry. Two runs never
+ * join without a turn between them. `color` is the yarn's effective colour: the appearance's mean
+ * colour times the spec's tint, as sRGB hex. Only part lists are held; points are made as read.
  */
-export function* centerlineEntries(fabric: BuiltFabric, meanColorOf: (appearanceId: string) => [number, number, number]): Generator<DumpEntry> {
+export function centerlineChains(fabric: BuiltFabric, meanColorOf: (appearanceId: string) => [number, number, number]): DumpChain[] {
   const colors = new Map<BuiltYarn, string>();
   const colorOf = (y: BuiltYarn): string => {
     let c = colors.get(y);
     if (c === undefined) colors.set(y, (c = tintedHex(meanColorOf(y.yarn.appearance), y.yarn.color)));
     return c;
   };
-  let pending: DumpEntry[] = [];
-  let pendingCourse = Number.NaN;
-  // per yarn id, the run entry that the next part of its course may continue
-  const open = new Map<string, { course: number; end: number; points: Array<[number, number, number]> }>();
-  for (const part of dumpParts(fabric)) {
-    if (part.course !== pendingCourse) {
-      yield* pending;
-      pending = [];
-      pendingCourse = part.course;
+  type Link = { run: DumpRun; reversed: boolean };
+  type Chain = { yarn: BuiltYarn; links: Link[]; endsInTurn: boolean; endKey: string; startKey: string; undecided: boolean };
+  const chains: Chain[] = [];
+  // open chain ends by their end point; a chain of one course run is open at both of its ends
+  // (which way it was knitted shows only when a turn leaves it)
+  const ends = new Map<string, Chain>();
+  const close = (chain: Chain): void => {
+    ends.delete(chain.endKey);
+    if (chain.undecided) ends.delete(chain.startKey);
+  };
+  for (const run of dumpRuns(fabric)) {
+    const yarn = run.parts[0].yarn;
+    let chain: Chain | undefined;
+    let reversed = false;
+    if (run.carry) {
+      chain = ends.get(run.startKey);
+      // a lone course run left by its start: it was knitted the other way
+      if (chain && chain.undecided && chain.startKey === run.startKey) chain.links[0].reversed = true;
+    } else {
+      const at = ends.get(run.startKey);
+      const back = ends.get(run.endKey);
+      if (at && at.endsInTurn) chain = at;
+      else if (back && back.endsInTurn) {
+        // a course stored the other way round from how the turn enters it
+        chain = back;
+        reversed = true;
+      }
     }
-    const samples = part.line.length / 3;
-    const id = part.yarn.yarn.id;
-    const prev = open.get(id);
-    // A part that continues a run (same course and yarn, starting on its last sample) joins it.
-    const joins = !part.carry && prev !== undefined && prev.course === part.course && prev.end === part.first;
-    let points: Array<[number, number, number]>;
-    if (joins) points = prev.points;
-    else {
-      points = [];
-      const flat = part.yarn.yarn.flatness;
-      // a flattened yarn: radius is its half-width, radius × flatness its half-thickness
-      pending.push({ id, role: part.yarn.role, color: colorOf(part.yarn), radius: part.yarn.radius, ...(flat === undefined ? {} : { flatness: flat }), points });
+    if (chain) {
+      close(chain);
+      chain.links.push({ run, reversed });
+      chain.undecided = false;
+    } else {
+      chain = { yarn, links: [{ run, reversed: false }], endsInTurn: false, endKey: '', startKey: run.startKey, undecided: !run.carry };
+      chains.push(chain);
     }
-    for (let i = joins ? 1 : 0; i < samples; i++) {
-      points.push([round(part.line[3 * i] + part.dx), round(part.line[3 * i + 1] + part.dy), round(part.line[3 * i + 2])]);
-    }
-    if (!part.carry) open.set(id, { course: part.course, end: part.first + samples - 1, points });
+    chain.endsInTurn = run.carry;
+    chain.endKey = reversed ? run.startKey : run.endKey;
+    ends.set(chain.endKey, chain);
+    if (chain.undecided) ends.set(chain.startKey, chain);
   }
-  yield* pending;
+  return chains.map(({ yarn, links }) => {
+    const flat = yarn.yarn.flatness;
+    // a flattened yarn: radius is its half-width, radius × flatness its half-thickness
+    const head = { id: yarn.yarn.id, role: yarn.role, color: colorOf(yarn), radius: yarn.radius, ...(flat === undefined ? {} : { flatness: flat }) };
+    return { head, points: () => chainPoints(links) };
+  });
+}
+
+function* chainPoints(links: readonly { run: DumpRun; reversed: boolean }[]): Generator<[number, number, number]> {
+  let first = true;
+  for (const { run, reversed } of links) {
+    const parts = reversed ? [...run.parts].reverse() : run.parts;
+    for (const part of parts) {
+      const samples = part.line.length / 3;
+      // every part after the first starts on the point the one before ended on
+      for (let j = first ? 0 : 1; j < samples; j++) {
+        const i = reversed ? samples - 1 - j : j;
+        yield [round(part.line[3 * i] + part.dx), round(part.line[3 * i + 1] + part.dy), round(part.line[3 * i + 2])];
+      }
+      first = false;
+    }
+  }
+}
+
+/** One entry per continuous yarn (centerlineChains, its points made), in fabric order. */
+export function* centerlineEntries(fabric: BuiltFabric, meanColorOf: (appearanceId: string) => [number, number, number]): Generator<DumpEntry> {
+  for (const chain of centerlineChains(fabric, meanColorOf)) yield { ...chain.head, points: [...chain.points()] };
 }
 
 /** The whole dump as one object (tests, small fabrics); the CLI streams centerlineEntries. */

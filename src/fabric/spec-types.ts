@@ -110,7 +110,14 @@ export interface WeftKnitSpec extends CommonSpec {
   stripes?: string[];
   blocks?: YarnBlocks;
   loop: LoopSpec;
+  /**
+   * The fabric's sides: "selvedge" (knitted flat: each course's yarn turns into its next course
+   * there, a yarn not in use is carried up the side) or "cut" (every course ends in a cut).
+   */
+  edges: KnitEdges;
 }
+
+export type KnitEdges = 'selvedge' | 'cut';
 
 /** One guide bar of a warp knit, normalized (the texts as the parser prints them back). */
 export interface WarpBarSpec {

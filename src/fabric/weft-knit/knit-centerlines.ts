@@ -24,7 +24,33 @@ export interface KnitCenterlines {
   pointsPerCourse: number;
 }
 
-export function knitCenterlines(chart: ChartSpecValue, wales: number, courses: number, loop: WeftLoopParams, samplesPerLoop: number): KnitCenterlines {
+/**
+ * The cast-on (a finished bottom edge, `edges: "selvedge"`): the first course has no loops
+ * below for its sinker loops to wrap round, so instead of a straight bar behind the fabric each
+ * sinker is drawn down and toward the fabric's middle into a rounded bump, the row of small
+ * loops a cast-on leaves along the bottom. Each sinker point moves with its two neighbours (P8,
+ * P9 = P1′, P2′) by one offset, so the joins stay C¹; nothing else lies below the first course.
+ */
+export const CAST_ON = {
+  /** how far the sinker bumps hang below the course baseline, course heights. */
+  drop: 0.3,
+  /** share of the sinker's depth taken back toward the fabric's middle plane. */
+  flatten: 0.6,
+} as const;
+
+function castOnFirstCourse(points: Float64Array, wales: number, loop: WeftLoopParams): void {
+  for (let k = 0; k <= wales; k++) {
+    const sinker = 8 * k;
+    const dz = -CAST_ON.flatten * points[3 * sinker + 2];
+    for (const i of [sinker - 1, sinker, sinker + 1]) {
+      if (i < 0 || i > 8 * wales) continue;
+      points[3 * i + 1] -= CAST_ON.drop * loop.height;
+      points[3 * i + 2] += dz;
+    }
+  }
+}
+
+export function knitCenterlines(chart: ChartSpecValue, wales: number, courses: number, loop: WeftLoopParams, samplesPerLoop: number, castOn = false): KnitCenterlines {
   const topology = knitTopology(tiledChart(chartOf(chart), wales, courses, chart.cutCables ?? 'plain'));
   const sampler = createUniformLoopSampler({ samplesPerLoop });
   const pointsPerCourse = courseControlPointCount(wales);
@@ -35,6 +61,7 @@ export function knitCenterlines(chart: ChartSpecValue, wales: number, courses: n
   const tangents = takeFloat64(samplesPerCourse * courses * 3);
   for (let c = 0; c < courses; c++) {
     writeStitchCourse(controlPoints, c * pointsPerCourse, topology, c, loop);
+    if (c === 0 && castOn) castOnFirstCourse(controlPoints, wales, loop);
     sampler.sample(controlPoints, null, wales, positions, tangents, c * pointsPerCourse, c * samplesPerCourse);
   }
   return { topology, controlPoints, positions, tangents, samplesPerCourse, pointsPerCourse };

@@ -3,9 +3,10 @@ import type { AppearanceInfo, FamilyGeometry, Patch, PatchInstance, Strand } fro
 import { proxySize, type AxisSplit } from '../period/tile-plan';
 import type { WeftKnitSpec, YarnSpec } from '../spec-types';
 import { baseRepeatLength } from '../sweep-strands';
-import { knitCenterlines, type KnitCenterlines } from './knit-centerlines';
+import { knitCenterlines } from './knit-centerlines';
 import type { KnitPlan } from './knit-plan';
 import { carryTurns, courseRuns, type CarryTurn, type YarnRun } from './layout/yarn-runs';
+import { selvedgeTurns } from './layout/selvedge-turns';
 
 /** A piece of one axis of the fabric: loops [from, to) of the built grid, drawn at these steps. */
 interface AxisRegion {
@@ -26,35 +27,64 @@ function axisRegions(size: number, split: AxisSplit | null): AxisRegion[] {
   ];
 }
 
-/** Samples of a block turn. */
+/** Samples of a turn up one course; a carry past more courses gets more (it runs further). */
 export const TURN_SAMPLES = 9;
+/** how far (× loop height) a selvedge turn reaches out past the edge sinker. */
+const SELVEDGE_REACH = 0.3;
+/** a stripe's carry past other yarns' courses: lane k lies k × these core diameters further out and back. */
+const LANE_OUT = 1.2;
+const LANE_BACK = 1.2;
+const MAX_TURN_SAMPLES = 41;
+
+export function turnSamples(t: CarryTurn): number {
+  return Math.min(MAX_TURN_SAMPLES, TURN_SAMPLES + 4 * (t.upper - t.course - 1));
+}
+
+/** Where a turn starts and ends: a sample of each course, with its tangent, in fabric mm. */
+interface TurnEnds {
+  p0: ArrayLike<number>;
+  t0: ArrayLike<number>;
+  p3: ArrayLike<number>;
+  t3: ArrayLike<number>;
+}
 
 /**
- * A block's yarn carried up to the next course (a turn of layout/yarn-runs.ts): a cubic Bézier
- * leaving course c at the wale boundary the way the yarn was going, and entering course c + 1
- * the way that course is knitted (back the other way), bowed behind the fabric by a core
- * diameter so it passes behind the loops' sinkers instead of through them.
+ * A yarn carried up to a later course (a turn of layout/yarn-runs.ts or selvedge-turns.ts): a
+ * cubic Bézier leaving the lower course at the wale boundary the way the yarn was going, and
+ * entering the upper course the way that course is knitted (back the other way). Inside the
+ * fabric (intarsia) it is bowed behind the fabric by `back` (a core diameter) so it passes behind
+ * the loops' sinkers instead of through them; at a selvedge nothing lies beyond the edge loop.
  */
-function writeTurn(out: Float64Array, tangents: Float64Array, lines: KnitCenterlines, n: number, S: number, t: CarryTurn, h: number, D: number): void {
-  const P = lines.positions;
-  const T = lines.tangents;
-  const a = 3 * (t.course * n + t.from * S);
-  const b = 3 * ((t.course + 1) * n + t.to * S);
-  const sign = t.course % 2 === 0 ? 1 : -1; // leaving rightward after an even course
-  const reach = 0.45 * h;
-  const unit = (q: number, k: number): number => T[q + k] / Math.hypot(T[q], T[q + 1], T[q + 2]);
-  const c0 = [0, 1, 2].map((k) => P[a + k]);
-  const c3 = [0, 1, 2].map((k) => P[b + k]);
-  const c1 = [0, 1, 2].map((k) => c0[k] + sign * unit(a, k) * reach + (k === 2 ? -D : 0));
-  const c2 = [0, 1, 2].map((k) => c3[k] + sign * unit(b, k) * reach + (k === 2 ? -D : 0));
-  for (let i = 0; i < TURN_SAMPLES; i++) {
-    const u = i / (TURN_SAMPLES - 1);
+function writeTurn(out: Float64Array, tangents: Float64Array, e: TurnEnds, samples: number, rightward: boolean, reach: number, back: number): void {
+  const sign = rightward ? 1 : -1;
+  const n0 = Math.hypot(e.t0[0], e.t0[1], e.t0[2]);
+  const n3 = Math.hypot(e.t3[0], e.t3[1], e.t3[2]);
+  const c0 = [0, 1, 2].map((k) => e.p0[k]);
+  const c3 = [0, 1, 2].map((k) => e.p3[k]);
+  const c1 = [0, 1, 2].map((k) => c0[k] + ((sign * e.t0[k]) / n0) * reach + (k === 2 ? -back : 0));
+  const c2 = [0, 1, 2].map((k) => c3[k] + ((sign * e.t3[k]) / n3) * reach + (k === 2 ? -back : 0));
+  for (let i = 0; i < samples; i++) {
+    const u = i / (samples - 1);
     const v = 1 - u;
     for (let k = 0; k < 3; k++) {
       out[3 * i + k] = v * v * v * c0[k] + 3 * v * v * u * c1[k] + 3 * v * u * u * c2[k] + u * u * u * c3[k];
       tangents[3 * i + k] = 3 * (v * v * (c1[k] - c0[k]) + 2 * v * u * (c2[k] - c1[k]) + u * u * (c3[k] - c2[k]));
     }
   }
+}
+
+/**
+ * Where a course of the whole fabric lies in the built grid: its row there and the offset (mm)
+ * that carries it back. Loop by loop the grid is the fabric; replicated, a course inside the tiles
+ * is a tile's course moved up by whole tiles, and one in the top strip the proxy's moved up by
+ * the tiles left out.
+ */
+function builtCourse(c: number, split: AxisSplit | null, h: number): { row: number; dy: number } {
+  if (!split) return { row: c, dy: 0 };
+  const { low, tile, repeats } = split;
+  if (c < low) return { row: c, dy: 0 };
+  const k = c >= low + repeats * tile ? repeats - 1 : Math.floor((c - low) / tile);
+  return { row: c - k * tile, dy: k * tile * h };
 }
 
 /**
@@ -75,7 +105,7 @@ export function knitStrands(spec: WeftKnitSpec, plan: KnitPlan, appearanceOf: (y
   const S = mesh.samplesPerLoop;
   const tiles = plan.tiles;
   const size = plan.replicated && tiles ? proxySize(tiles) : { wales: spec.wales, courses: spec.courses };
-  const lines = knitCenterlines(spec.chart, size.wales, size.courses, loop, S);
+  const lines = knitCenterlines(spec.chart, size.wales, size.courses, loop, S, spec.edges === 'selvedge');
   const n = lines.samplesPerCourse;
   onProgress?.(0.25);
 
@@ -120,6 +150,33 @@ export function knitStrands(spec: WeftKnitSpec, plan: KnitPlan, appearanceOf: (y
   const turnLines = takeFloat64(3 * TURN_SAMPLES * turnCount);
   const turnTangents = takeFloat64(3 * TURN_SAMPLES * turnCount);
   let turnsMade = 0;
+  const P = lines.positions;
+  const T = lines.tangents;
+
+  // Selvedges: the turns at the fabric's sides, over the whole fabric's courses. Each goes into
+  // the patch that holds its lower course's first copy (the side strips), so its copies are the
+  // patch's; the upper end is read from the built course the real one is a copy of, moved back
+  // into the patch's frame, so a copy of the turn ends where that copy's upper course starts.
+  const courseSplit = plan.replicated ? tiles!.courses : null;
+  const sides = spec.edges === 'selvedge' ? selvedgeTurns(plan.assignment, spec.courses, spec.wales, spec.blocks !== undefined) : [];
+  const sidesAt = new Map<number, CarryTurn[]>();
+  for (const t of sides) {
+    const { row, dy } = builtCourse(t.course, courseSplit, loop.height);
+    const ry = ys.find((r) => row >= r.from && row < r.to)!;
+    // one representative per built row: the copy the patch's first instance draws
+    if (dy !== ry.steps[0] * loop.height) continue;
+    sidesAt.set(row, [...(sidesAt.get(row) ?? []), t]);
+  }
+  const sideCount = [...sidesAt.values()].reduce((k, list) => k + list.reduce((j, t) => j + turnSamples(t), 0), 0);
+  const sideLines = takeFloat64(3 * sideCount);
+  const sideTangents = takeFloat64(3 * sideCount);
+  let sideAt = 0;
+  /** A selvedge turn's end at wale boundary `wale` of real course `course`, in the frame of a patch whose first copy is `step` courses up. */
+  const sideEnd = (course: number, wale: number, step: number): { p: number[]; t: ArrayLike<number> } => {
+    const { row, dy } = builtCourse(course, courseSplit, loop.height);
+    const q = 3 * (row * n + (wale === 0 ? 0 : size.wales * S));
+    return { p: [P[q], P[q + 1] + dy - step * loop.height, P[q + 2]], t: T.subarray(q, q + 3) };
+  };
 
   const patches: Patch[] = [];
   for (const ry of ys) {
@@ -151,19 +208,47 @@ export function knitStrands(spec: WeftKnitSpec, plan: KnitPlan, appearanceOf: (y
           const at = 3 * TURN_SAMPLES * turnsMade++;
           const line = turnLines.subarray(at, at + 3 * TURN_SAMPLES);
           const tangents = turnTangents.subarray(at, at + 3 * TURN_SAMPLES);
-          writeTurn(line, tangents, lines, n, S, t, loop.height, yarnInfo[t.yarn].yarn.coreDiameter);
-          strands.push({ yarn: t.yarn, positions: line, tangents, offset: 0, count: TURN_SAMPLES, frames: { kind: yarnInfo[t.yarn].frames, span: TURN_SAMPLES - 1 }, repeatLength: yarnInfo[t.yarn].repeat, uStart: 0, row: t.course, firstSample: t.from * S, carry: true });
+          const a = 3 * (t.course * n + t.from * S);
+          const b = 3 * (t.upper * n + t.to * S);
+          const ends = { p0: P.subarray(a, a + 3), t0: T.subarray(a, a + 3), p3: P.subarray(b, b + 3), t3: T.subarray(b, b + 3) };
+          writeTurn(line, tangents, ends, TURN_SAMPLES, t.rightward, 0.45 * loop.height, yarnInfo[t.yarn].yarn.coreDiameter);
+          strands.push(turnStrand(t, line, tangents, TURN_SAMPLES));
+        }
+      }
+      for (let c = ry.from; c < ry.to; c++) {
+        for (const t of sidesAt.get(c) ?? []) {
+          // the left side lies in the first wale region, the right side in the last
+          if (t.from === 0 ? rx.from !== 0 : rx.to !== size.wales) continue;
+          const k = turnSamples(t);
+          const line = sideLines.subarray(3 * sideAt, 3 * (sideAt + k));
+          const tangents = sideTangents.subarray(3 * sideAt, 3 * (sideAt + k));
+          sideAt += k;
+          const lo = sideEnd(t.course, t.from, ry.steps[0]);
+          const hi = sideEnd(t.upper, t.to, ry.steps[0]);
+          // a yarn carried past other yarns' courses keeps to its own lane, further out and back
+          const lane = t.upper - t.course > 1 ? 1 + t.yarn : 0;
+          const D = yarnInfo[t.yarn].yarn.coreDiameter;
+          writeTurn(line, tangents, { p0: lo.p, t0: lo.t, p3: hi.p, t3: hi.t }, k, t.rightward, SELVEDGE_REACH * loop.height + LANE_OUT * lane * D, LANE_BACK * lane * D);
+          // in the dump's order of the built grid (the instances add their steps)
+          strands.push(turnStrand({ ...t, course: c, from: t.from === 0 ? 0 : size.wales }, line, tangents, k));
         }
       }
       patches.push({ strands, instances: instancesOf(ry.steps, rx.steps, loop, S) });
     }
   }
+
+  /** A turn as a strand of its own (a piece of the dump that joins the courses it links). */
+  function turnStrand(t: CarryTurn, line: Float64Array, tangents: Float64Array, count: number): Strand {
+    const info = yarnInfo[t.yarn];
+    return { yarn: t.yarn, positions: line, tangents, offset: 0, count, frames: { kind: info.frames, span: count - 1 }, repeatLength: info.repeat, uStart: 0, row: t.course, firstSample: t.from * S, carry: true };
+  }
+
   // Centerline samples stay alive in the pieces; the rest is scratch for the sweep.
   return {
     role: 'course',
     patches,
-    storage: [lines.positions, turnLines],
-    scratch: [lines.controlPoints, lines.tangents, arcs, turnTangents],
+    storage: [lines.positions, turnLines, sideLines],
+    scratch: [lines.controlPoints, lines.tangents, arcs, turnTangents, sideTangents],
   };
 }
 

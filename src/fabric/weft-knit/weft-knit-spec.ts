@@ -1,6 +1,6 @@
 import { SpecError } from '../spec-error';
 import { SPEC_LIMITS, sectionPoints } from '../spec-limits';
-import { readObject, readNumber, type JsonObject } from '../spec-reader';
+import { readEnum, readObject, readNumber, type JsonObject } from '../spec-reader';
 import type { CommonSpec, LoopSpec, WeftKnitSpec } from '../spec-types';
 import { proxySize } from '../period/tile-plan';
 import { chartOf, readChartSpec } from './chart/chart-spec';
@@ -10,7 +10,7 @@ import { readBlocks, readStripes } from './layout/yarn-layout';
 import { defaultWeftLoop } from './weft-loop';
 
 /** The weft-knit keys of a spec, beside the common ones. */
-export const WEFT_KNIT_KEYS = ['chart', 'stripes', 'blocks', 'loop'] as const;
+export const WEFT_KNIT_KEYS = ['chart', 'stripes', 'blocks', 'loop', 'edges'] as const;
 const LOOP_KEYS = ['width', 'height', 'depth'] as const;
 
 /** The weft-knit section (chart, stripes or blocks, loop) on top of the common keys; throws SpecError. */
@@ -22,7 +22,8 @@ export function readWeftKnitSection(top: JsonObject, common: CommonSpec): WeftKn
   if (stripes && blocks) throw new SpecError('blocks', 'blocks and stripes cannot both be given: stripes give a yarn per course, blocks one per stitch.');
   const maxCore = Math.max(...yarns.map((y) => y.coreDiameter));
   const loop = readLoop(top, maxCore);
-  const spec: WeftKnitSpec = { ...common, kind: 'weft-knit', chart, ...(stripes ? { stripes } : {}), ...(blocks ? { blocks } : {}), loop };
+  const edges = readEnum(top, 'edges', '', ['selvedge', 'cut'] as const, 'selvedge');
+  const spec: WeftKnitSpec = { ...common, kind: 'weft-knit', chart, ...(stripes ? { stripes } : {}), ...(blocks ? { blocks } : {}), loop, edges };
   tiledChart(chartOf(chart), wales, courses, chart.cutCables ?? 'plain'); // with "cutCables": "error", a cable cut by the fabric's edge is an error
   checkSize(spec, knitPlan(spec));
   return spec;

@@ -88,8 +88,9 @@ describe('issue 8 reproducers: one sentence, exit 2', () => {
   it.concurrent('maps --out under /proc (hung in a recursive mkdir)', () => expectOneLine(['maps', sample, '--out', '/proc/yarnlab-maps'], /^error: --out \/proc\/yarnlab-maps: cannot make the folder/));
   it.concurrent('build --out under /proc', () => expectOneLine(['build', B, '--out', '/proc/yarnlab.obj'], /^error: --out \/proc\/yarnlab\.obj: cannot write there/));
   it.concurrent('render --out under /proc fails before any browser starts', () => expectOneLine(['render', B, '--out', '/proc/yarnlab.png'], /^error: --out \/proc\/yarnlab\.png: cannot write there/));
+  // 2000 courses of 2000 loops of 24 samples and one point more, and the 1999 selvedge turns (9 points each)
   it.concurrent('build 2000 × 2000 --dump centerlines is refused up front', () =>
-    expectOneLine(['build', B, '--set', 'wales=2000', '--set', 'courses=2000', '--dump', 'centerlines'], /^error: --dump centerlines: the fabric has up to 96,574,000 centerline points, over the 20,000,000 a dump prints/));
+    expectOneLine(['build', B, '--set', 'wales=2000', '--set', 'courses=2000', '--dump', 'centerlines'], /^error: --dump centerlines: the fabric has up to 96,591,991 centerline points, over the 20,000,000 a dump prints/));
   it.concurrent('build 2000 × 2000 still builds (replicated stats)', async () => {
     const r = await yarnlabProcess(['build', B, '--set', 'wales=2000', '--set', 'courses=2000', '--stats']);
     expect(r.code).toBe(0);

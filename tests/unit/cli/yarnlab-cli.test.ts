@@ -5,6 +5,8 @@ import { describe, expect, it } from 'vitest';
 import { yarnlabProcess } from './run-yarnlab';
 import { buildFabric } from '../../../src/image/registered-build';
 import { dumpCenterlines } from '../../../src/fabric/centerline-dump';
+import { TURN_SAMPLES } from '../../../src/fabric/weft-knit/knit-strands';
+import { CAST_ON } from '../../../src/fabric/weft-knit/knit-centerlines';
 import { applyOverride, parseSpec } from '../../../src/fabric/spec';
 import { appearanceById, REGISTERED_APPEARANCES } from '../../../src/image/appearance-registry';
 
@@ -43,8 +45,22 @@ describe('yarnlab build', () => {
     expect(JSON.parse(stdout).controlPoints).toBe(20050);
   });
 
-  it('dumps centerlines of every course, in mm', async () => {
+  it('dumps a one-yarn fabric as one continuous yarn: its courses joined by the selvedge turns, in mm', async () => {
     const { code, stdout } = await yarnlab('build', specPath, '--dump', 'centerlines', '--set', 'wales=3', '--set', 'courses=2');
+    expect(code).toBe(0);
+    const dump = JSON.parse(stdout);
+    expect(dump.yarns).toHaveLength(1);
+    const points = dump.yarns[0].points as number[][];
+    // course 0, the turn at the right side (its end points shared), course 1 walked right to left
+    expect(points).toHaveLength(2 * (3 * 24 + 1) + TURN_SAMPLES - 2);
+    // the cast-on: the first sinker hangs below the course (knit-centerlines.ts CAST_ON)
+    expect(points[0][1]).toBeCloseTo(-CAST_ON.drop * 3.3, 4);
+    expect(points[3 * 24 + TURN_SAMPLES - 1]).toEqual([12, 3.3, -1]); // course 1 starts at the right
+    expect(points[points.length - 1]).toEqual([0, 3.3, -1]); // and ends at the left
+  });
+
+  it('dumps centerlines of every course, in mm (cut edges)', async () => {
+    const { code, stdout } = await yarnlab('build', specPath, '--dump', 'centerlines', '--set', 'wales=3', '--set', 'courses=2', '--set', 'edges=cut');
     expect(code).toBe(0);
     const dump = JSON.parse(stdout);
     expect(dump.yarns).toHaveLength(2);
@@ -72,8 +88,9 @@ describe('yarnlab build', () => {
     const text = readFileSync(out, 'utf8');
     const v = text.split('\n').filter((l) => l.startsWith('v ')).length;
     const f = text.split('\n').filter((l) => l.startsWith('f ')).length;
-    expect(v).toBe(2 * (2 * 24 + 1) * 9);
-    expect(f).toBe(2 * 2 * 24 * 8 * 2);
+    // two courses and the selvedge turn between them, 9 vertices a ring
+    expect(v).toBe((2 * (2 * 24 + 1) + TURN_SAMPLES) * 9);
+    expect(f).toBe((2 * 2 * 24 + TURN_SAMPLES - 1) * 8 * 2);
     expect(text).toContain('o a\n');
   });
 

@@ -3,6 +3,7 @@ import { describe, expect, it } from 'vitest';
 import { buildFabric } from '../../../src/image/registered-build';
 import { parseSpec } from '../../../src/fabric/spec';
 import { FRAME_STRIDE } from '../../../src/loops/frames';
+import { TURN_SAMPLES } from '../../../src/fabric/weft-knit/knit-strands';
 import { REGISTERED_APPEARANCES } from '../../../src/image/appearance-registry';
 
 function jersey(n: number, model = 'tube', extra: Record<string, unknown> = {}) {
@@ -18,9 +19,17 @@ describe('buildFabric (weft knit, loop by loop)', () => {
     const stats = buildFabric(jersey(n, 'tube', { replicate: 'never' })).stats;
     expect(stats.controlPoints).toBe(expected);
     expect(stats.loops).toBe(n * n);
-    expect(stats.vertices).toBe(n * (24 * n + 1) * 9);
-    expect(stats.triangles).toBe(n * 24 * n * 8 * 2);
+    // the courses, and the n − 1 selvedge turns joining them (TURN_SAMPLES each, no NURBS points)
+    expect(stats.vertices).toBe(n * (24 * n + 1) * 9 + (n - 1) * TURN_SAMPLES * 9);
+    expect(stats.triangles).toBe(n * 24 * n * 8 * 2 + (n - 1) * (TURN_SAMPLES - 1) * 8 * 2);
+    expect(stats.yarns).toBe(1);
     expect(stats.replicated).toBe(false);
+    // cut edges: the courses alone
+    const cut = buildFabric(jersey(n, 'tube', { replicate: 'never', edges: 'cut' })).stats;
+    expect(cut.controlPoints).toBe(expected);
+    expect(cut.vertices).toBe(n * (24 * n + 1) * 9);
+    expect(cut.triangles).toBe(n * 24 * n * 8 * 2);
+    expect(cut.yarns).toBe(n);
   });
 
   it('produces meshes with indices in range, unit normals and finite uvs for every model', () => {
@@ -57,11 +66,13 @@ describe('buildFabric (weft knit, loop by loop)', () => {
   it('stripes courses through the yarns in turn and sizes bounds to the fabric', () => {
     const spec = parseSpec({ version: 1, kind: 'weft-knit', wales: 5, courses: 7, yarns: [{ id: 'a' }, { id: 'b', model: 'tube' }] }, REGISTERED_APPEARANCES);
     const fabric = buildFabric(spec);
+    // a knits courses 0, 2, 4, 6 and is carried up the side between them (3 carries), b 1, 3, 5
     expect(fabric.yarns.map((y) => [y.yarn.id, y.centerlines.length])).toEqual([
-      ['a', 4],
-      ['b', 3],
+      ['a', 4 + 3],
+      ['b', 3 + 2],
     ]);
-    expect(fabric.stats.yarns).toBe(7);
+    // one continuous yarn each
+    expect(fabric.stats.yarns).toBe(2);
     expect(fabric.bounds.min[0]).toBeLessThan(0);
     expect(fabric.bounds.max[0]).toBeGreaterThan(5 * (spec as WeftKnitSpec).loop.width);
     expect(fabric.bounds.max[1]).toBeGreaterThan(6 * (spec as WeftKnitSpec).loop.height);

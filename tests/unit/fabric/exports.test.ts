@@ -5,6 +5,7 @@ import { NodeIO, type Document } from '@gltf-transform/core';
 import { describe, expect, it } from 'vitest';
 import { buildFabric } from '../../../src/image/registered-build';
 import type { BuiltFabric } from '../../../src/fabric/built-fabric';
+import { TURN_SAMPLES } from '../../../src/fabric/weft-knit/knit-strands';
 import { dumpCenterlines } from '../../../src/fabric/centerline-dump';
 import { CENTERLINE_CSV_HEADER, centerlineCsvChunks } from '../../../src/fabric/centerline-csv';
 import { ExportLimitError, glbBytes } from '../../../src/fabric/glb-export';
@@ -162,7 +163,8 @@ describe('yarnlab build --out', () => {
     expect(r.code).toBe(0);
     const lines = readFileSync(out, 'utf8').trimEnd().split('\n');
     expect(lines[0]).toBe(CENTERLINE_CSV_HEADER);
-    expect(lines).toHaveLength(1 + 3 * (4 * 12 + 1));
+    // one yarn: 3 courses of 4 loops and the 2 selvedge turns between them (their ends shared)
+    expect(lines).toHaveLength(1 + 3 * (4 * 12 + 1) + 2 * (TURN_SAMPLES - 2));
   });
 
   it.concurrent('refuses an unknown extension with one error line, exit 2', async () => {

@@ -5,6 +5,7 @@ import type { BuiltFabric, BuiltYarn } from '../../../src/fabric/built-fabric';
 import { dumpCenterlines } from '../../../src/fabric/centerline-dump';
 import { CHART_PRESET_NAMES } from '../../../src/fabric/weft-knit/chart/chart-presets';
 import { parseSpec } from '../../../src/fabric/spec';
+import { TURN_SAMPLES } from '../../../src/fabric/weft-knit/knit-strands';
 import { REGISTERED_APPEARANCES } from '../../../src/image/appearance-registry';
 
 /**
@@ -117,6 +118,10 @@ const CASES: Array<[string, Record<string, unknown>]> = [
   ['cable-6 cut by the edge (26 wales)', { chart: { preset: 'cable-6' }, wales: 26 }],
   ['tuck and miss', { chart: { rows: ['kkkk', 'ktks', 'kkkk', 'kskt'] } }],
   ['stripes a a b', { stripes: ['a', 'a', 'b'] }],
+  // selvedges: each yarn carried up the side over the other's courses (issue 12, item 3)
+  ['stripes a b (each yarn carried up past the other)', { stripes: ['a', 'b'] }],
+  ['stripes a a a a b (b carried up five courses)', { stripes: ['a', 'a', 'a', 'a', 'b'] }],
+  ['cut edges', { edges: 'cut' }],
   ['colour blocks', { chart: { preset: 'rib-2x2' }, blocks: { rows: ['aabb', 'abba', 'bbaa'], key: { a: 'a', b: 'b' } } }],
 ];
 
@@ -156,7 +161,8 @@ describe('minimal-period replication equals the loop-by-loop build (30 × 30)', 
 });
 
 describe('replicated fabrics at scale', () => {
-  const jersey = (n: number, replicate: string) => parseSpec({ version: 1, kind: 'weft-knit', wales: n, courses: n, yarns: [{ id: 'a', model: 'tube' }], replicate }, REGISTERED_APPEARANCES);
+  const jersey = (n: number, replicate: string, extra: Record<string, unknown> = {}) =>
+    parseSpec({ version: 1, kind: 'weft-knit', wales: n, courses: n, yarns: [{ id: 'a', model: 'tube' }], replicate, ...extra }, REGISTERED_APPEARANCES);
 
   it('store O(tile) geometry: 1000 × 1000 holds no more vertices than 100 × 100', () => {
     const small = buildFabric(jersey(100, 'auto'));
@@ -185,8 +191,30 @@ describe('replicated fabrics at scale', () => {
     expect(buildFabric(jersey(12, 'always')).stats.replicated).toBe(true);
   });
 
-  it('the dump of a replicated fabric lists every course once, whole', () => {
+  it('the dump of a replicated fabric with selvedges is one yarn through every course, back and forth', () => {
     const f = buildFabric(jersey(40, 'always'));
+    const { width: w, height: h } = (f.spec as WeftKnitSpec).loop;
+    const dump = dumpCenterlines(f, grey);
+    expect(dump.yarns).toHaveLength(1);
+    expect(f.stats.yarns).toBe(1);
+    const points = dump.yarns[0].points;
+    // every course whole (40 loops of 24 samples), and a selvedge turn between two courses
+    expect(points).toHaveLength(40 * (40 * 24 + 1) + 39 * (TURN_SAMPLES - 2));
+    expect(points[0][0]).toBeCloseTo(0, 4);
+    const end = points[points.length - 1];
+    // 40 courses: the last (course 39, knitted right to left) ends at the left side
+    expect(end[0]).toBeCloseTo(0, 4);
+    expect(end[1]).toBeCloseTo(39 * h, 4);
+    // course 1 starts at the right side, where course 0 ended
+    const c1 = 40 * 24 + (TURN_SAMPLES - 1);
+    expect(points[c1][0]).toBeCloseTo(40 * w, 4);
+    expect(points[c1][1]).toBeCloseTo(h, 4);
+    // no two successive points further apart than a loop's sample step allows (no jumps)
+    for (let i = 1; i < points.length; i++) expect(Math.hypot(...[0, 1, 2].map((k) => points[i][k] - points[i - 1][k]))).toBeLessThan(1.5);
+  });
+
+  it('the dump of a replicated fabric with cut edges lists every course once, whole', () => {
+    const f = buildFabric(jersey(40, 'always', { edges: 'cut' }));
     const dump = dumpCenterlines(f, grey);
     expect(dump.yarns).toHaveLength(40);
     for (const [c, y] of dump.yarns.entries()) {

@@ -4,6 +4,9 @@ import { MAX_STRIPES, yarnAssignment, yarnAt, type YarnAssignment } from '../../
 import { SpecError, parseSpec } from '../../../src/fabric/spec';
 import type { WeftKnitSpec } from '../../../src/fabric/spec-types';
 import { REGISTERED_APPEARANCES } from '../../../src/image/appearance-registry';
+import { dumpCenterlines } from '../../../src/fabric/centerline-dump';
+
+const grey = (): [number, number, number] => [0.5, 0.5, 0.5];
 
 /**
  * Multi-yarn layouts (issue 4): the spec's `stripes` and `blocks` keys, read through parseSpec,
@@ -218,36 +221,48 @@ describe('normalized specs with stripes or blocks', () => {
 describe('buildFabric stats.yarns', () => {
   const small = { wales: 4, courses: 3, mesh: { samplesPerLoop: 4, radialSegments: 3 } };
 
-  // Pieces of a 4 × 3 fabric counted by hand: `runs` of one yarn per course, and the blocks'
-  // turns (layout/yarn-runs.ts carryTurns: after an even course at the runs' right ends, after an
-  // odd one at their left ends, never at the fabric's edges) that carry a yarn up a course.
+  // Pieces of a 4 × 3 fabric counted by hand: `runs` of one yarn per course, the blocks' inner
+  // `turns` (layout/yarn-runs.ts carryTurns: after an even course at the runs' right ends, after
+  // an odd one at their left ends, never at the fabric's edges) and the `sides` (selvedge-turns.ts:
+  // at the fabric's edges), each carrying a yarn up and joining two runs into one yarn: the dump
+  // has runs − turns − sides entries (with `edges: "cut"`, no sides).
   it.each([
-    // "ab": a b a b in every course, 4 runs each; 3 inner run ends per course turn up (×2 courses).
-    ['blocks "ab"', { blocks: { rows: ['ab'], key: { a: 'a', b: 'b' } } }, 12, 6],
-    // "aabb": 2 runs a course; a turns up at wale 2 after course 0, b at wale 2 after course 1.
-    ['blocks "aabb"', { blocks: { rows: ['aabb'], key: { a: 'a', b: 'b' } } }, 6, 2],
-    // courses (course 0 first) "abba", "aaaa", "abba" (rows cut to 4 wales): 3 + 1 + 3 runs, and
-    // no turn (b has no run above, a's only run above ends at the fabric's edges).
-    ['blocks of two rows', { blocks: { rows: ['aaa', 'abb'], key: { a: 'a', b: 'b' } } }, 7, 0],
-    // two symbols for one yarn are one run.
-    ['blocks "xy", both yarn a', { blocks: { rows: ['xy'], key: { x: 'a', y: 'a' } } }, 3, 0],
-    // stripes and the default: one yarn per course, one piece per course.
-    ['stripes', { stripes: ['a', 'a', 'b'] }, 3, 0],
-    ['default', {}, 3, 0],
-  ])('counts one piece per run of one yarn per course, plus block turns (%s)', (_, extra, runs, turns) => {
+    // "ab": a b a b in every course, 4 runs each; 3 inner run ends per course turn up (×2
+    // courses); b turns up at the right after course 0, a at the left after course 1: 4 yarns.
+    ['blocks "ab"', { blocks: { rows: ['ab'], key: { a: 'a', b: 'b' } } }, 12, 6, 2, 4],
+    // "aabb": 2 runs a course; a turns up at wale 2 after course 0, b at wale 2 after course 1,
+    // and b at the right, a at the left: one yarn each.
+    ['blocks "aabb"', { blocks: { rows: ['aabb'], key: { a: 'a', b: 'b' } } }, 6, 2, 2, 2],
+    // courses (course 0 first) "abba", "aaaa", "abba" (rows cut to 4 wales): 3 + 1 + 3 runs, no
+    // inner turn (b has no run above, a's only run above ends at the fabric's edges); a turns up
+    // at the right after course 0 and at the left after course 1: 5 yarns.
+    ['blocks of two rows', { blocks: { rows: ['aaa', 'abb'], key: { a: 'a', b: 'b' } } }, 7, 0, 2, 5],
+    // two symbols for one yarn are one run; the selvedges make the three courses one yarn.
+    ['blocks "xy", both yarn a', { blocks: { rows: ['xy'], key: { x: 'a', y: 'a' } } }, 3, 0, 2, 1],
+    // stripes a a b: a turns up at the right into its second course; b knits one course.
+    ['stripes', { stripes: ['a', 'a', 'b'] }, 3, 0, 1, 2],
+    // the default: courses a, b, c in turn; none knits twice in three courses.
+    ['default', {}, 3, 0, 0, 3],
+  ])('counts one piece per run of one yarn per course, plus block turns and selvedges (%s)', (_, extra, runs, turns, sides, yarns) => {
     const fabric = buildFabric(spec({ ...small, ...extra }));
+    const cut = buildFabric(spec({ ...small, ...extra, edges: 'cut' }));
     try {
       const pieces = fabric.yarns.flatMap((y) => y.pieces);
       expect(pieces.filter((p) => !p.carry)).toHaveLength(runs);
-      expect(pieces.filter((p) => p.carry)).toHaveLength(turns);
+      expect(pieces.filter((p) => p.carry)).toHaveLength(turns + sides);
+      expect(cut.yarns.flatMap((y) => y.pieces).filter((p) => p.carry)).toHaveLength(turns);
       // every course piece is one yarn's run: whole loops, ends on loop boundaries
       for (const p of pieces.filter((q) => !q.carry)) {
         expect(p.firstSample % 4).toBe(0);
         expect((p.sampleCount - 1) % 4).toBe(0);
       }
-      expect(fabric.stats.yarns).toBe(runs + turns);
+      expect(fabric.stats.yarns).toBe(yarns);
+      expect(dumpCenterlines(fabric, grey).yarns).toHaveLength(yarns);
+      expect(cut.stats.yarns).toBe(runs - turns);
+      expect(dumpCenterlines(cut, grey).yarns).toHaveLength(runs - turns);
     } finally {
       releaseFabric(fabric);
+      releaseFabric(cut);
     }
   });
 });

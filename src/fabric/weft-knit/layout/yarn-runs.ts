@@ -25,20 +25,25 @@ export function courseRuns(a: YarnAssignment, course: number, from: number, to: 
 }
 
 /**
- * Where a block's yarn is carried up to the next course (intarsia, knitted flat): course c runs
- * left to right when c is even, so the yarn leaves its run at the run's right end and comes back
- * along course c + 1 from the right end of its run there; after an odd course, at the left ends.
- * A turn joins a run of course c to the run of the same yarn in course c + 1 whose matching end is
- * within `reach` wales (a block that moves sideways, e.g. a diagonal edge); no turn at the
- * fabric's own edges (no selvedge is drawn for any fabric) or where the block ends.
+ * Where a yarn is carried up from one of its courses to its next one. Inside the fabric
+ * (`carryTurns`, intarsia knitted flat): course c runs left to right when c is even, so a block's
+ * yarn leaves its run at the run's right end and comes back along course c + 1 from the right
+ * end of its run there; after an odd course, at the left ends. A turn joins a run of course c to
+ * the run of the same yarn in course c + 1 whose matching end is within `reach` wales (a block
+ * that moves sideways, e.g. a diagonal edge), each run end at most once. At the fabric's own
+ * edges the selvedge turns of selvedge-turns.ts do the same.
  */
 export interface CarryTurn {
   yarn: number;
-  /** the lower course; the turn goes up to course + 1. */
+  /** the lower course. */
   course: number;
-  /** the wale boundary where it leaves course c, and where it enters course c + 1. */
+  /** the course the yarn goes up to (course + 1, or the yarn's next course in a stripe pattern). */
+  upper: number;
+  /** the wale boundary where it leaves the lower course, and where it enters the upper one. */
   from: number;
   to: number;
+  /** the yarn leaves the lower course going right (and comes back along the upper one going left). */
+  rightward: boolean;
 }
 
 export const CARRY_REACH = 2;
@@ -56,7 +61,8 @@ export function carryTurns(lower: readonly YarnRun[], upper: readonly YarnRun[],
       // the nearer end first; on a tie, the one further along the way the yarn was going
       const e = [right ? edge + d : edge - d, right ? edge - d : edge + d].find((x) => x > 0 && x < wales && yarnAtEdge[x] === r.yarn);
       if (e !== undefined) {
-        turns.push({ yarn: r.yarn, course, from: edge, to: e });
+        turns.push({ yarn: r.yarn, course, upper: course + 1, from: edge, to: e, rightward: right });
+        yarnAtEdge[e] = -1; // one yarn end takes one turn: each yarn stays a single strand
         break;
       }
     }
