@@ -31,13 +31,14 @@ function axisRegions(size: number, split: AxisSplit | null): AxisRegion[] {
 export const TURN_SAMPLES = 9;
 /** how far (× loop height) a selvedge turn reaches out past the edge sinker. */
 const SELVEDGE_REACH = 0.3;
-/** a stripe's carry past other yarns' courses: lane k lies k × these core diameters further out and back. */
-const LANE_OUT = 1.2;
-const LANE_BACK = 1.2;
-const MAX_TURN_SAMPLES = 41;
+
+/** Samples of a hop of a carry (from a course end out to the carry's lane, or back in). */
+const HOP_SAMPLES = 8;
 
 export function turnSamples(t: CarryTurn): number {
-  return Math.min(MAX_TURN_SAMPLES, TURN_SAMPLES + 4 * (t.upper - t.course - 1));
+  const g = t.upper - t.course;
+  // a carry past other yarns' courses: a hop out, the run up its lane (two samples a course), a hop in
+  return g === 1 ? TURN_SAMPLES : 2 * HOP_SAMPLES - 2 + 2 * g + 1;
 }
 
 /** Where a turn starts and ends: a sample of each course, with its tangent, in fabric mm. */
@@ -71,6 +72,67 @@ function writeTurn(out: Float64Array, tangents: Float64Array, e: TurnEnds, sampl
       tangents[3 * i + k] = 3 * (v * v * (c1[k] - c0[k]) + 2 * v * u * (c2[k] - c1[k]) + u * u * (c3[k] - c2[k]));
     }
   }
+}
+
+/**
+ * A selvedge carry (a stripe's yarn carried up the side past the courses other yarns knit): it
+ * hops from the lower course's end to its own lane beside the edge, runs straight up the lane and
+ * hops into the upper course. Two yarns carried over interleaved courses must cross in the
+ * fabric's plane (one enters a course between the other's ends); the lanes lie round the edge
+ * sinker at one radius, from 45° out-and-back to 135° in-and-back (behind the edge wale), so
+ * every hop, running straight to its own lane, passes the others' lanes a core diameter away.
+ * The hops leave and enter along the course's own tangent, turned toward the lane.
+ */
+function writeCarry(out: Float64Array, tangents: Float64Array, e: TurnEnds, samples: number, rightward: boolean, lane: { x: number; z: number }): void {
+  const sign = rightward ? 1 : -1;
+  const g = samples - 2 * HOP_SAMPLES + 2; // vertical samples
+  const a = [e.p0[0] + sign * lane.x, 0, e.p0[2] + lane.z];
+  const rise = e.p3[1] - e.p0[1];
+  const lift = Math.min(0.2 * rise, 0.5 * Math.hypot(lane.x, lane.z));
+  const A = [a[0], e.p0[1] + lift, a[2]];
+  const B = [a[0], e.p3[1] - lift, e.p3[2] + lane.z];
+  const hop = (from: ArrayLike<number>, tan: ArrayLike<number>, to: number[], up: number, at: number, reverse: boolean): void => {
+    const n = Math.hypot(tan[0], tan[1], tan[2]);
+    const chord = Math.hypot(to[0] - from[0], to[2] - from[2]);
+    // leave along the course tangent, bent halfway toward the lane
+    const dir = [0, 1, 2].map((k) => (sign * tan[k]) / n + (k === 1 ? 0 : (to[k] - from[k]) / Math.max(chord, 1e-9)));
+    const dl = Math.hypot(dir[0], dir[1], dir[2]);
+    const c1 = [0, 1, 2].map((k) => from[k] + (dir[k] / dl) * 0.4 * chord);
+    const c2 = [to[0], to[1] - up * 0.4 * lift, to[2]];
+    const c0 = [from[0], from[1], from[2]];
+    for (let i = 0; i < HOP_SAMPLES; i++) {
+      const u0 = i / (HOP_SAMPLES - 1);
+      const u = reverse ? 1 - u0 : u0;
+      const v = 1 - u;
+      const o = 3 * (at + i);
+      for (let k = 0; k < 3; k++) {
+        out[o + k] = v * v * v * c0[k] + 3 * v * v * u * c1[k] + 3 * v * u * u * c2[k] + u * u * u * to[k];
+        const d = 3 * (v * v * (c1[k] - c0[k]) + 2 * v * u * (c2[k] - c1[k]) + u * u * (to[k] - c2[k]));
+        tangents[o + k] = reverse ? -d : d;
+      }
+    }
+  };
+  hop(e.p0, e.t0, A, 1, 0, false);
+  for (let i = 1; i < g - 1; i++) {
+    const u = i / (g - 1);
+    const o = 3 * (HOP_SAMPLES - 1 + i);
+    for (let k = 0; k < 3; k++) {
+      out[o + k] = A[k] + u * (B[k] - A[k]);
+      tangents[o + k] = B[k] - A[k];
+    }
+  }
+  // the hop in, from the upper course end back to the lane, written backwards: it enters the
+  // course the other way (the course's tangent there points back out: −sign)
+  const t3 = [-e.t3[0], -e.t3[1], -e.t3[2]];
+  hop(e.p3, t3, B, -1, samples - HOP_SAMPLES, true);
+}
+
+/** The lane of a carry, round the edge sinker (see writeCarry), for lane `i` of `lanes`. */
+function carryLane(i: number, lanes: number, D: number): { x: number; z: number } {
+  const step = lanes > 1 ? Math.PI / 2 / (lanes - 1) : 0;
+  const radius = Math.max(1.5, 1.35 / Math.max(Math.sin(step), 1e-3)) * D;
+  const angle = Math.PI / 4 + i * step;
+  return { x: radius * Math.cos(angle), z: -radius * Math.sin(angle) };
 }
 
 /**
@@ -171,6 +233,10 @@ export function knitStrands(spec: WeftKnitSpec, plan: KnitPlan, appearanceOf: (y
   const sideLines = takeFloat64(3 * sideCount);
   const sideTangents = takeFloat64(3 * sideCount);
   let sideAt = 0;
+  // the yarns carried up the sides, each in its own lane (sized by the thickest)
+  const laneOf = new Map<number, number>();
+  for (const t of sides) if (t.upper - t.course > 1 && !laneOf.has(t.yarn)) laneOf.set(t.yarn, laneOf.size);
+  const laneDiameter = Math.max(...spec.yarns.map((y) => y.coreDiameter));
   /** A selvedge turn's end at wale boundary `wale` of real course `course`, in the frame of a patch whose first copy is `step` courses up. */
   const sideEnd = (course: number, wale: number, step: number): { p: number[]; t: ArrayLike<number> } => {
     const { row, dy } = builtCourse(course, courseSplit, loop.height);
@@ -225,10 +291,10 @@ export function knitStrands(spec: WeftKnitSpec, plan: KnitPlan, appearanceOf: (y
           sideAt += k;
           const lo = sideEnd(t.course, t.from, ry.steps[0]);
           const hi = sideEnd(t.upper, t.to, ry.steps[0]);
-          // a yarn carried past other yarns' courses keeps to its own lane, further out and back
-          const lane = t.upper - t.course > 1 ? 1 + t.yarn : 0;
-          const D = yarnInfo[t.yarn].yarn.coreDiameter;
-          writeTurn(line, tangents, { p0: lo.p, t0: lo.t, p3: hi.p, t3: hi.t }, k, t.rightward, SELVEDGE_REACH * loop.height + LANE_OUT * lane * D, LANE_BACK * lane * D);
+          const ends = { p0: lo.p, t0: lo.t, p3: hi.p, t3: hi.t };
+          // a yarn carried past other yarns' courses keeps to its own lane
+          if (t.upper - t.course > 1) writeCarry(line, tangents, ends, k, t.rightward, carryLane(laneOf.get(t.yarn) ?? 0, laneOf.size, laneDiameter));
+          else writeTurn(line, tangents, ends, k, t.rightward, SELVEDGE_REACH * loop.height, 0);
           // in the dump's order of the built grid (the instances add their steps)
           strands.push(turnStrand({ ...t, course: c, from: t.from === 0 ? 0 : size.wales }, line, tangents, k));
         }

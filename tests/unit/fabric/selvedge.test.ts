@@ -127,16 +127,28 @@ describe('knitted flat with selvedges', () => {
     });
   });
 
-  // Known defect (issue 12 item 3): two yarns carried up one side over interleaved courses
-  // (stripes a b: a's carry from course 2 to 4 passes where b leaves course 3) must cross there,
-  // and the two cubic carries, each in its own lane further out and back, still come to
-  // 0.40 × (r1 + r2) (a a a b: 0.30). The crossing needs carries that dive behind before they
-  // go out (a twist of the two yarns at the edge, as a knitter makes).
-  it.fails.each([
-    ['stripes a b', ['a', 'b']],
-    ['stripes a a a b', ['a', 'a', 'a', 'b']],
-  ])('%s: yarns carried up past each other keep clear (≥ 0.9 × (r1 + r2))', (_, stripes) => {
-    const spec = knit({ stripes, courses: 8 });
+  // Two yarns carried up one side over interleaved courses must cross there (a's carry from
+  // course 2 to 4 passes where b leaves course 3): each carry runs in its own lane round the
+  // edge sinker (knit-strands.ts writeCarry), which the cubic turns of one-course turns could not.
+  it.each([
+    ['stripes a b', ['a', 'b'], 2],
+    ['stripes a a a b', ['a', 'a', 'a', 'b'], 2],
+    ['stripes a b c', ['a', 'b', 'c'], 3],
+    ['stripes a b b c a c', ['a', 'b', 'b', 'c', 'a', 'c'], 3],
+    ['stripes a b c d', ['a', 'b', 'c', 'd'], 4],
+    ['stripes a a b c c d b', ['a', 'a', 'b', 'c', 'c', 'd', 'b'], 4],
+  ] as const)('%s: yarns carried up past each other keep clear (≥ 0.9 × (r1 + r2))', (_, stripes, n) => {
+    const yarns = [...'abcd'].slice(0, n).map((id) => ({ id, model: 'tube' }));
+    for (const preset of ['jersey', 'rib-1x1']) {
+      const spec = knit({ stripes, yarns, courses: 12, chart: { preset } });
+      withFabric(spec, (fabric) => {
+        expect(dumpCenterlines(fabric, grey).yarns).toHaveLength(n);
+        const worst = turnClearance(fabric, 2 * spec.yarns[0].coreDiameter);
+        expect(worst.ratio, `${preset}: ${worst.where}`).toBeGreaterThanOrEqual(0.9);
+      });
+    }
+  });
+});
     withFabric(spec, (fabric) => {
       const worst = turnClearance(fabric, 2 * spec.yarns[0].coreDiameter);
       expect(worst.ratio, worst.where).toBeGreaterThanOrEqual(0.9);
