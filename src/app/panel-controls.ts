@@ -7,7 +7,7 @@
  * spec takes (SPEC_LIMITS.size: the limit shown is the limit enforced).
  */
 import { SPEC_LIMITS } from '../fabric/spec-limits';
-import type { CommonSpec, LightingPreset, ReplicateMode, ViewName, WeftKnitSpec, YarnModel } from '../fabric/spec-types';
+import type { CommonSpec, FuzzRendering, LightingPreset, ReplicateMode, ViewName, WeftKnitSpec, YarnModel } from '../fabric/spec-types';
 import { MODEL_OPTIONS } from './yarn-list-editor';
 
 export type SectionName = 'Fabric' | 'Stitches' | 'Guide bars' | 'Weave' | 'Warp and weft' | 'Yarn' | 'More yarns' | 'Rendering';
@@ -71,6 +71,10 @@ const LIGHTING_OPTIONS: { value: LightingPreset; label: string }[] = [
   { value: 'ambient', label: 'Ambient only' },
   { value: 'none', label: 'None (albedo)' },
 ];
+const FUZZ_OPTIONS: { value: FuzzRendering; label: string }[] = [
+  { value: 'soft', label: 'Soft halo' },
+  { value: 'cutout', label: 'Cut-out (faster)' },
+];
 const VIEW_OPTIONS: { value: ViewName; label: string }[] = [
   { value: 'front', label: 'Front' },
   { value: 'back', label: 'Back' },
@@ -85,6 +89,7 @@ export function choices(appearances: readonly { id: string; label: string }[]): 
     { id: 'appearance', section: 'Yarn', label: 'Yarn', options: appearances.map((a) => ({ value: a.id, label: a.label })), get: (s) => s.yarns[0].appearance, set: (s, v) => { s.yarns[0].appearance = v; } },
     { id: 'lighting', section: 'Rendering', label: 'Lighting', options: LIGHTING_OPTIONS, get: (s) => s.render.lighting, set: (s, v) => { s.render.lighting = v as LightingPreset; } },
     { id: 'view', section: 'Rendering', label: 'View', options: VIEW_OPTIONS, get: (s) => s.render.view, set: (s, v) => { s.render.view = v as ViewName; } },
+    { id: 'fuzz', section: 'Rendering', label: 'Fuzz', options: FUZZ_OPTIONS, get: (s) => s.render.fuzz, set: (s, v) => { s.render.fuzz = v as FuzzRendering; } },
   ];
 }
 

@@ -5,8 +5,8 @@
  *  - geometry: the same scene with the loop 10 % taller;
  *  - colour and light: the shot with its yarn ×0.9 and ×1.1 as bright and hue-shifted by
  *    R+20/B−20 (of 255); the scene with the VSM shadow off (lighting "directional"); the
- *    scene without its fuzz layer (every fuzz width 0), and with its fuzz drawn as a hard
- *    cut-out (`render.fuzz: "cutout"`) instead of the soft halo.
+ *    scene without its fuzz layer (every fuzz width 0), and, for a fuzz-rich yarn, with its fuzz
+ *    drawn as a hard cut-out (`render.fuzz: "cutout"`) instead of the soft halo.
  * Every golden shows its own scene: two names for one spec fail (a duplicate proves nothing).
  */
 import { expect } from '@playwright/test';
@@ -59,6 +59,9 @@ export async function checkNegative(page: Page, info: TestInfo, name: string, sp
   expect(r.fraction).toBeGreaterThan(COMPARE_DEFAULTS.maxDiffFraction * 2);
 }
 
+/** Appearances whose fuzz is a visible halo (the built-in fuzzy yarn and the mohair and bouclé samples). */
+const FUZZ_RICH = new Set(['builtin:fuzzy', 'sample:mohair', 'sample:boucle']);
+
 const RECOLOURINGS: [string, (r: number, g: number, b: number) => [number, number, number]][] = [
   ['brightness ×0.9', (r, g, b) => [r * 0.9, g * 0.9, b * 0.9]],
   ['brightness ×1.1', (r, g, b) => [r * 1.1, g * 1.1, b * 1.1]],
@@ -83,7 +86,7 @@ export async function checkColourNegatives(page: Page, info: TestInfo, name: str
     expectRejected(info, name, what, r);
     expect(r.colour?.match, `${what}: the colour metric itself rejects it`).toBe(false);
   }
-  const normalized = (await currentSpec(page)) as Spec & { render: { lighting: string }; yarns: { model: string; fuzzWidth: number }[] };
+  const normalized = (await currentSpec(page)) as Spec & { render: { lighting: string }; yarns: { model: string; fuzzWidth: number; appearance: string }[] };
   if (normalized.render.lighting === 'vsm') {
     const flat = await render(page, { ...spec, render: { ...normalized.render, lighting: 'directional' } });
     expectRejected(info, name, 'VSM shadows off', compareWithExistingGolden(name, flat));
@@ -91,7 +94,10 @@ export async function checkColourNegatives(page: Page, info: TestInfo, name: str
   if (normalized.yarns.some((y) => y.model !== 'tube' && y.fuzzWidth > 0)) {
     const bald = await render(page, { ...spec, yarns: normalized.yarns.map((y) => ({ ...y, fuzzWidth: 0 })) });
     expectRejected(info, name, 'fuzz layer off', compareWithExistingGolden(name, bald));
-    // the soft halo is part of the picture: the same fuzz as a hard cut-out is not the golden
+  }
+  // the soft halo is part of the picture of a fuzz-rich yarn: its fuzz as a hard cut-out is not
+  // the golden (a nearly bald yarn, such as the cotton sample, looks the same either way)
+  if (normalized.yarns.some((y) => y.model !== 'tube' && y.model !== 'plied' && y.fuzzWidth > 0 && FUZZ_RICH.has(y.appearance))) {
     const cut = await render(page, { ...spec, render: { ...normalized.render, fuzz: 'cutout' } });
     expectRejected(info, name, 'fuzz as a hard cut-out', compareWithExistingGolden(name, cut));
   }

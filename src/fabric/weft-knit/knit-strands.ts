@@ -78,19 +78,21 @@ function writeTurn(out: Float64Array, tangents: Float64Array, e: TurnEnds, sampl
  * A selvedge carry (a stripe's yarn carried up the side past the courses other yarns knit): it
  * hops from the lower course's end to its own lane beside the edge, runs straight up the lane and
  * hops into the upper course. Two yarns carried over interleaved courses must cross in the
- * fabric's plane (one enters a course between the other's ends); the lanes lie round the edge
- * sinker at one radius, from 45° out-and-back to 135° in-and-back (behind the edge wale), so
- * every hop, running straight to its own lane, passes the others' lanes a core diameter away.
+ * fabric's plane (one enters a course between the other's ends); the lanes lie round the
+ * deepest course end of the side (knit and purl courses end at different depths) at one radius,
+ * from straight out to 45° out-and-back, spaced so that every hop, running to its own lane,
+ * passes the others' lanes more than a core diameter away (measured ≥ 0.96·(r1 + r2) over
+ * jersey, ribs, garter and seed with 2–4 yarns, tests/unit/fabric/selvedge.test.ts).
  * The hops leave and enter along the course's own tangent, turned toward the lane.
  */
-function writeCarry(out: Float64Array, tangents: Float64Array, e: TurnEnds, samples: number, rightward: boolean, lane: { x: number; z: number }): void {
+function writeCarry(out: Float64Array, tangents: Float64Array, e: TurnEnds, samples: number, rightward: boolean, lane: { x: number; z: number }, back: number): void {
   const sign = rightward ? 1 : -1;
   const g = samples - 2 * HOP_SAMPLES + 2; // vertical samples
-  const a = [e.p0[0] + sign * lane.x, 0, e.p0[2] + lane.z];
+  const a = [e.p0[0] + sign * lane.x, 0, back + lane.z];
   const rise = e.p3[1] - e.p0[1];
   const lift = Math.min(0.2 * rise, 0.5 * Math.hypot(lane.x, lane.z));
   const A = [a[0], e.p0[1] + lift, a[2]];
-  const B = [a[0], e.p3[1] - lift, e.p3[2] + lane.z];
+  const B = [a[0], e.p3[1] - lift, a[2]];
   const hop = (from: ArrayLike<number>, tan: ArrayLike<number>, to: number[], up: number, at: number, reverse: boolean): void => {
     const n = Math.hypot(tan[0], tan[1], tan[2]);
     const chord = Math.hypot(to[0] - from[0], to[2] - from[2]);
@@ -121,17 +123,19 @@ function writeCarry(out: Float64Array, tangents: Float64Array, e: TurnEnds, samp
       tangents[o + k] = B[k] - A[k];
     }
   }
-  // the hop in, from the upper course end back to the lane, written backwards: it enters the
-  // course the other way (the course's tangent there points back out: −sign)
-  const t3 = [-e.t3[0], -e.t3[1], -e.t3[2]];
-  hop(e.p3, t3, B, -1, samples - HOP_SAMPLES, true);
+  // the hop in, made from the upper course end out to the lane and written backwards (the
+  // stored course runs the other way from how it is entered, so sign × its tangent points out)
+  hop(e.p3, e.t3, B, -1, samples - HOP_SAMPLES, true);
 }
+
+/** The lanes spread from straight out (0) to this far round toward the back; the radius keeps neighbours 1.6 D apart. */
+const LANE_SPREAD = Math.PI / 4;
 
 /** The lane of a carry, round the edge sinker (see writeCarry), for lane `i` of `lanes`. */
 function carryLane(i: number, lanes: number, D: number): { x: number; z: number } {
-  const step = lanes > 1 ? Math.PI / 2 / (lanes - 1) : 0;
-  const radius = Math.max(1.5, 1.35 / Math.max(Math.sin(step), 1e-3)) * D;
-  const angle = Math.PI / 4 + i * step;
+  const step = lanes > 1 ? LANE_SPREAD / (lanes - 1) : 0;
+  const radius = Math.max(2.5, 1.6 / Math.max(Math.sin(step), 1e-3)) * D;
+  const angle = i * step;
   return { x: radius * Math.cos(angle), z: -radius * Math.sin(angle) };
 }
 
@@ -237,6 +241,13 @@ export function knitStrands(spec: WeftKnitSpec, plan: KnitPlan, appearanceOf: (y
   const laneOf = new Map<number, number>();
   for (const t of sides) if (t.upper - t.course > 1 && !laneOf.has(t.yarn)) laneOf.set(t.yarn, laneOf.size);
   const laneDiameter = Math.max(...spec.yarns.map((y) => y.coreDiameter));
+  // the lanes lie round the deepest course end of their side (knit and purl courses end at different depths)
+  let backLeft = Infinity;
+  let backRight = Infinity;
+  for (let c = 0; c < size.courses; c++) {
+    backLeft = Math.min(backLeft, P[3 * c * n + 2]);
+    backRight = Math.min(backRight, P[3 * (c * n + size.wales * S) + 2]);
+  }
   /** A selvedge turn's end at wale boundary `wale` of real course `course`, in the frame of a patch whose first copy is `step` courses up. */
   const sideEnd = (course: number, wale: number, step: number): { p: number[]; t: ArrayLike<number> } => {
     const { row, dy } = builtCourse(course, courseSplit, loop.height);
@@ -293,7 +304,7 @@ export function knitStrands(spec: WeftKnitSpec, plan: KnitPlan, appearanceOf: (y
           const hi = sideEnd(t.upper, t.to, ry.steps[0]);
           const ends = { p0: lo.p, t0: lo.t, p3: hi.p, t3: hi.t };
           // a yarn carried past other yarns' courses keeps to its own lane
-          if (t.upper - t.course > 1) writeCarry(line, tangents, ends, k, t.rightward, carryLane(laneOf.get(t.yarn) ?? 0, laneOf.size, laneDiameter));
+          if (t.upper - t.course > 1) writeCarry(line, tangents, ends, k, t.rightward, carryLane(laneOf.get(t.yarn) ?? 0, laneOf.size, laneDiameter), t.from === 0 ? backLeft : backRight);
           else writeTurn(line, tangents, ends, k, t.rightward, SELVEDGE_REACH * loop.height, 0);
           // in the dump's order of the built grid (the instances add their steps)
           strands.push(turnStrand({ ...t, course: c, from: t.from === 0 ? 0 : size.wales }, line, tangents, k));

@@ -129,7 +129,8 @@ describe('knitted flat with selvedges', () => {
 
   // Two yarns carried up one side over interleaved courses must cross there (a's carry from
   // course 2 to 4 passes where b leaves course 3): each carry runs in its own lane round the
-  // edge sinker (knit-strands.ts writeCarry), which the cubic turns of one-course turns could not.
+  // edge (knit-strands.ts writeCarry), round the deepest course end of the side; on garter and seed
+  // the courses end at alternating depths.
   it.each([
     ['stripes a b', ['a', 'b'], 2],
     ['stripes a a a b', ['a', 'a', 'a', 'b'], 2],
@@ -139,7 +140,7 @@ describe('knitted flat with selvedges', () => {
     ['stripes a a b c c d b', ['a', 'a', 'b', 'c', 'c', 'd', 'b'], 4],
   ] as const)('%s: yarns carried up past each other keep clear (≥ 0.9 × (r1 + r2))', (_, stripes, n) => {
     const yarns = [...'abcd'].slice(0, n).map((id) => ({ id, model: 'tube' }));
-    for (const preset of ['jersey', 'rib-1x1']) {
+    for (const preset of ['jersey', 'rib-1x1', 'rib-2x2', 'garter', 'seed']) {
       const spec = knit({ stripes, yarns, courses: 12, chart: { preset } });
       withFabric(spec, (fabric) => {
         expect(dumpCenterlines(fabric, grey).yarns).toHaveLength(n);
@@ -147,11 +148,5 @@ describe('knitted flat with selvedges', () => {
         expect(worst.ratio, `${preset}: ${worst.where}`).toBeGreaterThanOrEqual(0.9);
       });
     }
-  });
-});
-    withFabric(spec, (fabric) => {
-      const worst = turnClearance(fabric, 2 * spec.yarns[0].coreDiameter);
-      expect(worst.ratio, worst.where).toBeGreaterThanOrEqual(0.9);
-    });
   });
 });
