@@ -170,30 +170,28 @@ function addRoughnessFloor(m: MeshPhysicalMaterial, floor: number): void {
   });
 }
 
+/**
+ * Replaces three's alpha test of `material` with `code`, declaring `uniforms` (floats) for it;
+ * every alpha treatment below is one of these.
+ */
+function patchAlphaTest(material: Material, key: string, uniforms: Record<string, number>, code: string, defines = ''): void {
+  addShaderPatch(material, key, (shader) => {
+    for (const [name, value] of Object.entries(uniforms)) shader.uniforms[name] = { value };
+    const declarations = Object.keys(uniforms).map((name) => `uniform float ${name};`).join('\n');
+    const fs = replaceInShader(shader.fragmentShader, '#include <common>', `#include <common>\n${declarations}`);
+    shader.fragmentShader = defines + replaceInShader(fs, '#include <alphatest_fragment>', code);
+  });
+}
+
 /** Coverage mode: alpha (scaled) becomes the fragment's MSAA coverage instead of a hard cut. */
 function addCoverageAlpha(material: Material, gain: number): void {
   material.alphaToCoverage = true;
-  addShaderPatch(material, 'yarn-coverage', (shader) => {
-    shader.uniforms.coverageGain = { value: gain };
-    let fs = replaceInShader(shader.fragmentShader, '#include <common>', '#include <common>\nuniform float coverageGain;');
-    fs = replaceInShader(
-      fs,
-      '#include <alphatest_fragment>',
-      'if ( diffuseColor.a < alphaTest ) discard;\ndiffuseColor.a = clamp( diffuseColor.a * coverageGain, 0.0, 1.0 );',
-    );
-    shader.fragmentShader = fs;
-  });
+  patchAlphaTest(material, 'yarn-coverage', { coverageGain: gain }, 'if ( diffuseColor.a < alphaTest ) discard;\ndiffuseColor.a = clamp( diffuseColor.a * coverageGain, 0.0, 1.0 );');
 }
 
 /** Soft mode, opaque pass: only texels whose gained opacity reaches `cut`, drawn solid. */
 function addOpaquePass(material: Material, gain: number, cut: number): void {
-  addShaderPatch(material, 'yarn-opaque-pass', (shader) => {
-    shader.uniforms.coverageGain = { value: gain };
-    shader.uniforms.opaqueCut = { value: cut };
-    let fs = replaceInShader(shader.fragmentShader, '#include <common>', '#include <common>\nuniform float coverageGain;\nuniform float opaqueCut;');
-    fs = replaceInShader(fs, '#include <alphatest_fragment>', 'if ( diffuseColor.a * coverageGain < opaqueCut ) discard;\ndiffuseColor.a = 1.0;');
-    shader.fragmentShader = fs;
-  });
+  patchAlphaTest(material, 'yarn-opaque-pass', { coverageGain: gain, opaqueCut: cut }, 'if ( diffuseColor.a * coverageGain < opaqueCut ) discard;\ndiffuseColor.a = 1.0;');
 }
 
 /**
@@ -207,23 +205,18 @@ function addOpaquePass(material: Material, gain: number, cut: number): void {
 function addFuzzPass(material: Material, gain: number, floor: number, cut: number, pathLength: boolean): void {
   material.transparent = true;
   material.depthWrite = false;
-  addShaderPatch(material, pathLength ? 'yarn-fuzz-pass-lit' : 'yarn-fuzz-pass', (shader) => {
-    shader.uniforms.coverageGain = { value: gain };
-    shader.uniforms.opaqueCut = { value: cut };
-    shader.uniforms.fuzzFloor = { value: floor };
-    let fs = replaceInShader(shader.fragmentShader, '#include <common>', '#include <common>\nuniform float coverageGain;\nuniform float opaqueCut;\nuniform float fuzzFloor;');
-    const slant = pathLength
-      ? // the face's own normal from screen derivatives of the view position (cheap, per triangle)
-        '\nfloat fuzzFacing = abs( dot( normalize( cross( dFdx( vViewPosition ), dFdy( vViewPosition ) ) ), normalize( vViewPosition ) ) );' +
-        '\ndiffuseColor.a = 1.0 - pow( 1.0 - diffuseColor.a, 1.0 / max( fuzzFacing, MIN_FUZZ_FACING ) );'
-      : '';
-    fs = replaceInShader(
-      fs,
-      '#include <alphatest_fragment>',
-      'diffuseColor.a *= coverageGain;\nif ( diffuseColor.a >= opaqueCut || diffuseColor.a < fuzzFloor ) discard;' + slant,
-    );
-    shader.fragmentShader = `#define MIN_FUZZ_FACING ${MIN_FUZZ_FACING.toFixed(3)}\n` + fs;
-  });
+  const slant = pathLength
+    ? // the face's own normal from screen derivatives of the view position (cheap, per triangle)
+      '\nfloat fuzzFacing = abs( dot( normalize( cross( dFdx( vViewPosition ), dFdy( vViewPosition ) ) ), normalize( vViewPosition ) ) );' +
+      '\ndiffuseColor.a = 1.0 - pow( 1.0 - diffuseColor.a, 1.0 / max( fuzzFacing, MIN_FUZZ_FACING ) );'
+    : '';
+  patchAlphaTest(
+    material,
+    pathLength ? 'yarn-fuzz-pass-lit' : 'yarn-fuzz-pass',
+    { coverageGain: gain, opaqueCut: cut, fuzzFloor: floor },
+    'diffuseColor.a *= coverageGain;\nif ( diffuseColor.a >= opaqueCut || diffuseColor.a < fuzzFloor ) discard;' + slant,
+    `#define MIN_FUZZ_FACING ${MIN_FUZZ_FACING.toFixed(3)}\n`,
+  );
 }
 
 /** the path-length boost stops at 1/this (a wing seen exactly edge-on would turn opaque). */
@@ -238,19 +231,8 @@ const MIN_FUZZ_FACING = 0.35;
 function hashedShadowMaterials(t: YarnTextures, side: Side, gain: number): { depth: MeshDepthMaterial; distance: MeshDistanceMaterial } {
   const depth = new MeshDepthMaterial({ depthPacking: RGBADepthPacking, alphaMap: t.opacity, alphaTest: 0.01, side });
   const distance = new MeshDistanceMaterial({ alphaMap: t.opacity, alphaTest: 0.01, side });
-  for (const m of [depth, distance]) {
-    addShaderPatch(m, 'yarn-shadow-hashed', (shader) => {
-      shader.uniforms.shadowGain = { value: gain };
-      let fs = replaceInShader(shader.fragmentShader, '#include <common>', '#include <common>\nuniform float shadowGain;');
-      fs = replaceInShader(
-        fs,
-        '#include <alphatest_fragment>',
-        'float shadowHash = fract( 52.9829189 * fract( dot( floor( gl_FragCoord.xy ), vec2( 0.06711056, 0.00583715 ) ) ) );\n' +
-          'if ( diffuseColor.a * shadowGain <= shadowHash ) discard;',
-      );
-      shader.fragmentShader = fs;
-    });
-  }
+  const hash = 'float shadowHash = fract( 52.9829189 * fract( dot( floor( gl_FragCoord.xy ), vec2( 0.06711056, 0.00583715 ) ) ) );\n';
+  for (const m of [depth, distance]) patchAlphaTest(m, 'yarn-shadow-hashed', { shadowGain: gain }, hash + 'if ( diffuseColor.a * shadowGain <= shadowHash ) discard;');
   return { depth, distance };
 }
 
@@ -262,14 +244,7 @@ function hashedShadowMaterials(t: YarnTextures, side: Side, gain: number): { dep
 function shadowMaterials(t: YarnTextures, side: Side, cut: number): { depth: MeshDepthMaterial; distance: MeshDistanceMaterial } {
   const depth = new MeshDepthMaterial({ depthPacking: RGBADepthPacking, alphaMap: t.opacity, alphaTest: cut, side });
   const distance = new MeshDistanceMaterial({ alphaMap: t.opacity, alphaTest: cut, side });
-  for (const m of [depth, distance]) {
-    addShaderPatch(m, 'yarn-shadow-cut', (shader) => {
-      shader.uniforms.shadowAlphaCut = { value: cut };
-      let fs = replaceInShader(shader.fragmentShader, '#include <common>', '#include <common>\nuniform float shadowAlphaCut;');
-      fs = replaceInShader(fs, '#include <alphatest_fragment>', 'if ( diffuseColor.a < shadowAlphaCut ) discard;');
-      shader.fragmentShader = fs;
-    });
-  }
+  for (const m of [depth, distance]) patchAlphaTest(m, 'yarn-shadow-cut', { shadowAlphaCut: cut }, 'if ( diffuseColor.a < shadowAlphaCut ) discard;');
   return { depth, distance };
 }
 

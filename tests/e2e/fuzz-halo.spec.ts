@@ -12,6 +12,7 @@
  */
 import { expect, test } from '@playwright/test';
 import { PNG } from 'pngjs';
+import { checkColourNegatives, checkGolden } from './figure-checks';
 import { canvasShot, loadSpec, openPage } from './page-helpers';
 
 const scene = (appearance: string, fuzz: 'soft' | 'cutout', lighting = 'none'): Record<string, unknown> => ({
@@ -84,5 +85,17 @@ for (const appearance of ['builtin:fuzzy', 'sample:mohair']) {
     // and there is a halo: the fuzz the cut-out drops adds partial pixels
     expect(soft.partialPerSolid).toBeGreaterThan(0.03);
     expect(soft.partialPerSolid).toBeGreaterThan(1.3 * cut.partialPerSolid);
+  });
+}
+
+// Goldens of the fuzz at fabric scale: the built-in sample (as the designer opens it) and the
+// mohair sample, lit with soft shadows, each rejected by the comparator without its fuzz and with
+// its fuzz as a hard cut-out (figure-checks.ts).
+for (const [name, appearance] of [['fuzz-builtin-sample', 'builtin:fuzzy'], ['fuzz-mohair-sample', 'sample:mohair']] as const) {
+  test(`golden: ${name} at the default view, soft fuzz`, async ({ page }, info) => {
+    await page.setViewportSize({ width: 480, height: 360 });
+    const spec = { ...scene(appearance, 'soft', 'vsm'), render: { view: 'front', lighting: 'vsm', fuzz: 'soft' } };
+    await checkGolden(page, info, name, spec);
+    await checkColourNegatives(page, info, name, spec);
   });
 }
