@@ -17,7 +17,11 @@ import { REGISTERED_APPEARANCES } from '../src/image/appearance-registry';
 /** The pool limit the bench restores after a cold (pool off) measurement. */
 export const BENCH_POOL_LIMIT = 768 * 1024 * 1024;
 
-/** Table 1's fabric: plain stitch, one tube yarn, 24 samples per loop, 8 radial segments. */
+/**
+ * Table 1's fabric: plain stitch, one tube yarn, 24 samples per loop, 8 radial segments, its
+ * courses cut at the sides as in the paper (and as the three.js baselines build them; the
+ * default selvedge turns would add 9 samples a course, 0.4 % of the vertices at 100 × 100).
+ */
 export function plainSpec(n: number, replicate: 'never' | 'always' | 'auto'): WeftKnitSpec {
   return parseSpec({
     version: 1,
@@ -28,6 +32,7 @@ export function plainSpec(n: number, replicate: 'never' | 'always' | 'auto'): We
     mesh: { samplesPerLoop: 24, radialSegments: 8 },
     replicate,
     seed: 1,
+    edges: 'cut',
   }, REGISTERED_APPEARANCES) as WeftKnitSpec;
 }
 
