@@ -7,6 +7,11 @@
  * stays in front (the test file's own checks). Prints the table to paste into stitch-loops.ts.
  *
  *   npx tsx scripts/relax-cable-offsets.ts <n> [iterations] [seed]
+ *
+ * Not enough yet for the crosses without a table (issue 12 item 2): 2,500 iterations lift the
+ * 4/4 cross from 0.079 to 0.200 × D and the 1/1 cross from 0.164 to 0.589 × D (its interlacing
+ * errors 12 → 4); a local search around the closest pair stalls where that pair lies outside
+ * the cross's table (a border loop, a course beyond the table's six). Its tables are not used.
  */
 import { STITCH_LOOP_DEFAULTS } from '../src/fabric/weft-knit/stitch-loops';
 import { defaultWeftLoop } from '../src/fabric/weft-knit/weft-loop';

@@ -73,6 +73,22 @@ describe('stitch presets: no yarn–yarn interpenetration beyond 10% of the core
     expect(min, `${name}: closest at ${where}`).toBeGreaterThanOrEqual(0.9);
   });
 
+  // KNOWN DEFECT, issue 12 item 2: in a lone 1/1 cross 4 loops are drawn through the wrong way
+  // and the front group passes behind the back group at 8 of its 48 crossings (the 2/2 to 4/4
+  // crosses in this frame have neither).
+  it.fails('a 1/1 cross: every loop drawn through the right way, the front group in front', () => {
+    const f = fabric(CROSS(1), defaultWeftLoop(1));
+    expect(interlaceErrors(f)).toEqual([]);
+    expect(cableOrderErrors(f).errors).toEqual([]);
+  });
+  it.each([2, 3, 4].map((n) => [`${n}/${n}`, n] as const))('a %s cross: every loop drawn through the right way, the front group in front', (_, n) => {
+    const f = fabric(CROSS(n), defaultWeftLoop(1));
+    expect(interlaceErrors(f)).toEqual([]);
+    const order = cableOrderErrors(f);
+    expect(order.errors).toEqual([]);
+    expect(order.crossings).toBeGreaterThan(0);
+  });
+
   it('the check can fail: shallow loops collide', () => {
     const f = fabric(presetRows('rib-1x1'), { ...defaultWeftLoop(1), depth: 0.3 });
     expect(clearance(f, 2.2, 1.5).min).toBeLessThan(0.9);
