@@ -7,7 +7,7 @@
  * spec takes (SPEC_LIMITS.size: the limit shown is the limit enforced).
  */
 import { SPEC_LIMITS } from '../fabric/spec-limits';
-import type { CommonSpec, FuzzRendering, LightingPreset, ReplicateMode, ViewName, WeftKnitSpec, YarnModel } from '../fabric/spec-types';
+import type { CommonSpec, FuzzRendering, KnitEdges, LightingPreset, ReplicateMode, ViewName, WeftKnitSpec, YarnModel } from '../fabric/spec-types';
 import { MODEL_OPTIONS } from './yarn-list-editor';
 
 export type SectionName = 'Fabric' | 'Stitches' | 'Guide bars' | 'Weave' | 'Warp and weft' | 'Yarn' | 'More yarns' | 'Rendering';
@@ -34,6 +34,8 @@ export interface ChoiceDef {
   id: string;
   section: SectionName;
   label: string;
+  /** weft knits only (hidden, neither read nor written, in the other modes). */
+  weftOnly?: boolean;
   options: readonly { value: string; label: string }[];
   get(spec: CommonSpec): string;
   set(spec: CommonSpec, value: string): void;
@@ -71,6 +73,10 @@ const LIGHTING_OPTIONS: { value: LightingPreset; label: string }[] = [
   { value: 'ambient', label: 'Ambient only' },
   { value: 'none', label: 'None (albedo)' },
 ];
+const EDGE_OPTIONS: { value: KnitEdges; label: string }[] = [
+  { value: 'selvedge', label: 'Selvedges, cast on' },
+  { value: 'cut', label: 'Cut' },
+];
 const FUZZ_OPTIONS: { value: FuzzRendering; label: string }[] = [
   { value: 'soft', label: 'Soft halo' },
   { value: 'cutout', label: 'Cut-out (faster)' },
@@ -85,6 +91,7 @@ const VIEW_OPTIONS: { value: ViewName; label: string }[] = [
 export function choices(appearances: readonly { id: string; label: string }[]): ChoiceDef[] {
   return [
     { id: 'replicate', section: 'Fabric', label: 'Replication', options: REPLICATE_OPTIONS, get: (s) => s.replicate, set: (s, v) => { s.replicate = v as ReplicateMode; } },
+    { id: 'edges', section: 'Fabric', label: 'Edges', options: EDGE_OPTIONS, weftOnly: true, get: (s) => weft(s).edges ?? 'selvedge', set: (s, v) => { weft(s).edges = v as KnitEdges; } },
     { id: 'yarn-model', section: 'Yarn', label: 'Yarn model', options: MODEL_OPTIONS, get: (s) => s.yarns[0].model, set: (s, v) => { s.yarns[0].model = v as YarnModel; } },
     { id: 'appearance', section: 'Yarn', label: 'Yarn', options: appearances.map((a) => ({ value: a.id, label: a.label })), get: (s) => s.yarns[0].appearance, set: (s, v) => { s.yarns[0].appearance = v; } },
     { id: 'lighting', section: 'Rendering', label: 'Lighting', options: LIGHTING_OPTIONS, get: (s) => s.render.lighting, set: (s, v) => { s.render.lighting = v as LightingPreset; } },

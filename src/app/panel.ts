@@ -268,6 +268,7 @@ export class Panel {
       else this.reflectRange(d, v);
     }
     for (const d of this.choiceDefs) {
+      if (d.weftOnly && this.mode !== 'weft-knit') continue;
       const select = this.el<HTMLSelectElement>(d.id);
       const v = d.get(spec);
       if (![...select.options].some((o) => o.value === v)) select.add(new Option(v, v));
@@ -298,7 +299,7 @@ export class Panel {
   private writeCommon(spec: CommonSpec): void {
     const weftKnit = this.mode === 'weft-knit';
     for (const d of RANGES) if (!d.weftOnly || weftKnit) d.set(spec, this.rangeValue(d));
-    for (const d of this.choiceDefs) d.set(spec, this.el<HTMLSelectElement>(d.id).value);
+    for (const d of this.choiceDefs) if (!d.weftOnly || weftKnit) d.set(spec, this.el<HTMLSelectElement>(d.id).value);
     for (const d of COLORS) d.set(spec, this.el<HTMLInputElement>(d.id).value);
     if (this.appearancePicked) {
       const yarn = spec.yarns[0] as unknown as { fuzzWidth: number | 'auto'; appearance: string; color: string };
@@ -371,6 +372,7 @@ export class Panel {
       if (d.weftOnly) row.hidden = this.mode !== 'weft-knit';
       if (d.wovenLabel) labelRange(row, d, woven);
     }
+    for (const d of this.choiceDefs) if (d.weftOnly) (this.el<HTMLElement>(d.id).closest('.row') as HTMLElement).hidden = this.mode !== 'weft-knit';
     this.layout.element.hidden = this.mode !== 'weft-knit';
     this.root.dataset.structure = this.mode;
   }
@@ -384,7 +386,7 @@ export class Panel {
     const YARN_KEYS: Record<string, string> = { coreDiameter: 'core-diameter', fuzzWidth: 'fuzz-width', model: 'yarn-model', appearance: 'appearance', color: 'yarn-color' };
     const first = /^yarns\[0\]\.(\w+)/.exec(path);
     const loop = /^loop\.(width|height|depth)/.exec(path);
-    const render = /^render\.(view|lighting)/.exec(path);
+    const render = /^render\.(view|lighting|fuzz)/.exec(path);
     const bar = /^bars\[(\d+)\]\.(\w+)/.exec(path);
     const barRow = bar ? rowOf(`bar-${Number(bar[1]) + 1}-${bar[2]}`) : null;
     const anchor =
@@ -396,7 +398,7 @@ export class Panel {
       : /^(wales|ends)$/.test(path) ? rowOf('wales')
       : /^(courses|picks)$/.test(path) ? rowOf('courses')
       : loop ? rowOf(`loop-${loop[1]}`)
-      : path === 'replicate' ? rowOf('replicate')
+      : path === 'replicate' || path === 'edges' ? rowOf(path)
       : render ? rowOf(render[1])
       : barRow ? barRow
       : /^(bars|beds|spacer|spline)/.test(path) ? this.sections.get('Guide bars')

@@ -290,3 +290,30 @@ test.describe('loop size', () => {
     await waitForState(page, 'ready');
   });
 });
+
+test.describe('edges and fuzz', () => {
+  // issue 12 items 1 and 3: the Edges choice (weft knits only) and the Fuzz choice (every mode)
+  test('Edges switches selvedges (one continuous yarn) and cut courses; Fuzz switches soft and cut-out', async ({ page }) => {
+    await openSmall(page);
+    const edges = page.locator('#edges');
+    await expect(edges).toHaveValue('selvedge');
+    expect((await stats(page))!.yarns).toBe(1);
+    await edges.selectOption('cut');
+    await expect.poll(async () => (await spec(page))?.edges).toBe('cut');
+    await waitForState(page, 'ready');
+    expect((await stats(page))!.yarns).toBe(SMALL.courses);
+    await edges.selectOption('selvedge');
+    await expect.poll(async () => (await stats(page))!.yarns).toBe(1);
+
+    const fuzz = page.locator('#fuzz');
+    await expect(fuzz).toHaveValue('soft');
+    await fuzz.selectOption('cutout');
+    await expect.poll(async () => (await spec(page))?.render.fuzz).toBe('cutout');
+
+    // a warp knit has no Edges row
+    await page.locator('#structure').selectOption('warp-knit');
+    await waitForState(page, 'ready');
+    await expect(edges).toBeHidden();
+    await expect(fuzz).toBeVisible();
+  });
+});
