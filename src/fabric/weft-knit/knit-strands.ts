@@ -130,11 +130,14 @@ function writeCarry(out: Float64Array, tangents: Float64Array, e: TurnEnds, samp
 
 /** The lanes spread from straight out (0) to this far round toward the back; the radius keeps neighbours 1.6 D apart. */
 const LANE_SPREAD = Math.PI / 4;
+/** the least lane radius, core diameters. */
+const LANE_RADIUS = 2.5;
 
 /** The lane of a carry, round the edge sinker (see writeCarry), for lane `i` of `lanes`. */
 function carryLane(i: number, lanes: number, D: number): { x: number; z: number } {
-  const step = lanes > 1 ? LANE_SPREAD / (lanes - 1) : 0;
-  const radius = Math.max(2.5, 1.6 / Math.max(Math.sin(step), 1e-3)) * D;
+  if (lanes <= 1) return { x: LANE_RADIUS * D, z: 0 };
+  const step = LANE_SPREAD / (lanes - 1);
+  const radius = Math.max(LANE_RADIUS, 1.6 / Math.sin(step)) * D;
   const angle = i * step;
   return { x: radius * Math.cos(angle), z: -radius * Math.sin(angle) };
 }

@@ -108,6 +108,17 @@ describe('knitted flat with selvedges', () => {
     });
   });
 
+  it('a single carried yarn keeps to the lane next to the edge (2.5 D out)', () => {
+    // stripes a b b over 4 courses: a (courses 0 and 3) is carried up three courses, b only turns
+    withFabric(knit({ stripes: ['a', 'b', 'b'], courses: 4 }), (fabric) => {
+      const a = dumpCenterlines(fabric, grey).yarns[0].points;
+      const xs = a.map((q) => q[0]);
+      expect(Math.max(...xs)).toBeCloseTo(10 * 4 + 2.5, 1);
+      const worst = turnClearance(fabric, 2);
+      expect(worst.ratio, worst.where).toBeGreaterThanOrEqual(0.9);
+    });
+  });
+
   it('stripes: each yarn is one continuous yarn, carried up the side', () => {
     withFabric(knit({ stripes: ['a', 'a', 'b'] }), (fabric) => {
       const dump = dumpCenterlines(fabric, grey).yarns;
