@@ -15,20 +15,14 @@
  */
 import { STITCH_LOOP_DEFAULTS } from '../src/fabric/weft-knit/stitch-loops';
 import { defaultWeftLoop } from '../src/fabric/weft-knit/weft-loop';
+import { createRng } from '../src/image/prng';
 import { cableOrderErrors, clearance, fabric, interlaceErrors, type Fabric } from '../tests/unit/fabric/stitch-geometry';
 
 const n = Number(process.argv[2] ?? 1);
 const iterations = Number(process.argv[3] ?? 3000);
-let state = Number(process.argv[4] ?? 1) >>> 0;
-const random = (): number => {
-  // mulberry32
-  state = (state + 0x6d2b79f5) >>> 0;
-  let t = state;
-  t = Math.imul(t ^ (t >>> 15), t | 1);
-  t ^= t + Math.imul(t ^ (t >>> 7), t | 61);
-  return ((t ^ (t >>> 14)) >>> 0) / 4294967296;
-};
-const gauss = (): number => Math.sqrt(-2 * Math.log(1 - random())) * Math.cos(2 * Math.PI * random());
+const rng = createRng(Number(process.argv[4] ?? 1));
+const random = (): number => rng.next();
+const gauss = (): number => rng.normal();
 
 const frame = (mid: string): string => `pp${mid}pp`;
 const rows = Array.from({ length: 7 }, () => frame('k'.repeat(2 * n)));
