@@ -14,10 +14,13 @@ import { checkColourNegatives, checkGolden, checkNegative, type Spec } from './f
 import { diffImages } from './golden';
 import { canvasShot, openPage } from './page-helpers';
 
+// The paper's single loop (Fig. 7, 8a–b) is the 9-point NURBS of Eq. 5 with its sinker ends
+// level: cut edges, not the cast-on a one-course fabric would get by default.
 const loopSpec = (model: string, view: string, extra: Partial<Spec> = {}): Spec => ({
   version: 1,
   wales: 1,
   courses: 1,
+  edges: 'cut',
   yarns: [{ id: 'a', model, coreDiameter: 1, fuzzWidth: 0.7, appearance: 'builtin:fuzzy' }],
   mesh: { samplesPerLoop: 64, radialSegments: 12 },
   seed: 1,
