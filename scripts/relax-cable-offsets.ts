@@ -1,96 +1,209 @@
 /**
- * Relaxes the per-loop corrections of an n/n cable cross (stitch-loops.ts CableShape.offsets):
- * a (1+1) search that, again and again, finds the closest pair of centerlines in a lone n/n right
- * cross between purl borders (cable-6's frame, the chart of tests/unit/fabric/stitch-clearance.test.ts)
- * and nudges the control points of the cross loops near it, keeping a nudge only when the least
- * clearance grows and every loop is still drawn through the right way and the cable's front group
- * stays in front (the test file's own checks). Prints the table to paste into stitch-loops.ts.
+ * Relaxes the per-loop corrections of n/n cable crosses (stitch-loops.ts CableShape.offsets,
+ * stored in src/fabric/weft-knit/cable-offsets.json) by contact relaxation, the way real yarns
+ * push each other aside: every pass builds the training fabrics, samples every loop's NURBS
+ * densely, finds the pairs of samples closer than TARGET × D (on different courses, or on one
+ * course far apart along it), and moves each sample of a pair half the overlap apart (all of it
+ * when the other one cannot move). A sample's move is spread over the control points it depends
+ * on in proportion to their basis weights (least squares; a shared sinker P1 = (P8 + P2′) / 2
+ * passes its share to the two), and only the table entries of the cross's loops take it: every
+ * loop that uses an entry (all crosses of the size, left and right, in every training fabric)
+ * pools its moves there, averaged per pass, each step capped. The warp under the table and every
+ * other loop stay as they are. After the passes it reports the least clearance (segment to
+ * segment, the test's measure) and the interlacing and group-order errors, and writes the table.
  *
- *   npx tsx scripts/relax-cable-offsets.ts <n> [iterations] [seed]
+ * Training fabrics: a lone n/n right cross and a lone n/n left cross between purl borders
+ * (cable-6's frame), and the presets using that size (honeycomb 2/2, cable-6 3/3).
  *
- * Not enough yet for the crosses without a table (issue 12 item 2): 2,500 iterations lift the
- * 4/4 cross from 0.079 to 0.200 × D and the 1/1 cross from 0.164 to 0.589 × D (its interlacing
- * errors 12 → 4); a local search around the closest pair stalls where that pair lies outside
- * the cross's table (a border loop, a course beyond the table's six). Its tables are not used.
+ *   npx tsx scripts/relax-cable-offsets.ts <n> [passes] [target] [step]
+ *
+ * It continues from the stored table (a zero table for a size without one).
  */
+import { readFileSync, writeFileSync } from 'node:fs';
 import { STITCH_LOOP_DEFAULTS } from '../src/fabric/weft-knit/stitch-loops';
 import { defaultWeftLoop } from '../src/fabric/weft-knit/weft-loop';
-import { createRng } from '../src/image/prng';
-import { cableOrderErrors, clearance, fabric, interlaceErrors, type Fabric } from '../tests/unit/fabric/stitch-geometry';
+import { CHART_PRESETS } from '../src/fabric/weft-knit/chart/chart-presets';
+import { basisFunctions, clampedUniformKnots, findSpanIn } from '../src/loops/nurbs';
+import { cableOrderErrors, clearance, crossFrame, fabric, interlaceErrors, type Fabric } from '../tests/unit/fabric/stitch-geometry';
 
-const n = Number(process.argv[2] ?? 1);
-const iterations = Number(process.argv[3] ?? 3000);
-const rng = createRng(Number(process.argv[4] ?? 1));
-const random = (): number => rng.next();
-const gauss = (): number => rng.normal();
+const n = Number(process.argv[2] ?? 3);
+const passes = Number(process.argv[3] ?? 300);
+const TARGET = Number(process.argv[4] ?? 1.08);
+/** over-relaxation of the averaged moves, and the largest step of an entry per pass (loop units) */
+const STEP = Number(process.argv[5] ?? 3);
+const MAX_STEP = 0.05;
+/** samples per loop: a few tenths of D apart, so sample-to-sample distances are close to the curve's */
+const M = 96;
+/** a shared sinker's move is taken by P8 and P2′ only up to this weight (no blow-up where they barely matter) */
+const MIN_WEIGHT = 0.3;
 
-const frame = (mid: string): string => `pp${mid}pp`;
-const rows = Array.from({ length: 7 }, () => frame('k'.repeat(2 * n)));
-rows.splice(3, 0, frame('R'.repeat(2 * n)));
+const FILE = 'src/fabric/weft-knit/cable-offsets.json';
 const loop = defaultWeftLoop(1);
+const { width: w, height: h, depth: d } = loop;
+const train: string[][] = [crossFrame(n, 'R'), crossFrame(n, 'L')];
+// (honeycomb twice: its crosses meet, so its contacts weigh more than a lone cross's)
+if (n === 2) train.push([...CHART_PRESETS.honeycomb], [...CHART_PRESETS.honeycomb]);
+if (n === 3) train.push([...CHART_PRESETS['cable-6']]);
 
-const offsets = STITCH_LOOP_DEFAULTS.cable.offsets as (ArrayLike<number> | undefined)[];
-const table = offsets[n] ? Float64Array.from(offsets[n]!) : new Float64Array(6 * 2 * n * 24);
-offsets[n] = table;
+const stored = JSON.parse(readFileSync(FILE, 'utf8')) as Record<string, number[]>;
+const table = Float64Array.from(stored[n] ?? new Array<number>(6 * 2 * n * 24).fill(0));
+(STITCH_LOOP_DEFAULTS.cable.offsets as (ArrayLike<number> | undefined)[])[n] = table;
 
-interface Score {
-  min: number;
-  where: string;
-  /** loops drawn through the wrong way, and cable crossings in the wrong group order */
-  errors: number;
+const knots = clampedUniformKnots(9, 3);
+const basis = new Float64Array(4);
+
+/** The table entry (its x; y and z follow) of control point i (1..7) of a loop, and the mirror sign; −1 when none. */
+function entryOf(f: Fabric, cell: number, i: number): [number, number] {
+  const t = f.topo;
+  const cross = t.crossCourse[cell];
+  if (cross < 0 || t.crossHalf[cell] !== n || i < 1 || i > 7) return [-1, 0];
+  const slot = Math.floor(cell / f.wales) - cross + 3;
+  if (slot < 0 || slot >= 6) return [-1, 0];
+  const dir = t.crossTravel[cell] * t.crossLayer[cell] > 0 ? 1 : -1;
+  const col = dir > 0 ? t.crossColumn[cell] : n - 1 - t.crossColumn[cell];
+  const base = ((slot * 2 + (t.crossLayer[cell] > 0 ? 0 : 1)) * n + col) * 24;
+  return [base + 3 * (dir > 0 ? i : 8 - i), dir];
 }
 
-/** The score; the (slow) interlacing checks only when the clearance alone would not rule it out. */
-function score(against?: Score): Score {
-  const f: Fabric = fabric(rows, loop);
-  const { min, where } = clearance(f, 2.2, 1.5);
-  if (against && against.errors === 0 && min <= against.min) return { min, where, errors: Infinity };
-  return { min, where, errors: interlaceErrors(f).length + cableOrderErrors(f).errors.length };
+function measure(): { min: number; errors: number; where: string } {
+  let min = Infinity;
+  let errors = 0;
+  let where = '';
+  for (const rows of train) {
+    const f = fabric(rows, loop, 8, 8);
+    const c = clearance(f, 2.2, 1.5);
+    if (c.min < min) [min, where] = [c.min, `${rows[3]}: ${c.where}`];
+    errors += interlaceErrors(f).length + cableOrderErrors(f).errors.length;
+  }
+  return { min, errors, where };
 }
 
-/** fewer interlacing errors first, then more clearance */
-const better = (a: Score, b: Score): boolean => a.errors < b.errors || (a.errors === b.errors && a.min > b.min);
-
-let best = score();
-console.error(`${n}/${n} start: ${best.min.toFixed(3)} at ${best.where}, ${best.errors} interlacing errors`);
-
-/** The table entries (x, y, z of P2..P8) of cross loops within a course of the courses in `where`. */
-function entriesNear(where: string): number[] {
-  const courses = [...where.matchAll(/course (\d+)/g)].map((m) => Number(m[1]));
-  const f = fabric(rows, loop);
-  const out: number[] = [];
+/** One pass over a training fabric: the moves its contacts ask of the table entries, added to grad/hits. */
+function collect(f: Fabric, grad: Float64Array, hits: Float64Array): void {
+  const W = f.wales;
+  const ppc = f.pointsPerCourse;
+  const N = f.courses * W * M;
+  const pos = new Float64Array(3 * N);
+  const arc = new Float64Array(N);
+  const ctrl = new Int32Array(4 * N);
+  const weight = new Float64Array(4 * N);
+  for (let s = 0; s < N; s++) {
+    const c = Math.floor(s / (W * M));
+    const k = Math.floor(s / M) % W;
+    const u = ((s % M) + 0.5) / M;
+    const span = findSpanIn(8, 3, knots, u);
+    basisFunctions(span, u, 3, knots, basis);
+    for (let q = 0; q < 4; q++) {
+      const p = c * ppc + 8 * k + span - 3 + q;
+      ctrl[4 * s + q] = p;
+      weight[4 * s + q] = basis[q];
+      for (let a = 0; a < 3; a++) pos[3 * s + a] += basis[q] * f.points[3 * p + a];
+    }
+    if (s % (W * M) > 0) arc[s] = arc[s - 1] + Math.hypot(pos[3 * s] - pos[3 * s - 3], pos[3 * s + 1] - pos[3 * s - 2], pos[3 * s + 2] - pos[3 * s - 1]);
+  }
+  const entry = new Int32Array(f.courses * ppc).fill(-1);
+  const mirror = new Int8Array(f.courses * ppc);
   for (let cell = 0; cell < f.topo.stitch.length; cell++) {
-    const cross = f.topo.crossCourse[cell];
-    if (cross < 0 || f.topo.crossHalf[cell] !== n) continue;
-    const c = Math.floor(cell / f.wales);
-    if (!courses.some((q) => Math.abs(q - c) <= 1)) continue;
-    const slot = c - cross + 3;
-    if (slot < 0 || slot >= 6) continue;
-    const dir = f.topo.crossTravel[cell] * f.topo.crossLayer[cell] > 0 ? 1 : -1;
-    const col = dir > 0 ? f.topo.crossColumn[cell] : n - 1 - f.topo.crossColumn[cell];
-    const t = ((slot * 2 + (f.topo.crossLayer[cell] > 0 ? 0 : 1)) * n + col) * 24;
-    for (let e = t + 3; e < t + 24; e++) out.push(e);
+    for (let i = 1; i < 8; i++) {
+      const [e, dir] = entryOf(f, cell, i);
+      const p = Math.floor(cell / W) * ppc + 8 * (cell % W) + i;
+      if (e >= 0) [entry[p], mirror[p]] = [e, dir];
+    }
   }
-  return [...new Set(out)];
+  const depends = (s: number, visit: (p: number, wt: number) => void): void => {
+    for (let q = 0; q < 4; q++) {
+      const p = ctrl[4 * s + q];
+      const local = p % ppc;
+      if (local % 8 === 0 && local > 0 && local < ppc - 1) {
+        visit(p - 1, weight[4 * s + q] / 2);
+        visit(p + 1, weight[4 * s + q] / 2);
+      } else visit(p, weight[4 * s + q]);
+    }
+  };
+  const movable = (s: number): boolean => {
+    let m = false;
+    depends(s, (p) => (m ||= entry[p] >= 0));
+    return m;
+  };
+  const push = (s: number, dx: number, dy: number, dz: number): void => {
+    let ww = 0;
+    depends(s, (p, wt) => (ww += entry[p] >= 0 ? wt * wt : 0));
+    depends(s, (p, wt) => {
+      const e = entry[p];
+      if (e < 0) return;
+      const share = wt / Math.max(ww, MIN_WEIGHT);
+      grad[e] += (mirror[p] * share * dx) / w;
+      grad[e + 1] += (share * dy) / h;
+      grad[e + 2] += (share * dz) / d;
+      hits[e / 3]++;
+    });
+  };
+  const cell = TARGET * 1.2;
+  const grid = new Map<string, number[]>();
+  const key = (s: number, a = 0, b = 0, g = 0): string => `${Math.floor(pos[3 * s] / cell) + a},${Math.floor(pos[3 * s + 1] / cell) + b},${Math.floor(pos[3 * s + 2] / cell) + g}`;
+  for (let s = 0; s < N; s++) {
+    const list = grid.get(key(s));
+    if (list) list.push(s);
+    else grid.set(key(s), [s]);
+  }
+  for (let s = 0; s < N; s++) {
+    const course = Math.floor(s / (W * M));
+    for (let a = -1; a <= 1; a++)
+      for (let b = -1; b <= 1; b++)
+        for (let g = -1; g <= 1; g++) {
+          for (const t of grid.get(key(s, a, b, g)) ?? []) {
+            if (t <= s || (Math.floor(t / (W * M)) === course && arc[t] - arc[s] < 2.2)) continue;
+            const dx = pos[3 * t] - pos[3 * s];
+            const dy = pos[3 * t + 1] - pos[3 * s + 1];
+            const dz = pos[3 * t + 2] - pos[3 * s + 2];
+            const dist = Math.hypot(dx, dy, dz);
+            if (dist >= TARGET || dist < 1e-9) continue;
+            const ms = movable(s);
+            const mt = movable(t);
+            if (!ms && !mt) continue;
+            const over = (TARGET - dist) / (ms && mt ? 2 : 1) / dist;
+            if (ms) push(s, -over * dx, -over * dy, -over * dz);
+            if (mt) push(t, over * dx, over * dy, over * dz);
+          }
+        }
+  }
 }
 
-for (let it = 0; it < iterations; it++) {
-  const near = entriesNear(best.where);
-  if (near.length === 0) break;
-  const sigma = 0.08 * (1 - (0.8 * it) / iterations);
-  const saved = near.map((e) => table[e]);
-  for (const e of near) if (random() < 0.35) table[e] += sigma * gauss();
-  const s = score(best);
-  if (better(s, best)) {
-    best = s;
-    if (it % 50 === 0 || s.min > 0.9) console.error(`${it}: ${best.min.toFixed(3)} at ${best.where}`);
-  } else {
-    near.forEach((e, i) => (table[e] = saved[i]));
-  }
-  if (best.errors === 0 && best.min >= 0.95) break;
+function save(): void {
+  // Read again: another size may have been relaxed (and written) meanwhile.
+  const stored = JSON.parse(readFileSync(FILE, 'utf8')) as Record<string, number[]>;
+  stored[n] = Array.from(table, (v) => Math.round(v * 1e4) / 1e4);
+  const sizes = Object.keys(stored).sort((a, b) => Number(a) - Number(b));
+  const rows = (v: number[]): string => Array.from({ length: v.length / 24 }, (_, r) => '    ' + v.slice(24 * r, 24 * r + 24).join(', ')).join(',\n');
+  writeFileSync(FILE, `{\n${sizes.map((s) => `  "${s}": [\n${rows(stored[s])}\n  ]`).join(',\n')}\n}\n`);
 }
 
-console.error(`${n}/${n} end: ${best.min.toFixed(3)} at ${best.where}, ${best.errors} interlacing errors`);
-const lines: string[] = [];
-for (let r = 0; r < table.length / 24; r++) lines.push('  ' + Array.from(table.subarray(24 * r, 24 * r + 24), (v) => String(Math.round(v * 1000) / 1000)).join(', ') + ',');
-console.log(`const CROSS_${n} = Float64Array.from([\n${lines.join('\n')}\n]);`);
+const before = measure();
+console.error(`${n}/${n} start: clearance ${before.min.toFixed(3)} × D at ${before.where}, ${before.errors} interlacing errors`);
+// Checked every CHECK passes: a stretch that adds interlacing errors is undone and the step halved.
+const CHECK = 10;
+let kept = { ...before, table: Float64Array.from(table) };
+let maxStep = MAX_STEP;
+const grad = new Float64Array(table.length);
+const hits = new Float64Array(table.length / 3);
+for (let pass = 0; pass < passes; pass++) {
+  grad.fill(0);
+  hits.fill(0);
+  for (const rows of train) collect(fabric(rows, loop, 8, 8), grad, hits);
+  for (let e = 0; e < table.length; e++) {
+    const count = hits[Math.floor(e / 3)];
+    if (count > 0) table[e] += Math.max(-maxStep, Math.min(maxStep, (STEP * grad[e]) / count));
+  }
+  if (pass % CHECK === CHECK - 1) {
+    const m = measure();
+    if (m.errors > kept.errors) {
+      table.set(kept.table);
+      maxStep /= 2;
+    } else if (m.errors < kept.errors || m.min > kept.min) kept = { ...m, table: Float64Array.from(table) };
+    console.error(`${pass + 1}: clearance ${m.min.toFixed(3)} × D, ${m.errors} errors; kept ${kept.min.toFixed(3)}, step ${maxStep}`);
+  }
+}
+table.set(kept.table);
+const after = measure();
+console.error(`${n}/${n} end: clearance ${after.min.toFixed(3)} × D at ${after.where}, ${after.errors} interlacing errors`);
+save();

@@ -61,6 +61,11 @@ describe('FabricSpec v1', () => {
     expect(parseSpec(JSON.parse(JSON.stringify(defaultSpec(REGISTERED_APPEARANCES))), REGISTERED_APPEARANCES)).toEqual(defaultSpec(REGISTERED_APPEARANCES));
   });
 
+  it('is idempotent with a user chart (its normalized "preset" is null)', () => {
+    const spec = parseSpec({ ...MINIMAL, chart: { rows: ['ppRRpp', 'ppkkpp'] } }, REGISTERED_APPEARANCES);
+    expect(parseSpec(JSON.parse(JSON.stringify(spec)), REGISTERED_APPEARANCES)).toEqual(spec);
+  });
+
   it.each([
     [{ ...MINIMAL, wales: -3 }, 'wales must be an integer 1–2000, got -3.'],
     [{ ...MINIMAL, courses: 2.5 }, 'courses must be an integer 1–2000, got 2.5.'],

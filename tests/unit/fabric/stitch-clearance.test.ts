@@ -2,7 +2,7 @@ import { describe, expect, it } from 'vitest';
 import { CHART_PRESETS, CHART_PRESET_NAMES, type ChartPreset } from '../../../src/fabric/weft-knit/chart/chart-presets';
 import { clampedUniformKnots, evaluateNurbsDerivative, type NurbsCurve } from '../../../src/loops/nurbs';
 import { defaultWeftLoop } from '../../../src/fabric/weft-knit/weft-loop';
-import { STITCH, cableOrderErrors, clearance, crossings, fabric, floatErrors, interlaceErrors, loopSamples, type Fabric } from './stitch-geometry';
+import { STITCH, cableOrderErrors, clearance, crossFrame, crossings, fabric, floatErrors, interlaceErrors, loopSamples, type Fabric } from './stitch-geometry';
 
 /**
  * Yarn–yarn clearance and interlacing of every stitch chart preset (issue 4, scope 2): no
@@ -44,49 +44,40 @@ describe('stitch presets: no yarn–yarn interpenetration beyond 10% of the core
     });
   }
 
-  // One n/n right cross between purl borders every 8 rows (cable-6's frame): the 3/3 cross, whose
-  // shape table was relaxed on cable-6, keeps clear.
-  const CROSS = (n: number): string[] => {
-    const frame = (mid: string): string => `pp${mid}pp`;
-    const rows = Array.from({ length: 7 }, () => frame('k'.repeat(2 * n)));
-    rows.splice(3, 0, frame('R'.repeat(2 * n)));
-    return rows;
-  };
-  it('a 3/3 cross in that frame: centerlines ≥ 0.9·D apart', () => {
-    const { min, where } = clearance(fabric(CROSS(3), defaultWeftLoop(1)), 2.2, 1.5);
-    expect(min, `closest at ${where}`).toBeGreaterThanOrEqual(0.9);
-  });
-
-  // KNOWN DEFECTS, issue 12 item 2: the other cross sizes in that frame, and double moss, come
-  // closer than 0.9·D, measured 1/1 0.16, 2/2 0.09 (its table was relaxed on the honeycomb's
-  // alternating crosses, not a lone one), 4/4 0.08, 5/5 0.05, 6/6 0.01, double moss 0.73. Kept
-  // measuring: `it.fails` turns red the day one clears, and then its marker goes.
-  it.fails.each([
-    ['a 1/1 cross', CROSS(1)],
-    ['a 2/2 cross', CROSS(2)],
-    ['a 4/4 cross', CROSS(4)],
-    ['a 5/5 cross', CROSS(5)],
-    ['a 6/6 cross', CROSS(6)],
-    ['double moss', ['kkpp', 'kkpp', 'ppkk', 'ppkk']],
-  ])('%s: centerlines ≥ 0.9·D apart', (name, rows) => {
+  // A lone n/n cross between purl borders every 8 rows (cable-6's frame), right and left, for
+  // every cross size the chart accepts. The corrections of the 1/1 to 4/4 crosses were relaxed on
+  // these frames (and on honeycomb and cable-6) by scripts/relax-cable-offsets.ts.
+  const lone = (sizes: number[]): (readonly [string, string[]])[] =>
+    sizes.flatMap((n) => (['R', 'L'] as const).map((x) => [`a lone ${n}/${n} ${x === 'R' ? 'right' : 'left'} cross`, crossFrame(n, x)] as const));
+  const clears = (rows: readonly string[], name: string): void => {
     const { min, where } = clearance(fabric(rows, defaultWeftLoop(1)), 2.2, 1.5);
     expect(min, `${name}: closest at ${where}`).toBeGreaterThanOrEqual(0.9);
-  });
-
-  // KNOWN DEFECT, issue 12 item 2: in a lone 1/1 cross 4 loops are drawn through the wrong way
-  // and the front group passes behind the back group at 8 of its 48 crossings (the 2/2 to 4/4
-  // crosses in this frame have neither).
-  it.fails('a 1/1 cross: every loop drawn through the right way, the front group in front', () => {
-    const f = fabric(CROSS(1), defaultWeftLoop(1));
-    expect(interlaceErrors(f)).toEqual([]);
-    expect(cableOrderErrors(f).errors).toEqual([]);
-  });
-  it.each([2, 3, 4].map((n) => [`${n}/${n}`, n] as const))('a %s cross: every loop drawn through the right way, the front group in front', (_, n) => {
-    const f = fabric(CROSS(n), defaultWeftLoop(1));
+  };
+  const interlaces = (rows: readonly string[]): void => {
+    const f = fabric(rows, defaultWeftLoop(1));
     expect(interlaceErrors(f)).toEqual([]);
     const order = cableOrderErrors(f);
     expect(order.errors).toEqual([]);
     expect(order.crossings).toBeGreaterThan(0);
+  };
+  it.each(lone([1, 2, 3, 4]))('%s: centerlines ≥ 0.9·D apart', (name, rows) => clears(rows, name));
+  it.each(lone([2, 3, 4, 5]))('%s: every loop drawn through the right way, the front group in front', (_, rows) => interlaces(rows));
+
+  // KNOWN DEFECTS, issue 12 item 2, kept measuring (`it.fails` turns red the day one clears, and
+  // then its marker goes): the 5/5 and 6/6 crosses have no relaxed table yet and come to 0.05 and
+  // 0.01·D (the relaxation adds interlacing errors on them before it clears them); in the lone
+  // 1/1 cross the back loop of the cross course is drawn through the wrong way (its sinker to the
+  // front loop passes in front of the head it should pass behind: 4 loops of the 16-course frame);
+  // the 6/6 warp draws 28 loops through the wrong way.
+  it.fails.each(lone([5, 6]))('%s: centerlines ≥ 0.9·D apart', (name, rows) => clears(rows, name));
+  it.fails.each(lone([1, 6]))('%s: every loop drawn through the right way, the front group in front', (_, rows) => interlaces(rows));
+
+  // KNOWN DEFECT, issue 12 item 2: double moss comes to 0.73·D (its knit-over-purl shapes were
+  // relaxed on rib and garter, not on a 2 × 2 checkerboard). Kept measuring: `it.fails` turns red
+  // the day it clears, and then its marker goes.
+  it.fails('double moss: centerlines ≥ 0.9·D apart', () => {
+    const { min, where } = clearance(fabric(['kkpp', 'kkpp', 'ppkk', 'ppkk'], defaultWeftLoop(1)), 2.2, 1.5);
+    expect(min, `double moss: closest at ${where}`).toBeGreaterThanOrEqual(0.9);
   });
 
   it('the check can fail: shallow loops collide', () => {

@@ -24,6 +24,14 @@ export interface Fabric {
   pointsPerCourse: number;
 }
 
+/** A lone n/n cross (`R` right, `L` left) between purl borders every 8 rows: cable-6's frame. */
+export function crossFrame(n: number, cross: 'R' | 'L' = 'R'): string[] {
+  const frame = (mid: string): string => `pp${mid}pp`;
+  const rows = Array.from({ length: 7 }, () => frame('k'.repeat(2 * n)));
+  rows.splice(3, 0, frame(cross.repeat(2 * n)));
+  return rows;
+}
+
 export function fabric(rows: readonly string[], loop: WeftLoopParams, minWales = 8, minCourses = 8): Fabric {
   const chart = parseChartRows([...rows], 'rows');
   const wales = Math.max(minWales, 2 * chart.width);

@@ -24,7 +24,8 @@ export function readChartSpec(value: unknown): ChartSpec {
   }
   const strict = o.cutCables === 'error' ? { cutCables: 'error' as const } : {};
   let preset: ChartPreset | null = null;
-  if (o.preset !== undefined) {
+  // (null: a normalized user chart, as the spec reader writes it, e.g. on its way to the page)
+  if (o.preset !== undefined && o.preset !== null) {
     if (typeof o.preset !== 'string' || !(CHART_PRESET_NAMES as string[]).includes(o.preset)) {
       throw new SpecError('chart.preset', `chart.preset must be one of ${CHART_PRESET_NAMES.map((n) => `"${n}"`).join(', ')}, got ${describeValue(o.preset)}.`);
     }
