@@ -16,7 +16,9 @@ import cableOffsets from './cable-offsets.json';
  * weft-loop.ts, unchanged; the other shapes (rib, garter, seed, a wale turning from knit to purl)
  * were found the way the jersey loop was: a search over the control points maximizing the least
  * centerline distance under the context's topology, checked to keep the xy crossings in the
- * right z order (tests/unit/fabric/stitch-clearance.test.ts).
+ * right z order (tests/unit/fabric/stitch-clearance.test.ts); the rib-under/over-purl and seed shapes on
+ * double moss, basketweave, double seed and seed in 1- to 3-stitch blocks together
+ * (scripts/search-stitch-shapes.ts, whose header gives the commands).
  *
  * Neighbouring loops share their sinker point: flat (P8, P9 = P1′, P2′ at one depth) between
  * loops of one kind, half-way between the two ends otherwise, so every join is C¹
@@ -126,9 +128,9 @@ export function symmetricShape(p2: readonly [number, number, number], p3: readon
 const GARTER: StitchShape = { points: symmetricShape([0.394, 0.08, -1.687], [0.437, 0.242, 2.331], [-0.053, 1.364, -1.982], [1.728, 2.92]), ribLayer: 0.187 };
 const KNIT_UNDER_PURL: StitchShape = { points: symmetricShape([0.416, 0.07, -1.912], [0.412, 0.2, 1.876], [-0.044, 1.368, -1.69], [1.824, 2.741]), ribLayer: 0.37 };
 const KNIT_OVER_PURL: StitchShape = { points: symmetricShape([0.435, 0.026, -1.583], [0.393, 0.282, 2.327], [-0.038, 1.391, -0.148], [1.875, -1.101]), ribLayer: -0.16 };
-const RIB_UNDER_PURL: StitchShape = { points: symmetricShape([0.404, 0.011, -0.557], [0.374, 0.408, 3.474], [-0.047, 1.391, -4.076], [1.792, 3.377]), ribLayer: 0.521 };
-const RIB_OVER_PURL: StitchShape = { points: symmetricShape([0.375, 0.15, -1.704], [0.407, 0.348, 2.586], [-0.071, 1.127, 1.216], [1.701, -0.19]), ribLayer: 0.002 };
-const SEED: StitchShape = { points: symmetricShape([0.373, 0.016, -0.926], [0.478, 0.544, 2.131], [-0.198, 1.079, -3.572], [1.792, 4.267]), ribLayer: 0.094 };
+const RIB_UNDER_PURL: StitchShape = { points: symmetricShape([0.456, -0.014, -0.52], [0.377, 0.496, 3.421], [-0.026, 1.443, -4.034], [1.791, 3.52]), ribLayer: 0.614 };
+const RIB_OVER_PURL: StitchShape = { points: symmetricShape([0.326, 0.323, -1.793], [0.521, 0.221, 2.722], [-0.082, 1.18, 1.182], [1.663, -0.106]), ribLayer: 0.022 };
+const SEED: StitchShape = { points: symmetricShape([0.361, -0.046, -0.92], [0.496, 0.454, 2.211], [-0.079, 1.127, -3.513], [1.767, 4.27]), ribLayer: 0.146 };
 
 
 

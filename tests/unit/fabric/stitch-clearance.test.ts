@@ -72,12 +72,21 @@ describe('stitch presets: no yarn–yarn interpenetration beyond 10% of the core
   it.fails.each(lone([5, 6]))('%s: centerlines ≥ 0.9·D apart', (name, rows) => clears(rows, name));
   it.fails.each(lone([1, 6]))('%s: every loop drawn through the right way, the front group in front', (_, rows) => interlaces(rows));
 
-  // KNOWN DEFECT, issue 12 item 2: double moss comes to 0.73·D (its knit-over-purl shapes were
-  // relaxed on rib and garter, not on a 2 × 2 checkerboard). Kept measuring: `it.fails` turns red
-  // the day it clears, and then its marker goes.
-  it.fails('double moss: centerlines ≥ 0.9·D apart', () => {
-    const { min, where } = clearance(fabric(['kkpp', 'kkpp', 'ppkk', 'ppkk'], defaultWeftLoop(1)), 2.2, 1.5);
-    expect(min, `double moss: closest at ${where}`).toBeGreaterThanOrEqual(0.9);
+  // Charts whose wales turn from knit to purl inside ribbed courses (the rib-under-purl and
+  // rib-over-purl shapes, relaxed on these): double moss, a basketweave, double seed, and a
+  // 2 × 3 checkerboard; and seed's shape (the other kind above and below) in wider blocks.
+  it.each([
+    ['double moss', ['kkpp', 'kkpp', 'ppkk', 'ppkk']],
+    ['basketweave 4 × 2', ['kkkkpppp', 'kkkkpppp', 'ppppkkkk', 'ppppkkkk']],
+    ['double seed', ['kp', 'kp', 'pk', 'pk']],
+    ['checkerboard 2 × 3', ['kkpp', 'kkpp', 'kkpp', 'ppkk', 'ppkk', 'ppkk']],
+    ['seed in 2-stitch blocks', ['kkpp', 'ppkk']],
+    ['seed in 3-stitch blocks', ['kkkppp', 'pppkkk']],
+  ])('%s: centerlines ≥ 0.9·D apart, every loop drawn through the right way', (name, rows) => {
+    const f = fabric(rows, defaultWeftLoop(1));
+    const { min, where } = clearance(f, 2.2, 1.5);
+    expect(min, `${name}: closest at ${where}`).toBeGreaterThanOrEqual(0.9);
+    expect(interlaceErrors(f)).toEqual([]);
   });
 
   it('the check can fail: shallow loops collide', () => {
