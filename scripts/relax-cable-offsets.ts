@@ -21,9 +21,8 @@
  * came from: 1/1 `1 200` from zero (clearance 0.15 → 0.95; it keeps 4 loops drawn through the
  * wrong way in each frame, see the test); 2/2 from the table relaxed on honeycomb alone by an
  * earlier search, `2 200 1.1` (honeycomb then counted once) then `2 150` (lone 0.09 → 0.96,
- * honeycomb 0.99 → 0.92); 3/3 as that
- * earlier search left it (0.955); 4/4 from a table of an earlier cut of this script (0.85),
- * `4 200 1.2` then `4 150 1.1 2` (0.08 → 0.97). On 5/5 and 6/6 (0.05 and 0.01, the loops' own
+ * honeycomb 0.99 → 0.92); 3/3 as that earlier search left it (0.955); 4/4 from a table of an
+ * earlier cut of this script (0.85), `4 200 1.2` then `4 150 1.1 2` (0.08 → 0.97). On 5/5 and 6/6 (0.05 and 0.01, the loops' own
  * legs nearly touching, 6/6 with 28 loops drawn through the wrong way) the first passes already
  * add interlacing errors, so nothing is kept.
  */
