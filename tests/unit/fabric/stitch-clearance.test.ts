@@ -2,7 +2,7 @@ import { describe, expect, it } from 'vitest';
 import { CHART_PRESETS, CHART_PRESET_NAMES, type ChartPreset } from '../../../src/fabric/weft-knit/chart/chart-presets';
 import { clampedUniformKnots, evaluateNurbsDerivative, type NurbsCurve } from '../../../src/loops/nurbs';
 import { defaultWeftLoop } from '../../../src/fabric/weft-knit/weft-loop';
-import { STITCH, cableOrderErrors, clearance, crossFrame, crossings, fabric, floatErrors, interlaceErrors, loopSamples, type Fabric } from './stitch-geometry';
+import { STITCH, cableOrderErrors, clearance, crossFrame, crossings, fabric, floatErrors, interlaceErrors, loopSamples, narrowestCrossingV, widestSinkerStep, type Fabric } from './stitch-geometry';
 
 /**
  * Yarn–yarn clearance and interlacing of every stitch chart preset (issue 4, scope 2): no
@@ -71,6 +71,36 @@ describe('stitch presets: no yarn–yarn interpenetration beyond 10% of the core
   // the 6/6 warp draws 28 loops through the wrong way.
   it.fails.each(lone([5, 6]))('%s: centerlines ≥ 0.9·D apart', (name, rows) => clears(rows, name));
   it.fails.each(lone([1, 6]))('%s: every loop drawn through the right way, the front group in front', (_, rows) => interlaces(rows));
+
+  // The look of a cross at fabric scale, measured: the course through the cross may stretch past
+  // the cable's edge by at most a stitch (a sinker step of 2 wales: a hole one stitch wide, as
+  // beside the crosses of the real swatch in ../shared/references/), and a crossing loop keeps
+  // its V (legs opening at least 22°, half the jersey loop's 44°) instead of shearing into two
+  // strands side by side.
+  const holes = (rows: readonly string[]): void => {
+    const { step, where } = widestSinkerStep(fabric(rows, defaultWeftLoop(1)), defaultWeftLoop(1).width);
+    expect(step, `widest step at ${where}`).toBeLessThanOrEqual(2);
+  };
+  const keepsV = (rows: readonly string[]): void => {
+    const { degrees, where } = narrowestCrossingV(fabric(rows, defaultWeftLoop(1)));
+    expect(degrees, `narrowest V at ${where}`).toBeGreaterThanOrEqual(22);
+  };
+  const honeycomb = ['honeycomb', CHART_PRESETS.honeycomb] as const;
+  it.each([...lone([1, 2]), honeycomb])('%s: no hole beside the cross wider than a stitch', (_, rows) => holes(rows));
+  it.each(lone([1]))('%s: the crossing loops keep their V', (_, rows) => keepsV(rows));
+  it('jersey has no hole and the measures can fail', () => {
+    const f = fabric(['k'], defaultWeftLoop(1));
+    expect(widestSinkerStep(f, 4).step).toBeCloseTo(1, 6);
+    expect(widestSinkerStep(f, 1.9).step).toBeGreaterThan(2);
+    expect(narrowestCrossingV(fabric(crossFrame(4), defaultWeftLoop(1))).degrees).toBeLessThan(22);
+  });
+  // KNOWN DEFECTS, issue 12 item 2 (measured today): the 3/3 and 4/4 crosses stretch their course
+  // 2.02 and 2.42 wales at the edge; the 2/2 to 4/4 crossing loops shear until their legs open
+  // 3.6°, 5.8° and 0.7° (honeycomb 3.6°): the "long flat strands" of the issue. A search over the
+  // warp's own parameters (centre, spread, lift, the crossing loop's shape) for open V's got 3/3 no
+  // further than 12° without its table.
+  it.fails.each(lone([3, 4]))('%s: no hole beside the cross wider than a stitch', (_, rows) => holes(rows));
+  it.fails.each([...lone([2, 3, 4]), honeycomb])('%s: the crossing loops keep their V', (_, rows) => keepsV(rows));
 
   // Charts whose wales turn from knit to purl inside ribbed courses (the rib-under-purl and
   // rib-over-purl shapes, relaxed on these): double moss, a basketweave, double seed, and a

@@ -238,3 +238,43 @@ export function floatErrors(f: Fabric): { errors: string[]; floats: number } {
   }
   return { errors, floats };
 }
+
+/**
+ * The widest step between neighbouring shared sinkers (P1 of each loop) along any course, in wale
+ * spacings: 1 in plain knitting; a course stretched past a cable's edge leaves a hole of (step − 1)
+ * stitches there.
+ */
+export function widestSinkerStep(f: Fabric, waleSpacing: number): { step: number; where: string } {
+  let step = 0;
+  let where = '';
+  const P = f.points;
+  for (let c = 0; c < f.courses; c++)
+    for (let k = 0; k < f.wales; k++) {
+      const a = 3 * (c * f.pointsPerCourse + 8 * k);
+      const s = Math.abs(P[a + 24] - P[a]) / waleSpacing;
+      if (s > step) [step, where] = [s, `course ${c} wale ${k}`];
+    }
+  return { step, where };
+}
+
+/**
+ * The narrowest opening, in degrees, between the two legs of a cable stack loop (the control
+ * polygon's P2→P4 and P8→P6, the sinker ends to the shoulders): about 44° in jersey; a loop
+ * sheared across the other group until its legs run side by side reads as two flat strands, not
+ * as a V.
+ */
+export function narrowestCrossingV(f: Fabric): { degrees: number; where: string } {
+  let degrees = 180;
+  let where = '';
+  const P = f.points;
+  for (let c = 0; c < f.courses; c++)
+    for (let k = 0; k < f.wales; k++) {
+      if (f.topo.crossCourse[c * f.wales + k] < 0) continue;
+      const a = 3 * (c * f.pointsPerCourse + 8 * k);
+      const lx = P[a + 9] - P[a + 3], ly = P[a + 10] - P[a + 4];
+      const rx = P[a + 15] - P[a + 21], ry = P[a + 16] - P[a + 22];
+      const angle = (Math.abs(Math.atan2(lx * ry - ly * rx, lx * rx + ly * ry)) * 180) / Math.PI;
+      if (angle < degrees) [degrees, where] = [angle, `course ${c} wale ${k}`];
+    }
+  return { degrees, where };
+}
