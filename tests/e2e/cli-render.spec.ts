@@ -45,6 +45,19 @@ test.describe('yarnlab render (puppeteer-core + the built embed page)', () => {
     expect(compareWithExistingGolden('fig8c-fabric-front', readFileSync(side)).match).toBe(false);
   });
 
+  test('renders a fabric knitted from its own chart rows (a user chart, not a preset)', async () => {
+    test.setTimeout(180_000);
+    const dir = mkdtempSync(join(tmpdir(), 'yarnlab-render-'));
+    const spec = join(dir, 'own-chart.json');
+    // (the spec reader normalizes a user chart to "preset": null, which the page reads again)
+    writeFileSync(spec, JSON.stringify({ version: 1, kind: 'weft-knit', wales: 12, courses: 8, chart: { rows: ['pkkkkp', 'pkkkkp', 'pRRRRp', 'pkkkkp'] } }));
+    const out = join(dir, 'shot.png');
+    const { stdout } = await run(process.execPath, [BIN, 'render', spec, '--out', out, '--width', '240', '--height', '180'], { timeout: 170_000 });
+    expect(JSON.parse(stdout).loops).toBe(96);
+    const png = PNG.sync.read(readFileSync(out));
+    expect([png.width, png.height]).toEqual([240, 180]);
+  });
+
   test('bad input exits 2 with one error line', async () => {
     const dir = mkdtempSync(join(tmpdir(), 'yarnlab-render-'));
     const spec = join(dir, 'spec.json');
