@@ -9,8 +9,10 @@
  * passes its share to the two), and only the table entries of the cross's loops take it: every
  * loop that uses an entry (all crosses of the size, left and right, in every training fabric)
  * pools its moves there, averaged per pass, each step capped. The warp under the table and every
- * other loop stay as they are. After the passes it reports the least clearance (segment to
- * segment, the test's measure) and the interlacing and group-order errors, and writes the table.
+ * other loop stay as they are. Every 10 passes the interlacing is checked: a stretch that adds
+ * loops drawn through the wrong way (or group-order errors) is undone and the step halved. At the
+ * end it reports the least clearance (segment to segment, the test's measure) and the errors, and
+ * writes the best table it kept.
  *
  * Training fabrics: a lone n/n right cross and a lone n/n left cross between purl borders
  * (cable-6's frame), and the presets using that size (honeycomb 2/2, cable-6 3/3).
@@ -22,9 +24,9 @@
  * wrong way in each frame, see the test); 2/2 from the table relaxed on honeycomb alone by an
  * earlier search, `2 200 1.1` (honeycomb then counted once) then `2 150` (lone 0.09 → 0.96,
  * honeycomb 0.99 → 0.92); 3/3 as that earlier search left it (0.955); 4/4 from a table of an
- * earlier cut of this script (0.85), `4 200 1.2` then `4 150 1.1 2` (0.08 → 0.97). On 5/5 and 6/6 (0.05 and 0.01, the loops' own
- * legs nearly touching, 6/6 with 28 loops drawn through the wrong way) the first passes already
- * add interlacing errors, so nothing is kept.
+ * earlier cut of this script (0.85), `4 200 1.2` then `4 150 1.1 2` (0.08 → 0.97). On 5/5 and
+ * 6/6 (0.05 and 0.01: the loops' own legs nearly touch, and 6/6 has 28 loops drawn through the
+ * wrong way) the first passes already add interlacing errors, so nothing is kept.
  */
 import { readFileSync, writeFileSync } from 'node:fs';
 import { STITCH_LOOP_DEFAULTS } from '../src/fabric/weft-knit/stitch-loops';

@@ -66,9 +66,9 @@ describe('stitch presets: no yarn–yarn interpenetration beyond 10% of the core
   // KNOWN DEFECTS, issue 12 item 2, kept measuring (`it.fails` turns red the day one clears, and
   // then its marker goes): the 5/5 and 6/6 crosses have no relaxed table yet and come to 0.05 and
   // 0.01·D (the relaxation adds interlacing errors on them before it clears them); in the lone
-  // 1/1 cross the back loop of the cross course is drawn through the wrong way (its sinker to the
-  // front loop passes in front of the head it should pass behind: 4 loops of the 16-course frame);
-  // the 6/6 warp draws 28 loops through the wrong way.
+  // 1/1 cross the back loop of the cross course is drawn through the wrong way (its sinker toward
+  // the front loop stops short of the right leg of the loop it is drawn through, so it never passes
+  // behind it: 4 loops of the 16-course frame); the 6/6 warp draws 28 loops through the wrong way.
   it.fails.each(lone([5, 6]))('%s: centerlines ≥ 0.9·D apart', (name, rows) => clears(rows, name));
   it.fails.each(lone([1, 6]))('%s: every loop drawn through the right way, the front group in front', (_, rows) => interlaces(rows));
 
@@ -103,7 +103,7 @@ describe('stitch presets: no yarn–yarn interpenetration beyond 10% of the core
   it.fails.each([...lone([2, 3, 4]), honeycomb])('%s: the crossing loops keep their V', (_, rows) => keepsV(rows));
 
   // Charts whose wales turn from knit to purl inside ribbed courses (the rib-under-purl and
-  // rib-over-purl shapes, relaxed on these): double moss, a basketweave, double seed, and a
+  // rib-over-purl shapes, searched on these: scripts/search-stitch-shapes.ts): double moss, a basketweave, double seed, and a
   // 2 × 3 checkerboard; and seed's shape (the other kind above and below) in wider blocks.
   it.each([
     ['double moss', ['kkpp', 'kkpp', 'ppkk', 'ppkk']],
