@@ -29,7 +29,7 @@
  * wrong way) the first passes already add interlacing errors, so nothing is kept.
  */
 import { readFileSync, writeFileSync } from 'node:fs';
-import { STITCH_LOOP_DEFAULTS } from '../src/fabric/weft-knit/stitch-loops';
+import { STITCH_LOOP_DEFAULTS, crossTableEntry, crossTableRow } from '../src/fabric/weft-knit/stitch-loops';
 import { defaultWeftLoop } from '../src/fabric/weft-knit/weft-loop';
 import { CHART_PRESETS } from '../src/fabric/weft-knit/chart/chart-presets';
 import { basisFunctions, clampedUniformKnots, findSpanIn } from '../src/loops/nurbs';
@@ -63,15 +63,8 @@ const basis = new Float64Array(4);
 
 /** The table entry (its x; y and z follow) of control point i (1..7) of a loop, and the mirror sign; −1 when none. */
 function entryOf(f: Fabric, cell: number, i: number): [number, number] {
-  const t = f.topo;
-  const cross = t.crossCourse[cell];
-  if (cross < 0 || t.crossHalf[cell] !== n || i < 1 || i > 7) return [-1, 0];
-  const slot = Math.floor(cell / f.wales) - cross + 3;
-  if (slot < 0 || slot >= 6) return [-1, 0];
-  const dir = t.crossTravel[cell] * t.crossLayer[cell] > 0 ? 1 : -1;
-  const col = dir > 0 ? t.crossColumn[cell] : n - 1 - t.crossColumn[cell];
-  const base = ((slot * 2 + (t.crossLayer[cell] > 0 ? 0 : 1)) * n + col) * 24;
-  return [base + 3 * (dir > 0 ? i : 8 - i), dir];
+  const row = f.topo.crossHalf[cell] === n && i >= 1 && i <= 7 ? crossTableRow(f.topo, cell, Math.floor(cell / f.wales)) : null;
+  return row === null ? [-1, 0] : [crossTableEntry(row, i), row.dir];
 }
 
 function measure(): { min: number; errors: number; where: string } {

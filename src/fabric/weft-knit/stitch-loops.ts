@@ -252,18 +252,13 @@ function writeLoop(out: Float64Array, o: number, topo: KnitTopology, cell: numbe
     const column = k - (c >= cross ? topo.crossTravel[cell] : 0); // the needle the stack stood on below the cross
     const step = (column & 1 ? 0.5 : -0.5) * options.cable.stagger * d;
     warpCable(out, o0, P, s, cross * h, loop, topo.crossTravel[cell] * w, c >= cross ? topo.crossTravel[cell] * w : 0, topo.crossLayer[cell] * d, step, options.cable);
-    const half = topo.crossHalf[cell];
-    const table = options.cable.offsets[half];
-    const slot = c - cross + 3;
-    if (table !== undefined && slot >= 0 && slot < 6) {
-      // Mirrored (x and the order of the points) for a cross whose front group moves left.
-      const dir = topo.crossTravel[cell] * topo.crossLayer[cell] > 0 ? 1 : -1;
-      const col = dir > 0 ? topo.crossColumn[cell] : half - 1 - topo.crossColumn[cell];
-      const t = ((slot * 2 + (topo.crossLayer[cell] > 0 ? 0 : 1)) * half + col) * 24;
+    const table = options.cable.offsets[topo.crossHalf[cell]];
+    const row = crossTableRow(topo, cell, c);
+    if (table !== undefined && row !== null) {
       // (P1 is settled with the neighbour afterwards: its entry is not used.)
       for (let i = 1, q = o0 + 3; i < 8; i++, q += 3) {
-        const e = t + 3 * (dir > 0 ? i : 8 - i);
-        out[q] += dir * table[e] * w;
+        const e = crossTableEntry(row, i);
+        out[q] += row.dir * table[e] * w;
         out[q + 1] += table[e + 1] * h;
         out[q + 2] += table[e + 2] * d;
       }
@@ -271,6 +266,29 @@ function writeLoop(out: Float64Array, o: number, topo: KnitTopology, cell: numbe
     return WARPED;
   }
   return P[1][0] === SHAPE_P[1][0] && P[7][0] === SHAPE_P[7][0] ? STANDARD : 0;
+}
+
+/** A cable stack loop's row in its cross's offsets table (see CableShape.offsets), and the mirror sign. */
+export interface CrossTableRow {
+  /** index of the row's first number (P1's x). */
+  base: number;
+  /** +1 for a cross whose front group moves right; −1 mirrored (x and the order of the points). */
+  dir: number;
+}
+
+/** The table row of the stack loop at `cell` in course `c`, or null when the table holds no row for it (beyond courses −3 … +2). */
+export function crossTableRow(topo: KnitTopology, cell: number, c: number): CrossTableRow | null {
+  const slot = c - topo.crossCourse[cell] + 3;
+  if (topo.crossCourse[cell] < 0 || slot < 0 || slot >= 6) return null;
+  const half = topo.crossHalf[cell];
+  const dir = topo.crossTravel[cell] * topo.crossLayer[cell] > 0 ? 1 : -1;
+  const col = dir > 0 ? topo.crossColumn[cell] : half - 1 - topo.crossColumn[cell];
+  return { base: ((slot * 2 + (topo.crossLayer[cell] > 0 ? 0 : 1)) * half + col) * 24, dir };
+}
+
+/** The entry (its x; y and z follow) of control point P(i + 1) in a table row. */
+export function crossTableEntry(row: CrossTableRow, i: number): number {
+  return row.base + 3 * (row.dir > 0 ? i : 8 - i);
 }
 
 /** writeLoop's answer: the loop's sinker ends sit at the standard x (the shared P1 stays on the wale boundary). */
