@@ -38,31 +38,33 @@ function cloneJson(value: unknown): unknown {
 type Segment = string | number;
 
 /** `yarns[0].model` → ['yarns', 0, 'model']; a bracket is always an array index. */
-function parseKey(key: string, assignment: string): Segment[] {
-  if (key.length > MAX_KEY_LENGTH) throw new SpecError('', `--set key ${quoteUserText(key)} is longer than ${MAX_KEY_LENGTH} characters.`);
+function parseKey(key: string, assignment: string, label: string): Segment[] {
+  if (key.length > MAX_KEY_LENGTH) throw new SpecError('', `${label} key ${quoteUserText(key)} is longer than ${MAX_KEY_LENGTH} characters.`);
   const segments: Segment[] = [];
   const re = /([^.[\]]+)|\[(\d+)\]|(\.)/y;
   let expectName = true;
-  if (/^\.|\.$|\.\.|\.\[/.test(key)) throw new SpecError('', `--set ${quoteUserText(assignment)}: a name is missing between the dots of the key.`);
+  if (/^\.|\.$|\.\.|\.\[/.test(key)) throw new SpecError('', `${label} ${quoteUserText(assignment)}: a name is missing between the dots of the key.`);
   for (let i = 0; i < key.length; ) {
     re.lastIndex = i;
     const m = re.exec(key);
-    if (!m) throw new SpecError('', `--set ${quoteUserText(assignment)}: the key must be a path like yarns[0].model (names joined by ".", indices in [ ]).`);
+    if (!m) throw new SpecError('', `${label} ${quoteUserText(assignment)}: the key must be a path like yarns[0].model (names joined by ".", indices in [ ]).`);
     if (m[1] !== undefined) {
-      if (!expectName) throw new SpecError('', `--set ${quoteUserText(assignment)}: put a "." between a name and what follows "]".`);
+      if (!expectName) throw new SpecError('', `${label} ${quoteUserText(assignment)}: put a "." between a name and what follows "]".`);
       segments.push(m[1].trim());
       expectName = false;
     } else if (m[2] !== undefined) {
-      if (m[2].length > 9) throw new SpecError('', `--set ${quoteUserText(key)}: index ${quoteUserText(m[2], 12)} is far past the end of any array in a spec.`);
+      if (m[2].length > 9) throw new SpecError('', `${label} ${quoteUserText(key)}: index ${quoteUserText(m[2], 12)} is far past the end of any array in a spec.`);
       segments.push(Number(m[2]));
       expectName = false;
     } else expectName = true;
     i = re.lastIndex;
   }
-  if (segments.length === 0 || segments.some((s) => s === '')) throw new SpecError('', `--set needs key=value, got ${quoteUserText(assignment)}.`);
-  if (segments.length > MAX_KEY_SEGMENTS) throw new SpecError('', `--set ${quoteUserText(key)}: a spec nests at most ${MAX_SPEC_DEPTH} levels.`);
+  if (segments.length === 0 || segments.some((s) => s === '')) {
+    throw new SpecError('', label === '--set' ? `--set needs key=value, got ${quoteUserText(assignment)}.` : `${label} needs a path like yarns[0].color, got ${quoteUserText(assignment)}.`);
+  }
+  if (segments.length > MAX_KEY_SEGMENTS) throw new SpecError('', `${label} ${quoteUserText(key)}: a spec nests at most ${MAX_SPEC_DEPTH} levels.`);
   for (const s of segments) {
-    if (typeof s === 'string' && FORBIDDEN.has(s)) throw new SpecError('', `--set ${quoteUserText(key)}: "${s}" is not a spec key.`);
+    if (typeof s === 'string' && FORBIDDEN.has(s)) throw new SpecError('', `${label} ${quoteUserText(key)}: "${s}" is not a spec key.`);
   }
   return segments;
 }
@@ -96,8 +98,6 @@ export function applyOverrides(input: unknown, assignments: readonly string[]): 
 function applyInPlace(root: JsonObject, assignment: string): void {
   const eq = assignment.indexOf('=');
   if (eq <= 0) throw new SpecError('', `--set needs key=value, got ${quoteUserText(assignment)}.`);
-  const key = assignment.slice(0, eq).trim();
-  const segments = parseKey(key, assignment);
   const text = assignment.slice(eq + 1);
   let value: unknown;
   try {
@@ -105,7 +105,26 @@ function applyInPlace(root: JsonObject, assignment: string): void {
   } catch {
     value = text;
   }
+  setInPlace(root, assignment.slice(0, eq).trim(), value, assignment, '--set');
+}
+
+/**
+ * `value` at the JSON path `key` of a copy of the spec document `input` (the embed's
+ * `yarnlab:set` message): the paths, checks and refusals of applyOverride, with its messages
+ * naming `label` (e.g. "yarnlab:set") instead of --set. The input is never changed.
+ */
+export function setSpecValue(input: unknown, key: string, value: unknown, label: string): JsonObject {
+  if (!isObject(input)) throw new SpecError('', `the spec must be a JSON object, got ${describeValue(input)}.`);
+  checkSpecDepth(input);
+  const root = cloneJson(input) as JsonObject;
+  setInPlace(root, key.trim(), value, key, label);
+  return root;
+}
+
+function setInPlace(root: JsonObject, key: string, value: unknown, assignment: string, label: string): void {
+  const segments = parseKey(key, assignment, label);
   checkSpecDepth(value, pathOf(segments), segments.length);
+  value = cloneJson(value);
   let node: unknown = root;
   for (let i = 0; i < segments.length; i++) {
     let segment = segments[i];
@@ -114,14 +133,14 @@ function applyInPlace(root: JsonObject, assignment: string): void {
     const last = i === segments.length - 1;
     let next: unknown;
     if (Array.isArray(node)) {
-      if (typeof segment !== 'number') throw new SpecError(here, `--set ${quoteUserText(key)}: ${pathOf(segments.slice(0, i))} is an array; index it like [0].`);
+      if (typeof segment !== 'number') throw new SpecError(here, `${label} ${quoteUserText(key)}: ${pathOf(segments.slice(0, i))} is an array; index it like [0].`);
       if (segment > node.length) {
-        throw new SpecError(here, `--set ${quoteUserText(key)}: ${here} is past the end of ${pathOf(segments.slice(0, i))} (${node.length} ${node.length === 1 ? 'entry' : 'entries'}); use an index up to ${node.length}.`);
+        throw new SpecError(here, `${label} ${quoteUserText(key)}: ${here} is past the end of ${pathOf(segments.slice(0, i))} (${node.length} ${node.length === 1 ? 'entry' : 'entries'}); use an index up to ${node.length}.`);
       }
       next = node[segment];
     } else {
       const container = node as JsonObject;
-      if (typeof segment === 'number') throw new SpecError(here, `--set ${quoteUserText(key)}: ${pathOf(segments.slice(0, i)) || 'the spec'} is an object, not an array.`);
+      if (typeof segment === 'number') throw new SpecError(here, `${label} ${quoteUserText(key)}: ${pathOf(segments.slice(0, i)) || 'the spec'} is an object, not an array.`);
       next = Object.hasOwn(container, segment) ? container[segment] : undefined;
     }
     if (last) {
@@ -134,7 +153,7 @@ function applyInPlace(root: JsonObject, assignment: string): void {
       (node as Record<string | number, unknown>)[segment] = next;
     }
     if (typeof next !== 'object' || next === null) {
-      throw new SpecError(here, `--set ${quoteUserText(key)}: ${here} is ${describeValue(next)}, not an object or array.`);
+      throw new SpecError(here, `${label} ${quoteUserText(key)}: ${here} is ${describeValue(next)}, not an object or array.`);
     }
     node = next;
   }
