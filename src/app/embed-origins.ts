@@ -8,6 +8,8 @@ export interface OriginPolicy {
   allows(origin: string): boolean;
   /** entries of `?origins=` that are not origins (left out, for a console warning). */
   ignored: string[];
+  /** targetOrigins for an event the viewer sends unasked (to the page around it): the allowed ones, or "*". */
+  targets: string[];
 }
 
 export function originPolicy(ownOrigin: string, param: string | null): OriginPolicy {
@@ -25,7 +27,8 @@ export function originPolicy(ownOrigin: string, param: string | null): OriginPol
   }
   // An opaque origin ("null": a file: page, a sandboxed frame) is never "the same" as another one.
   const own = ownOrigin === 'null' ? null : ownOrigin;
-  return { allows: (origin) => any || (origin !== 'null' && (origin === own || listed.has(origin))), ignored };
+  const targets = any ? ['*'] : [...new Set([...(own === null ? [] : [own]), ...listed])];
+  return { allows: (origin) => any || (origin !== 'null' && (origin === own || listed.has(origin))), ignored, targets };
 }
 
 function originOf(entry: string): string | null {

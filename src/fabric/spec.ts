@@ -19,11 +19,11 @@ const PLIES = { min: 2, max: 8, fallback: 3 } as const;
 const MESH_KEYS = ['samplesPerLoop', 'radialSegments'] as const;
 const RENDER_KEYS = ['view', 'lighting', 'background', 'fuzz'] as const;
 const MODELS: readonly YarnModel[] = ['tube', 'ribbon', 'grooved-ribbon', 'plied'];
-const VIEWS: readonly ViewName[] = ['front', 'back', 'side', 'iso'];
-const LIGHTINGS: readonly LightingPreset[] = ['none', 'ambient', 'directional', 'vsm'];
+export const VIEWS: readonly ViewName[] = ['front', 'back', 'side', 'iso'];
+export const LIGHTINGS: readonly LightingPreset[] = ['none', 'ambient', 'directional', 'vsm'];
 const FUZZ_RENDERINGS: readonly FuzzRendering[] = ['soft', 'cutout'];
 const REPLICATE: readonly ReplicateMode[] = ['auto', 'never', 'always'];
-const HEX_COLOR = /^#[0-9a-fA-F]{6}$/;
+export const HEX_COLOR = /^#[0-9a-fA-F]{6}$/;
 
 /** Fuzz width relative to the core diameter when the appearance does not say (it always does). */
 export const DEFAULT_FUZZ_RATIO = 0.6;

@@ -13,7 +13,7 @@ import { FabricScene } from './fabric-scene';
 import type { AppearanceResolver, FabricGeometryInfo, YarnLook } from './fabric-scene';
 import { applyLighting, createLightRig, shadowMapTypeFor } from './lights';
 import type { LightRig } from './lights';
-import { createControls, createRenderer } from './renderer';
+import { RENDERER_DEFAULTS, createControls, createRenderer } from './renderer';
 import { applyView, fitView, framingBounds } from './views';
 
 /** Lighting "none" is the unlit Fig. 9a material; the fuzz key picks soft or cut-out fuzz. */
@@ -34,6 +34,9 @@ export class FabricViewer {
   private readonly resizeObserver: ResizeObserver | null = null;
   /** the user turned, panned or zoomed the camera since the view was last fitted: a resize keeps their camera. */
   private moved = false;
+  /** the auto-rotate frame loop's request, 0 when it is off. */
+  private spin = 0;
+  private disposed = false;
   /** told when the camera leaves its fitted view (true) or is fitted again (false). */
   onCameraMoved: ((moved: boolean) => void) | null = null;
   /** frames drawn so far (tests and the page API can tell a new frame happened). */
@@ -57,6 +60,7 @@ export class FabricViewer {
     // a double click puts the fitted view back (the embed has no panel to pick a view with)
     canvas.addEventListener('dblclick', () => this.resetView());
     this.resize();
+    this.followPixelRatio();
     if (typeof ResizeObserver !== 'undefined') {
       this.resizeObserver = new ResizeObserver(() => this.fitToSize());
       this.resizeObserver.observe(canvas);
@@ -64,7 +68,8 @@ export class FabricViewer {
   }
 
   /**
-   * After the canvas may have changed size: the drawing buffer follows it and, unless the user
+   * After the canvas may have changed size (or the device pixel ratio: a page zoom, another
+   * screen): the drawing buffer follows it and, unless the user
    * has moved the camera, the fabric is framed again for the new aspect (narrowing the window
    * used to crop it).
    */
@@ -73,6 +78,24 @@ export class FabricViewer {
     const fabric = this.fabricScene.current;
     if (!this.moved && fabric && this.renderSpec) this.applyRenderSpec(this.renderSpec, fabric);
     else this.requestRender();
+  }
+
+  /**
+   * The drawing buffer follows the device pixel ratio when it changes (the window moved to another
+   * screen, the page zoomed): a media query on the current ratio fires once when it stops matching.
+   */
+  private followPixelRatio(): void {
+    if (typeof matchMedia !== 'function') return;
+    const ratio = globalThis.devicePixelRatio || 1;
+    matchMedia(`(resolution: ${ratio}dppx)`).addEventListener(
+      'change',
+      () => {
+        if (this.disposed) return;
+        this.fitToSize();
+        this.followPixelRatio();
+      },
+      { once: true },
+    );
   }
 
   /** The fitted view of the current render settings, whatever the user did with the camera. */
@@ -91,12 +114,14 @@ export class FabricViewer {
     return this.fabricScene.current;
   }
 
-  /** Matches the drawing buffer to the canvas's CSS size; true when it changed. */
+  /** Matches the drawing buffer to the canvas's CSS size and the device pixel ratio; true when it changed. */
   resize(): boolean {
     const w = Math.max(1, Math.round(this.canvas.clientWidth || this.canvas.width));
     const h = Math.max(1, Math.round(this.canvas.clientHeight || this.canvas.height));
     const size = this.renderer.getSize(new Vector2());
-    if (size.x === w && size.y === h) return false;
+    const ratio = Math.min(globalThis.devicePixelRatio || 1, RENDERER_DEFAULTS.maxPixelRatio);
+    if (size.x === w && size.y === h && ratio === this.renderer.getPixelRatio()) return false;
+    this.renderer.setPixelRatio(ratio);
     this.renderer.setSize(w, h, false);
     this.camera.aspect = w / h;
     this.camera.updateProjectionMatrix();
@@ -178,11 +203,80 @@ export class FabricViewer {
     return [...types].sort();
   }
 
+  /** Whether the user can turn, pan and zoom the camera (the embed's `controls` parameter). */
+  setControlsEnabled(enabled: boolean): void {
+    this.controls.enabled = enabled;
+  }
+
+  /**
+   * Turns the camera slowly round the fabric (OrbitControls' auto-rotate, 30 s a turn) in a frame
+   * loop while on; off stops the loop, so an idle viewer draws nothing.
+   */
+  setAutoRotate(on: boolean): void {
+    this.controls.autoRotate = on;
+    if (on && this.spin === 0) {
+      let last = 0;
+      const step = (time: number): void => {
+        this.controls.update(last === 0 ? 0 : (time - last) / 1000);
+        last = time;
+        this.spin = requestAnimationFrame(step);
+      };
+      this.spin = requestAnimationFrame(step);
+    } else if (!on && this.spin !== 0) {
+      cancelAnimationFrame(this.spin);
+      this.spin = 0;
+    }
+  }
+
+  /**
+   * A PNG data URL of the view, `width` × `height` device pixels (default: the canvas's drawing
+   * buffer; one side given, the other follows the canvas's aspect). A fitted view is fitted again
+   * for the shot's aspect; a view the user moved keeps its camera. Throws past the GPU's largest
+   * drawing buffer.
+   */
+  snapshot(width?: number, height?: number): { dataUrl: string; width: number; height: number } {
+    const buffer = this.renderer.getDrawingBufferSize(new Vector2());
+    const aspect = buffer.x / buffer.y;
+    const w = width ?? (height !== undefined ? Math.round(height * aspect) : buffer.x);
+    const h = height ?? (width !== undefined ? Math.round(width / aspect) : buffer.y);
+    if (w === buffer.x && h === buffer.y) {
+      this.renderNow();
+      return { dataUrl: this.canvas.toDataURL('image/png'), width: w, height: h };
+    }
+    const gl = this.renderer.getContext();
+    const most = Math.min(gl.getParameter(gl.MAX_RENDERBUFFER_SIZE) as number, ...(gl.getParameter(gl.MAX_VIEWPORT_DIMS) as Int32Array));
+    if (w > most || h > most) throw new Error(`This GPU draws at most ${most} pixels a side; ask for a smaller screenshot than ${w} × ${h}.`);
+    const css = this.renderer.getSize(new Vector2());
+    const ratio = this.renderer.getPixelRatio();
+    const camera = this.camera.clone();
+    const target = this.controls.target.clone();
+    const moved = this.moved;
+    this.renderer.setPixelRatio(1);
+    this.renderer.setSize(w, h, false);
+    this.camera.aspect = w / h;
+    this.camera.updateProjectionMatrix();
+    const fabric = this.fabricScene.current;
+    if (!moved && fabric && this.renderSpec) applyView(this.camera, fitView(framingBounds(fabric), this.renderSpec.view, this.camera.aspect));
+    try {
+      this.renderNow();
+      return { dataUrl: this.canvas.toDataURL('image/png'), width: w, height: h };
+    } finally {
+      this.renderer.setPixelRatio(ratio);
+      this.renderer.setSize(css.x, css.y, false);
+      this.camera.copy(camera);
+      this.controls.target.copy(target);
+      this.controls.update();
+      this.renderNow();
+    }
+  }
+
   get currentRenderSpec(): RenderSpec | null {
     return this.renderSpec;
   }
 
   dispose(): void {
+    this.disposed = true;
+    this.setAutoRotate(false);
     this.resizeObserver?.disconnect();
     this.controls.dispose();
     this.fabricScene.dispose();

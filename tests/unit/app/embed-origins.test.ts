@@ -24,3 +24,11 @@ describe('originPolicy: which pages may post to the embedded viewer', () => {
     expect(originPolicy('null', null).allows('null')).toBe(false);
   });
 });
+
+describe('originPolicy.targets: where the viewer sends the events nobody asked for', () => {
+  it('to its own origin and the listed ones, or to any page with "*"', () => {
+    expect(originPolicy('https://yarnlab.example', 'https://shop.example,https://shop.example/x').targets).toEqual(['https://yarnlab.example', 'https://shop.example']);
+    expect(originPolicy('https://yarnlab.example', '*').targets).toEqual(['*']);
+    expect(originPolicy('null', null).targets).toEqual([]);
+  });
+});
