@@ -5,7 +5,8 @@ import { buildFabric } from '../image/registered-build';
 import type { BuiltFabric } from '../fabric/built-fabric';
 import { MAX_DUMP_POINTS, centerlineChains, centerlineDumpPoints } from '../fabric/centerline-dump';
 import { objChunks } from '../fabric/obj-export';
-import { ExportLimitError, glbBytes } from '../fabric/glb-export';
+import { ExportLimitError, glbBytes, glbVertices } from '../fabric/glb-export';
+import { encodePng } from './png-encode';
 import { centerlineCsvChunks } from '../fabric/centerline-csv';
 import { readGuideBar } from '../fabric/warp-knit/guide-bar';
 import { lapsDump } from '../fabric/warp-knit/lapping';
@@ -19,7 +20,7 @@ import { loadSpecFile } from './load-spec';
 import { prepareOutputFile } from './output-path';
 
 const USAGE = `usage:
-  yarnlab build  <spec.json | draft.wif | pattern.png> [--set key=value]… [--stats] [--dump centerlines|interlacement|laps] [--out fabric.obj|fabric.glb|centerlines.csv]
+  yarnlab build  <spec.json | draft.wif | pattern.png> [--set key=value]… [--stats] [--dump centerlines|interlacement|laps] [--out fabric.obj|fabric.glb|centerlines.csv] [--instancing gpu|nodes]
   yarnlab maps   <photo.png|jpg> --out <dir> [--threshold 0-255] [--px-per-mm N | --tex N] [--angle DEG] [--crop x,y,w,h]
   yarnlab render <spec.json> --out shot.png [--set key=value]… [--width W --height H --view front|back|side|iso --lighting none|ambient|directional|vsm]
   yarnlab bench  [--json]`;
@@ -99,8 +100,13 @@ async function buildCommand(args: string[]): Promise<number> {
     stats: { type: 'boolean' },
     dump: { type: 'string' },
     out: { type: 'string' },
+    instancing: { type: 'string' },
   });
   const file = onePositional(positionals, 'spec file (spec.json, draft.wif or pattern.png)');
+  const instancing = values.instancing as string | undefined;
+  if (instancing !== undefined && instancing !== 'gpu' && instancing !== 'nodes') {
+    throw new UsageError(`--instancing ${quoteUserText(instancing)} is not a choice; use gpu (EXT_mesh_gpu_instancing, the default) or nodes (a node per copy).`);
+  }
   const dump = values.dump as string | undefined;
   if (dump !== undefined && !['centerlines', 'laps', 'interlacement'].includes(dump)) {
     throw new UsageError(`--dump ${quoteUserText(dump)} is not a dump; use centerlines, laps (warp knits) or interlacement (woven).`);
@@ -119,9 +125,11 @@ async function buildCommand(args: string[]): Promise<number> {
   }
   if (out !== undefined) await prepareOutputFile(out);
   const fabric = buildFabric(spec);
-  if (out !== undefined) checkOutSize(out, format, fabric);
+  const glb = { instancing: (instancing ?? 'gpu') as 'gpu' | 'nodes' };
+  if (instancing !== undefined && format !== 'glb') throw new UsageError('--instancing is for --out fabric.glb.');
+  if (out !== undefined) checkOutSize(out, format, fabric, glb.instancing);
   if (dump === 'centerlines') checkDumpSize(fabric);
-  if (out !== undefined) await writeOut(out, format, fabric);
+  if (out !== undefined) await writeOut(out, format, fabric, glb.instancing);
   if (dump === 'centerlines') await streamCenterlines(fabric);
   if (dump === 'laps' && spec.kind === 'warp-knit') process.stdout.write(JSON.stringify(lapsDump(spec.bars.map((b, i) => ({ name: b.name, movements: readGuideBar(i, b.name, b.chain, b.threading, 'bars', { cycles: spec.beds }).movements })), 'bars', spec.beds)) + '\n');
   if (values.stats || (dump === undefined && out === undefined)) {
@@ -138,22 +146,29 @@ function outFormat(out: string): OutFormat {
   return ext as OutFormat;
 }
 
-function checkOutSize(out: string, format: OutFormat | undefined, fabric: BuiltFabric): void {
+function checkOutSize(out: string, format: OutFormat | undefined, fabric: BuiltFabric, instancing: 'gpu' | 'nodes'): void {
   if (format === 'csv') {
     // the CSV writes centerline points, not meshes: the dump's limit
     const points = centerlineDumpPoints(fabric);
     if (points > MAX_DUMP_POINTS) throw new UsageError(`--out ${out}: the fabric has up to ${points.toLocaleString('en-US')} centerline points, over the ${MAX_DUMP_POINTS.toLocaleString('en-US')} a CSV export writes; lower wales, courses or mesh.samplesPerLoop.`);
+  } else if (format === 'glb') {
+    // a GLB with GPU instancing stores each replicated mesh once; with nodes viewers expand them
+    const vertices = glbVertices(fabric, instancing);
+    if (vertices > SPEC_LIMITS.maxVertices) {
+      const what = instancing === 'gpu' ? 'vertices' : 'vertices once its instances are expanded';
+      throw new UsageError(`--out ${out}: the fabric has ${vertices.toLocaleString('en-US')} ${what}, over the ${SPEC_LIMITS.maxVertices.toLocaleString('en-US')} a GLB export writes; lower wales or courses.`);
+    }
   } else if (fabric.stats.vertices > SPEC_LIMITS.maxVertices) {
-    // OBJ has no instancing and glTF viewers expand the shared meshes: the whole fabric counts.
-    throw new UsageError(`--out ${out}: the fabric has ${fabric.stats.vertices.toLocaleString('en-US')} vertices once its instances are expanded, over the ${SPEC_LIMITS.maxVertices.toLocaleString('en-US')} ${format === 'glb' ? 'a GLB' : 'an OBJ'} export writes; lower wales or courses.`);
+    // OBJ has no instancing: the whole fabric counts
+    throw new UsageError(`--out ${out}: the fabric has ${fabric.stats.vertices.toLocaleString('en-US')} vertices once its instances are expanded, over the ${SPEC_LIMITS.maxVertices.toLocaleString('en-US')} an OBJ export writes; lower wales or courses.`);
   }
 }
 
-async function writeOut(out: string, format: OutFormat | undefined, fabric: BuiltFabric): Promise<void> {
+async function writeOut(out: string, format: OutFormat | undefined, fabric: BuiltFabric, instancing: 'gpu' | 'nodes'): Promise<void> {
   const meanColorOf = (id: string) => appearanceById(id).meanColor;
   if (format === 'glb') {
     try {
-      await writeFile(out, await glbBytes(fabric, meanColorOf));
+      await writeFile(out, await glbBytes(fabric, { appearanceOf: appearanceById, encodePng, instancing }));
     } catch (err) {
       if (err instanceof ExportLimitError) throw new UsageError(`--out ${out}: ${err.message}`);
       throw err;

@@ -8,12 +8,12 @@
 import { open, stat, writeFile } from 'node:fs/promises';
 import { basename, join } from 'node:path';
 import { parseArgs } from 'node:util';
-import { PNG } from 'pngjs';
+import { encodePng } from './png-encode';
 import { quoteUserText } from '../math/user-text';
 import { analyzeYarnPhoto, type AnalyzeYarnPhotoOptions } from '../image/analyze-yarn-photo';
 import { decodePhotoFile } from '../image/decode-node';
 import { MAX_PHOTO_FILE_BYTES } from '../image/image-header';
-import type { RgbaImage, YarnMaps } from '../yarn/appearance';
+import type { YarnMaps } from '../yarn/appearance';
 import { UsageError, argsError } from './cli-error';
 import { prepareOutputFolder } from './output-path';
 
@@ -42,12 +42,6 @@ function parseCrop(text: string | undefined): AnalyzeYarnPhotoOptions['crop'] {
     throw new UsageError(`--crop must be x,y,width,height in photo pixels, got ${quoteUserText(text)}.`);
   }
   return { x: parts[0], y: parts[1], width: parts[2], height: parts[3] };
-}
-
-export function encodePng(img: RgbaImage): Buffer {
-  const png = new PNG({ width: img.width, height: img.height });
-  png.data = Buffer.from(img.data.buffer, img.data.byteOffset, img.data.byteLength);
-  return PNG.sync.write(png, { colorType: 6 });
 }
 
 async function readPhoto(file: string): Promise<Uint8Array> {

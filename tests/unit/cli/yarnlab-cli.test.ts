@@ -98,6 +98,8 @@ describe('yarnlab build', () => {
     [['build', specPath, '--set', 'wales=-3'], /^error: wales must be an integer 1–2000, got -3\.\n$/],
     [['build', join(dir, 'missing.json')], /^error: .*missing\.json does not exist\.\n$/],
     [['build', specPath, '--dump', 'laps'], /^error: --dump laps is for warp knits; this spec is a weft-knit/],
+    [['build', specPath, '--out', join(dir, 'x.glb'), '--instancing', 'instanced'], /^error: --instancing "instanced" is not a choice; use gpu \(EXT_mesh_gpu_instancing, the default\) or nodes \(a node per copy\)\.\n$/],
+    [['build', specPath, '--out', join(dir, 'x.obj'), '--instancing', 'nodes'], /^error: --instancing is for --out fabric\.glb\.\n$/],
     [['build', specPath, '--bogus'], /^error: build has no option "--bogus"; see yarnlab build --help\.\n$/],
     [['frobnicate'], /^error: unknown command "frobnicate"/],
   ])('rejects bad input with one error line and exit code 2: %j', async (args, pattern) => {
