@@ -6,6 +6,8 @@ import { printPhotoBench, runPhotoBench } from './photo-bench';
 import { printResponsivenessBench, runResponsivenessBench } from './responsiveness-bench';
 import { printWarpBench, runWarpBench } from './warp-bench';
 import { printWovenBench, runWovenBench } from './woven-bench';
+import { ensureBuiltPage } from '../src/cli/built-page';
+import { printBundleBench, runBundleBench } from './bundle-size';
 import { BENCH_POOL_LIMIT, plainSpec, runTable1, type LoopByLoopResult, type Table1Result } from './table1';
 import { PAPER_TABLE1, table1Markdown, table1MemoryLine, table1TargetLines } from './table1-format';
 
@@ -86,9 +88,10 @@ export async function runBench(options: { json: boolean; runs?: number }): Promi
   const warp = runWarpBench({ runs });
   const woven = runWovenBench({ runs });
   const responsiveness = await runResponsivenessBench();
+  const bundle = runBundleBench(await ensureBuiltPage((line) => process.stderr.write(line + '\n')));
   if (options.json) {
     const t1 = { ...table1, loopByLoopRuns: runs, markdown: table1Markdown(table1.rows), targets: table1TargetLines(table1.rows), memory: table1MemoryLine(table1.rows) };
-    process.stdout.write(JSON.stringify({ runs, machine: `${process.platform} ${process.arch}, node ${process.version}`, jersey: rows, table1: t1, photo, warp, woven, responsiveness }, null, 2) + '\n');
+    process.stdout.write(JSON.stringify({ runs, machine: `${process.platform} ${process.arch}, node ${process.version}`, jersey: rows, table1: t1, photo, warp, woven, responsiveness, bundle }, null, 2) + '\n');
   } else {
     printTable(rows, runs);
     printTable1(table1, runs);
@@ -96,6 +99,7 @@ export async function runBench(options: { json: boolean; runs?: number }): Promi
     printWarpBench(warp);
     printWovenBench(woven);
     printResponsivenessBench(responsiveness);
+    printBundleBench(bundle);
   }
   return rows;
 }
