@@ -1,5 +1,6 @@
 import { once } from 'node:events';
-import { open, writeFile } from 'node:fs/promises';
+import { open, readdir, stat, writeFile } from 'node:fs/promises';
+import { basename, join } from 'node:path';
 import { parseArgs, type ParseArgsConfig } from 'node:util';
 import { buildFabric } from '../image/registered-build';
 import type { BuiltFabric } from '../fabric/built-fabric';
@@ -17,12 +18,14 @@ import { PhotoError } from '../image/photo-error';
 import { interlacementDump, wovenCells } from '../fabric/woven/woven-cells';
 import { UsageError, argsError } from './cli-error';
 import { loadSpecFile } from './load-spec';
-import { prepareOutputFile } from './output-path';
+import { prepareOutputFile, prepareOutputFolder } from './output-path';
+import type { FabricSpec } from '../fabric/spec-types';
 
 const USAGE = `usage:
   yarnlab build  <spec.json | draft.wif | pattern.png> [--set key=value]… [--stats] [--dump centerlines|interlacement|laps] [--out fabric.obj|fabric.glb|centerlines.csv] [--instancing gpu|nodes]
   yarnlab maps   <photo.png|jpg> --out <dir> [--threshold 0-255] [--px-per-mm N | --tex N] [--angle DEG] [--crop x,y,w,h]
   yarnlab render <spec.json> --out shot.png [--set key=value]… [--width W --height H --view front|back|side|iso --lighting none|ambient|directional|vsm]
+  yarnlab render <spec.json | folder>… --out <folder> [--view front,iso,…] [same options]   (one PNG per spec and view, one browser)
   yarnlab bench  [--json]`;
 
 let watchingStdout = false;
@@ -218,6 +221,9 @@ async function streamCenterlines(fabric: BuiltFabric): Promise<void> {
   process.stdout.write(buffer + ']}\n');
 }
 
+/** Spec files a folder given to `render` holds: JSON specs and WIF drafts (pattern images are left to `build`). */
+const RENDERABLE = /\.(json|wif)$/i;
+
 async function renderCommand(args: string[]): Promise<number> {
   const { values, positionals } = parse('render', args, {
     set: { type: 'string', multiple: true },
@@ -227,23 +233,71 @@ async function renderCommand(args: string[]): Promise<number> {
     view: { type: 'string' },
     lighting: { type: 'string' },
   });
-  const file = onePositional(positionals, 'spec file (spec.json, draft.wif or pattern.png)');
+  if (positionals.length === 0) throw new UsageError('render needs a spec file (spec.json, draft.wif or pattern.png) or a folder of them.');
   const out = values.out as string | undefined;
-  if (!out || !/\.png$/i.test(out)) throw new UsageError('render needs --out shot.png.');
   const width = pixels(values.width as string | undefined, '--width', 1024);
   const height = pixels(values.height as string | undefined, '--height', 768);
   const overrides = [...((values.set as string[] | undefined) ?? [])];
-  const { document } = await loadSpecFile(file, overrides);
-  const doc = document as Record<string, unknown>;
-  const renderBlock = { ...((doc.render as Record<string, unknown> | undefined) ?? {}) };
-  if (values.view !== undefined) renderBlock.view = values.view;
-  if (values.lighting !== undefined) renderBlock.lighting = values.lighting;
-  const spec = parseSpec({ ...doc, render: renderBlock }, REGISTERED_APPEARANCES);
-  // checked (and its folder made) once the spec is known good, before the browser starts
-  await prepareOutputFile(out);
-  const { renderToPng } = await import('./render-command');
-  const stats = await renderToPng({ spec, out, width, height, log: (line) => process.stderr.write(line + '\n') });
-  process.stdout.write(JSON.stringify(stats) + '\n');
+  const views = values.view === undefined ? [undefined] : (values.view as string).split(',').map((v) => v.trim());
+  const files: string[] = [];
+  for (const input of positionals) {
+    if ((await stat(input).catch(() => null))?.isDirectory()) {
+      const inside = (await readdir(input)).filter((f) => RENDERABLE.test(f)).sort();
+      if (inside.length === 0) throw new UsageError(`${input} holds no spec files (.json or .wif).`);
+      files.push(...inside.map((f) => join(input, f)));
+    } else files.push(input);
+  }
+  // one image: --out shot.png as ever; several (files, a folder or views): --out is a folder
+  const batch = files.length > 1 || views.length > 1 || positionals.some((p) => files.indexOf(p) < 0);
+  if (!out) throw new UsageError(batch ? 'render of several specs or views needs --out <folder>.' : 'render needs --out shot.png.');
+  if (!batch && !/\.png$/i.test(out)) throw new UsageError('render needs --out shot.png.');
+  if (batch && /\.png$/i.test(out)) throw new UsageError(`render of several specs or views writes one PNG each: --out ${out} must be a folder.`);
+  // every spec is read and checked before the browser starts: a bad one stops the batch with its one sentence
+  const jobs: { spec: FabricSpec; out: string; file: string; view: string }[] = [];
+  for (const file of files) {
+    try {
+      const { document } = await loadSpecFile(file, overrides);
+      const doc = document as Record<string, unknown>;
+      for (const view of views) {
+        const renderBlock = { ...((doc.render as Record<string, unknown> | undefined) ?? {}) };
+        if (view !== undefined) renderBlock.view = view;
+        if (values.lighting !== undefined) renderBlock.lighting = values.lighting;
+        const spec = parseSpec({ ...doc, render: renderBlock }, REGISTERED_APPEARANCES);
+        const name = `${basename(file).replace(/\.[^.]+$/, '')}${views.length > 1 ? `-${spec.render.view}` : ''}.png`;
+        jobs.push({ spec, out: batch ? join(out, name) : out, file, view: spec.render.view });
+      }
+    } catch (err) {
+      // in a batch the sentence says which file it is about (a file's own messages may name it already)
+      const message = err instanceof Error ? err.message : '';
+      if (batch && (err instanceof SpecError || err instanceof UsageError) && !message.includes(file)) throw new UsageError(`${file}: ${message}`);
+      throw err;
+    }
+  }
+  const names = new Set<string>();
+  for (const job of jobs) {
+    if (names.has(job.out)) throw new UsageError(`two specs would both be written to ${job.out}; give them different file names.`);
+    names.add(job.out);
+  }
+  // checked (and its folder made) once the specs are known good, before the browser starts
+  if (batch) await prepareOutputFolder(out, '--out', 'the images');
+  else await prepareOutputFile(out);
+  const { renderBatch } = await import('./render-command');
+  const log = (line: string) => process.stderr.write(line + '\n');
+  await renderBatch({
+    jobs,
+    width,
+    height,
+    log,
+    onImage: (job, i, stats, ms) => {
+      const j = jobs[i];
+      if (!batch) {
+        process.stdout.write(JSON.stringify(stats) + '\n');
+        return;
+      }
+      log(`[${i + 1}/${jobs.length}] ${job.out} (${j.file}, ${j.view}) ${(ms / 1000).toFixed(1)} s`);
+      process.stdout.write(JSON.stringify({ file: job.out, spec: j.file, view: j.view, stats }) + '\n');
+    },
+  });
   return 0;
 }
 

@@ -81,9 +81,9 @@ export async function prepareOutputFile(path: string, flag = '--out'): Promise<v
 }
 
 /** An output folder: not a file, made with its parents, writable. */
-export async function prepareOutputFolder(folder: string, flag = '--out'): Promise<void> {
+export async function prepareOutputFolder(folder: string, flag = '--out', purpose = 'the maps'): Promise<void> {
   const kind = await kindOf(folder);
-  if (kind === 'file' || kind === 'other') throw new UsageError(`${flag} ${folder} is a file; give a folder for the maps.`);
+  if (kind === 'file' || kind === 'other') throw new UsageError(`${flag} ${folder} is a file; give a folder for ${purpose}.`);
   await ensureFolder(folder, flag);
   await probeWrite(join(folder, `.yarnlab-write-check-${process.pid}`), flag, folder, false);
 }

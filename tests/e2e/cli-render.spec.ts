@@ -1,5 +1,5 @@
 import { execFile } from 'node:child_process';
-import { mkdtempSync, readFileSync, writeFileSync } from 'node:fs';
+import { existsSync, mkdirSync, mkdtempSync, readFileSync, readdirSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { promisify } from 'node:util';
@@ -67,5 +67,51 @@ test.describe('yarnlab render (puppeteer-core + the built embed page)', () => {
     expect(err.stderr).toBe('error: wales must be an integer 1–2000, got 0.\n');
     const err2 = await run(process.execPath, [BIN, 'render', spec, '--out', join(dir, 'x.png'), '--view', 'top']).catch((e) => e);
     expect(err2.code).toBe(2);
+  });
+
+  test('batch: a folder and a file, two views, one browser; a progress line per image; the same spec gives the same bytes anywhere in a batch and alone', async () => {
+    test.setTimeout(240_000);
+    const dir = mkdtempSync(join(tmpdir(), 'yarnlab-batch-'));
+    const specs = join(dir, 'specs');
+    mkdirSync(specs);
+    const jersey = JSON.stringify({ version: 1, kind: 'weft-knit', wales: 6, courses: 5 });
+    writeFileSync(join(specs, 'a.json'), jersey);
+    writeFileSync(join(specs, 'b.json'), JSON.stringify({ version: 1, kind: 'weft-knit', wales: 8, courses: 5, chart: { preset: 'rib-1x1' } }));
+    writeFileSync(join(specs, 'notes.txt'), 'not a spec');
+    writeFileSync(join(dir, 'z.json'), jersey); // a copy of a, rendered last
+    const out = join(dir, 'shots');
+    const size = ['--width', '200', '--height', '150'];
+    const { stdout, stderr } = await run(process.execPath, [BIN, 'render', specs, join(dir, 'z.json'), '--out', out, '--view', 'front,side', ...size], { timeout: 230_000 });
+    const names = ['a-front.png', 'a-side.png', 'b-front.png', 'b-side.png', 'z-front.png', 'z-side.png'];
+    expect(readdirSync(out).sort()).toEqual(names);
+    const lines = stdout.trim().split('\n').map((l) => JSON.parse(l));
+    expect(lines.map((l) => [l.file, l.view, l.stats.loops])).toEqual(names.map((n, i) => [join(out, n), i % 2 ? 'side' : 'front', n.startsWith('b') ? 40 : 30]));
+    const progress = stderr.split('\n').filter((l) => l.startsWith('['));
+    expect(progress.map((l) => l.split(' ')[0])).toEqual(['[1/6]', '[2/6]', '[3/6]', '[4/6]', '[5/6]', '[6/6]']);
+    const bytes = (n: string) => readFileSync(join(out, n));
+    expect(bytes('z-front.png').equals(bytes('a-front.png'))).toBe(true);
+    expect(bytes('z-side.png').equals(bytes('a-side.png'))).toBe(true);
+    expect(bytes('a-side.png').equals(bytes('a-front.png'))).toBe(false);
+    // b alone, in a fresh browser, is the same picture as b after a in the batch
+    const alone = join(dir, 'b-alone.png');
+    await run(process.execPath, [BIN, 'render', join(specs, 'b.json'), '--out', alone, ...size], { timeout: 170_000 });
+    expect(readFileSync(alone).equals(bytes('b-front.png'))).toBe(true);
+  });
+
+  test('batch: a bad spec stops it before anything is rendered, with its one sentence; --out must be a folder', async () => {
+    const dir = mkdtempSync(join(tmpdir(), 'yarnlab-batch-'));
+    writeFileSync(join(dir, 'a.json'), JSON.stringify({ version: 1, kind: 'weft-knit', wales: 6, courses: 5 }));
+    writeFileSync(join(dir, 'b.json'), JSON.stringify({ version: 1, kind: 'weft-knit', wales: 6, courses: 5, render: { view: 'top' } }));
+    const out = join(dir, 'shots');
+    const err = await run(process.execPath, [BIN, 'render', dir, '--out', out]).catch((e) => e);
+    expect(err.code).toBe(2);
+    expect(err.stderr).toBe(`error: ${join(dir, 'b.json')}: render.view must be one of "front", "back", "side", "iso", got "top".\n`);
+    expect(existsSync(out)).toBe(false);
+    const err2 = await run(process.execPath, [BIN, 'render', join(dir, 'a.json'), '--view', 'front,iso', '--out', join(dir, 'x.png')]).catch((e) => e);
+    expect([err2.code, err2.stderr]).toEqual([2, `error: render of several specs or views writes one PNG each: --out ${join(dir, 'x.png')} must be a folder.\n`]);
+    const empty = join(dir, 'empty');
+    mkdirSync(empty);
+    const err3 = await run(process.execPath, [BIN, 'render', empty, '--out', out]).catch((e) => e);
+    expect([err3.code, err3.stderr]).toEqual([2, `error: ${empty} holds no spec files (.json or .wif).\n`]);
   });
 });
