@@ -79,9 +79,13 @@
     connectedCallback(): void {
       if (!this.shadowRoot) {
         const root = this.attachShadow({ mode: 'open' });
-        const style = document.createElement('style');
-        style.textContent = ':host { display: block; position: relative; width: 300px; height: 150px; } iframe { display: block; border: 0; width: 100%; height: 100%; }';
-        root.append(style);
+        const css = ':host { display: block; position: relative; width: 300px; height: 150px; } iframe { display: block; border: 0; width: 100%; height: 100%; }';
+        // a constructed style sheet: a page whose Content-Security-Policy refuses inline styles still takes it
+        if ('adoptedStyleSheets' in root && typeof CSSStyleSheet.prototype.replaceSync === 'function') {
+          const sheet = new CSSStyleSheet();
+          sheet.replaceSync(css);
+          root.adoptedStyleSheets = [sheet];
+        } else root.append(Object.assign(document.createElement('style'), { textContent: css }));
       }
       window.addEventListener('message', this.onMessage);
       this.openFrame();

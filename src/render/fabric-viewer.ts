@@ -37,6 +37,8 @@ export class FabricViewer {
   /** the auto-rotate frame loop's request, 0 when it is off. */
   private spin = 0;
   private disposed = false;
+  /** true between webglcontextlost and webglcontextrestored (nothing can be drawn). */
+  contextLost = false;
   /** told when the camera leaves its fitted view (true) or is fitted again (false). */
   onCameraMoved: ((moved: boolean) => void) | null = null;
   /** frames drawn so far (tests and the page API can tell a new frame happened). */
@@ -59,6 +61,15 @@ export class FabricViewer {
     });
     // a double click puts the fitted view back (the embed has no panel to pick a view with)
     canvas.addEventListener('dblclick', () => this.resetView());
+    // A lost WebGL context (the GPU reset, the browser reclaimed it) comes back with every buffer
+    // and texture uploaded again by three.js from the CPU copies the fabric keeps: draw the fabric
+    // again (shadow map included), as it was.
+    canvas.addEventListener('webglcontextlost', () => (this.contextLost = true));
+    canvas.addEventListener('webglcontextrestored', () => {
+      this.contextLost = false;
+      this.renderer.shadowMap.needsUpdate = true;
+      this.requestRender();
+    });
     this.resize();
     this.followPixelRatio();
     if (typeof ResizeObserver !== 'undefined') {
