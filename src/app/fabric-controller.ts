@@ -193,7 +193,7 @@ export class FabricController {
     this.check(gen);
     const stats = this.applySync(spec, live);
     this.viewer.renderNow();
-    await nextFrame();
+    await this.viewer.whenDrawn(); // the GPU has finished the frame: its pixels are on the canvas
     if (gen === this.generation) setPageState('ready');
     return stats;
   }
@@ -242,7 +242,7 @@ export class FabricController {
     built.spec = spec;
     this.show(spec, built, live, true);
     this.viewer.renderNow();
-    await nextFrame();
+    await this.viewer.whenDrawn(); // the GPU has finished the frame: its pixels are on the canvas
     if (gen === this.generation) setPageState('ready');
     return built.stats;
   }

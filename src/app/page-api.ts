@@ -58,6 +58,8 @@ export interface RenderInfo {
   frames: number;
   /** draw calls of the last frame (shadow pass, VSM blur and scene together). */
   drawCalls: number;
+  /** triangles the last frame's main pass drew, every instance and the fuzz pass counted (the shadow pass not). */
+  triangles: number;
   /** instanced meshes of the fabric (one instanced draw per tile patch and pass). */
   instancedMeshes: number;
   /** copies the instanced meshes draw, all together. */
@@ -88,6 +90,7 @@ export function installPageApi(controller: FabricController, viewer: FabricViewe
         programs: info.programs?.length ?? 0,
         frames: viewer.frames,
         drawCalls: viewer.drawCalls,
+        triangles: viewer.triangles,
         instancedMeshes: geometry.instancedMeshes,
         instances: geometry.instances,
         geometryBytes: geometry.bytes,

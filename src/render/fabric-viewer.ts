@@ -4,7 +4,7 @@
  * stay idle between screenshots.
  */
 import { Color, PerspectiveCamera, Scene, Vector2 } from 'three';
-import type { WebGLRenderer } from 'three';
+import type { InstancedMesh, Mesh, Object3D, WebGLRenderer } from 'three';
 import type { OrbitControls } from 'three/addons/controls/OrbitControls.js';
 import type { BuiltFabric } from '../fabric/built-fabric';
 import type { RenderSpec } from '../fabric/spec-types';
@@ -19,6 +19,18 @@ import { applyView, fitView, framingBounds } from './views';
 /** Lighting "none" is the unlit Fig. 9a material; the fuzz key picks soft or cut-out fuzz. */
 function lookOf(render: RenderSpec): YarnLook {
   return { unlit: render.lighting === 'none', fuzz: render.fuzz };
+}
+
+/** An onAfterRender that adds the triangles its mesh drew (its draw range or group, times its instances) to `viewer.triangles`. */
+function countTrianglesInto(viewer: { triangles: number }): Object3D['onAfterRender'] {
+  return function (this: Object3D, _renderer, _scene, _camera, geometry, _material, group) {
+    const index = geometry.index;
+    const total = index ? index.count : (geometry.getAttribute('position')?.count ?? 0);
+    const range = (group as unknown as { start: number; count: number } | null) ?? geometry.drawRange; // (a geometry group, typed as a Group)
+    const count = Math.max(0, Math.min(total, range.start + range.count) - range.start);
+    const mesh = this as InstancedMesh;
+    viewer.triangles += Math.floor(count / 3) * (mesh.isInstancedMesh ? mesh.count : 1);
+  };
 }
 
 export class FabricViewer {
@@ -45,6 +57,10 @@ export class FabricViewer {
   frames = 0;
   /** draw calls of the last frame: shadow pass, VSM blur passes and the scene. */
   drawCalls = 0;
+  /** triangles of the fabric the last frame's main pass drew (every instance; the shadow pass and the backdrop not counted). */
+  triangles = 0;
+  /** Each mesh's onAfterRender (called as a method of the mesh drawn, in the main pass only). */
+  private readonly countTriangles = countTrianglesInto(this);
 
   constructor(readonly canvas: HTMLCanvasElement, resolveAppearance: AppearanceResolver) {
     this.renderer = createRenderer(canvas);
@@ -188,9 +204,39 @@ export class FabricViewer {
       cancelAnimationFrame(this.frameRequested);
       this.frameRequested = 0;
     }
+    // every mesh of the fabric counts what it draws in the main pass (onAfterRender: the shadow pass calls
+    // onAfterShadow instead), so `triangles` is the main pass's, fuzz pass included
+    this.triangles = 0;
+    this.fabricScene.group.traverse((o) => {
+      if ((o as Mesh).isMesh && o.onAfterRender !== this.countTriangles) o.onAfterRender = this.countTriangles;
+    });
     this.renderer.render(this.scene, this.camera);
     this.drawCalls = this.renderer.info.render.calls;
     this.frames++;
+  }
+
+  /**
+   * Resolves once the GPU has finished every frame drawn so far and the next animation frame has
+   * come (so the compositor shows it): a WebGL2 fence, polled each animation frame, never a
+   * blocking read-back (a software renderer can take minutes over a huge fabric, and the tab
+   * stays responsive meanwhile). `load()` and data-state=ready wait on it, so a screenshot taken
+   * then shows the fabric, not the frame before it.
+   */
+  whenDrawn(): Promise<void> {
+    const gl = this.renderer.getContext() as WebGL2RenderingContext;
+    const fence = typeof gl.fenceSync === 'function' && !gl.isContextLost() ? gl.fenceSync(gl.SYNC_GPU_COMMANDS_COMPLETE, 0) : null;
+    if (fence) gl.flush();
+    return new Promise((resolve) => {
+      const poll = (): void => {
+        if (fence && !gl.isContextLost() && gl.getSyncParameter(fence, gl.SYNC_STATUS) !== gl.SIGNALED) {
+          requestAnimationFrame(poll);
+          return;
+        }
+        if (fence && !gl.isContextLost()) gl.deleteSync(fence);
+        requestAnimationFrame(() => resolve());
+      };
+      requestAnimationFrame(poll);
+    });
   }
 
   /** Meshes, instances and bytes of the fabric's geometry on the GPU. */

@@ -51,7 +51,7 @@ async function recordViolations(page: Page): Promise<() => Promise<string[]>> {
   const seen: string[] = [];
   await page.exposeFunction('reportViolation', (v: string) => seen.push(v));
   await page.addInitScript(() => {
-    addEventListener('securitypolicyviolation', (e) => (window as unknown as { reportViolation(v: string): void }).reportViolation(`${e.violatedDirective} ${e.blockedURI} ${location.href}`));
+    addEventListener('securitypolicyviolation', (e: SecurityPolicyViolationEvent) => (window as unknown as { reportViolation(v: string): void }).reportViolation(`${e.violatedDirective} ${e.blockedURI} ${location.href}`));
   });
   return async () => seen;
 }
@@ -114,4 +114,40 @@ test('<yarnlab-viewer> on a shop page whose policy refuses inline styles: no vio
   const box = await page.locator('yarnlab-viewer').boundingBox();
   expect([box?.width, box?.height]).toEqual([300, 150]);
   expect(await violations()).toEqual([]);
+});
+
+test('load() resolves, and data-state turns ready, only once the GPU has finished the frame (a fence, polled, not a blocking read-back)', async ({ page }) => {
+  test.setTimeout(90_000);
+  // the page's own WebGL calls, watched: every fence made, and the status each poll saw
+  await page.addInitScript(() => {
+    const log: string[] = ((window as unknown as { gpuLog: string[] }).gpuLog = []);
+    const proto = WebGL2RenderingContext.prototype;
+    const fenceSync = proto.fenceSync;
+    const getSyncParameter = proto.getSyncParameter;
+    const readPixels = proto.readPixels;
+    proto.fenceSync = function (...a) {
+      log.push('fence');
+      return fenceSync.apply(this, a);
+    };
+    proto.getSyncParameter = function (...a) {
+      const v = getSyncParameter.apply(this, a);
+      log.push(v === this.SIGNALED ? 'signaled' : 'pending');
+      return v;
+    };
+    proto.readPixels = function (this: WebGL2RenderingContext, ...a: unknown[]) {
+      log.push('readPixels');
+      return (readPixels as (...b: unknown[]) => void).apply(this, a);
+    } as typeof readPixels;
+  });
+  await page.goto(`${VIEWER}/embed.html?spec=${spec}`);
+  await ready(page);
+  const log = await page.evaluate(async () => {
+    const gpuLog = (window as unknown as { gpuLog: string[] }).gpuLog;
+    gpuLog.length = 0;
+    await window.yarnlab!.load({ version: 1, kind: 'weft-knit', wales: 40, courses: 40, replicate: 'never' });
+    return [...gpuLog, document.documentElement.dataset.state];
+  });
+  expect(log[0]).toBe('fence');
+  expect(log.filter((e) => e !== 'pending').slice(-2)).toEqual(['signaled', 'ready']);
+  expect(log).not.toContain('readPixels');
 });

@@ -118,3 +118,17 @@ test('replicated and loop-by-loop builds of one fabric render alike, and replaci
   expect(after.geometries).toBe(firstPlain!.geometries);
   expect(after.geometryBytes).toBe(firstPlain!.geometryBytes);
 });
+
+test('renderInfo().triangles: what the main pass drew, every instance counted, the fuzz pass too, the shadow pass not', async ({ page }) => {
+  await openPage(page, 'index.html');
+  await waitForState(page, 'ready');
+  const triangles = () => page.evaluate(() => window.yarnlab!.renderInfo().triangles);
+  for (const replicate of ['never', 'always'] as const) {
+    const { stats } = await loadSpec(page, jersey(30, replicate, { fuzz: 'cutout' }));
+    expect(await triangles(), replicate).toBe(stats!.triangles); // one pass, the whole fabric in view
+    await loadSpec(page, jersey(30, replicate, { fuzz: 'cutout', lighting: 'ambient' }));
+    expect(await triangles(), `${replicate}, no shadow pass`).toBe(stats!.triangles);
+    await loadSpec(page, jersey(30, replicate, { fuzz: 'soft' }));
+    expect(await triangles(), `${replicate}, soft fuzz: the core pass and the fuzz pass`).toBe(2 * stats!.triangles);
+  }
+});
