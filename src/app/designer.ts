@@ -27,6 +27,8 @@ import type { PhotoProgress } from './photo-controller';
 import type { SampleInfo } from './photo-controller';
 import { installStageDrop } from './stage-drop';
 import { urlForSpec } from './url-spec';
+import { userMessage } from './page-state';
+import { EXPORT_FORMATS, type ExportFormat } from './export-formats';
 import { isWifFile } from './woven-files';
 
 const canvas = document.getElementById('viewport') as HTMLCanvasElement;
@@ -208,6 +210,39 @@ void photos.samples().then((list) => {
 });
 
 document.getElementById('reset-view')?.addEventListener('click', () => viewer.resetView());
+// (the form is never sent anywhere: Enter in a field must not reload the page)
+document.getElementById('controls')?.addEventListener('submit', (e) => e.preventDefault());
+installExportRow();
+
+/** The export row under the buttons: a format, the image width (PNG only), Export. */
+function installExportRow(): void {
+  const row = document.getElementById('export-row') as HTMLElement;
+  const format = document.getElementById('export-format') as HTMLSelectElement;
+  const width = document.getElementById('export-width') as HTMLInputElement;
+  const button = document.getElementById('export') as HTMLButtonElement;
+  for (const f of EXPORT_FORMATS) format.append(new Option(f.label, f.format));
+  const sync = () => (width.hidden = format.value !== 'png');
+  format.addEventListener('change', sync);
+  sync();
+  button.addEventListener('click', async () => {
+    const fabric = viewer.fabric;
+    if (!fabric) return;
+    button.disabled = true;
+    button.textContent = 'Exporting…';
+    const messageEl = document.getElementById('message') as HTMLElement;
+    try {
+      const { download, exportFabric } = await import('./export-fabric');
+      download(await exportFabric(format.value as ExportFormat, fabric, viewer, Number(width.value)));
+      if (messageEl.previousElementSibling === row) showPanelMessage(null); // an export's own message goes
+    } catch (error) {
+      showPanelMessage(userMessage(error));
+      row.after(messageEl); // under the row it is about
+    } finally {
+      button.disabled = false;
+      button.textContent = 'Export';
+    }
+  });
+}
 document.getElementById('copy-link')?.addEventListener('click', () => {
   const spec = controller.current;
   if (spec) void navigator.clipboard?.writeText(urlForSpec(spec));

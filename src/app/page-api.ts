@@ -40,6 +40,12 @@ export interface YarnlabPageApi {
   loadWif(draft: Blob | ArrayBuffer | ArrayBufferView | string, name?: string): Promise<DraftResult>;
   /** A pattern image (PNG, JPEG or WebP) woven by segment filling, plain in every region; resolves after the first frame. */
   loadPattern(image: Blob | ArrayBuffer | ArrayBufferView, name?: string): Promise<DraftResult>;
+  /**
+   * A PNG data URL of the view at `width` × `height` pixels (default the canvas; one side given,
+   * the other keeps its aspect), drawn in tiles of at most `tile` pixels a side when given (the
+   * GPU's limit otherwise).
+   */
+  screenshot(options?: { width?: number; height?: number; tile?: number }): Promise<string>;
 }
 
 export interface PhotoInfo {
@@ -108,6 +114,7 @@ export function installPageApi(controller: FabricController, viewer: FabricViewe
     },
     loadWif: (draft, name) => drafts.loadWif(draft, name),
     loadPattern: (image, name) => drafts.loadPattern(image, name),
+    screenshot: async (options = {}) => viewer.snapshot(options.width, options.height, options.tile ?? Infinity).dataUrl,
   };
   window.yarnlab = api;
   return api;

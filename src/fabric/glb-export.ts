@@ -16,8 +16,8 @@ export class ExportLimitError extends Error {
 export interface GlbOptions {
   /** the appearance a spec yarn names (its maps become the material's textures; its mean colour the flat fallback). */
   appearanceOf(id: string): YarnAppearance;
-  /** PNG bytes of an image (pngjs in Node, a canvas in the browser); without it the materials are flat colours. */
-  encodePng?: (image: RgbaImage) => Uint8Array;
+  /** PNG bytes of an image (pngjs in Node, a canvas in the browser, which answers later); without it the materials are flat colours. */
+  encodePng?: (image: RgbaImage) => Uint8Array | Promise<Uint8Array>;
   /**
    * "gpu" (default): a replicated yarn is one node whose copies are EXT_mesh_gpu_instancing
    * translations (three.js, Blender and <model-viewer> draw them; the file stays small). "nodes":
@@ -61,11 +61,16 @@ export async function glbBytes(fabric: BuiltFabric, options: GlbOptions): Promis
   doc.getRoot().setDefaultScene(doc.getRoot().listScenes()[0]);
   const gpu = instancing === 'gpu' && fabric.yarns.some((y) => (y.instances?.count ?? 1) > 1) ? doc.createExtension(EXTMeshGPUInstancing) : null;
   const textures = new Map<string, { color: Texture; normal: Texture; orm: Texture }>();
-  const texturesOf = (appearance: YarnAppearance, encode: (image: RgbaImage) => Uint8Array) => {
+  const encoding: Promise<void>[] = [];
+  const texturesOf = (appearance: YarnAppearance, encode: (image: RgbaImage) => Uint8Array | Promise<Uint8Array>) => {
     let t = textures.get(appearance.id);
     if (t === undefined) {
       const m = appearance.maps;
-      const png = (name: string, image: RgbaImage) => doc.createTexture(`${appearance.id}:${name}`).setMimeType('image/png').setImage(encode(image));
+      const png = (name: string, image: RgbaImage): Texture => {
+        const texture = doc.createTexture(`${appearance.id}:${name}`).setMimeType('image/png');
+        encoding.push(Promise.resolve(encode(image)).then((bytes) => void texture.setImage(bytes)));
+        return texture;
+      };
       t = {
         color: png('baseColor', packChannels(m.albedo, [[m.albedo, 0], [m.albedo, 1], [m.albedo, 2], [m.opacity, 0]])),
         normal: png('normal', m.normal),
@@ -128,6 +133,7 @@ export async function glbBytes(fabric: BuiltFabric, options: GlbOptions): Promis
       root.addChild(node);
     }
   });
+  await Promise.all(encoding);
   return new WebIO().registerExtensions([EXTMeshGPUInstancing]).writeBinary(doc); // WebIO: no file system needed, so fabric/ stays platform-neutral
 }
 

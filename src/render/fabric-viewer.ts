@@ -288,36 +288,53 @@ export class FabricViewer {
   /**
    * A PNG data URL of the view, `width` × `height` device pixels (default: the canvas's drawing
    * buffer; one side given, the other follows the canvas's aspect). A fitted view is fitted again
-   * for the shot's aspect; a view the user moved keeps its camera. Throws past the GPU's largest
-   * drawing buffer.
+   * for the shot's aspect; a view the user moved keeps its camera. A shot larger than the GPU's
+   * largest drawing buffer (or than `maxTile`) is drawn in tiles of one camera (setViewOffset)
+   * and put together on a 2D canvas.
    */
-  snapshot(width?: number, height?: number): { dataUrl: string; width: number; height: number } {
+  snapshot(width?: number, height?: number, maxTile = Infinity): { dataUrl: string; width: number; height: number } {
     const buffer = this.renderer.getDrawingBufferSize(new Vector2());
     const aspect = buffer.x / buffer.y;
     const w = width ?? (height !== undefined ? Math.round(height * aspect) : buffer.x);
     const h = height ?? (width !== undefined ? Math.round(width / aspect) : buffer.y);
-    if (w === buffer.x && h === buffer.y) {
+    if (w === buffer.x && h === buffer.y && w <= maxTile && h <= maxTile) {
       this.renderNow();
       return { dataUrl: this.canvas.toDataURL('image/png'), width: w, height: h };
     }
     const gl = this.renderer.getContext();
-    const most = Math.min(gl.getParameter(gl.MAX_RENDERBUFFER_SIZE) as number, ...(gl.getParameter(gl.MAX_VIEWPORT_DIMS) as Int32Array));
-    if (w > most || h > most) throw new Error(`This GPU draws at most ${most} pixels a side; ask for a smaller screenshot than ${w} × ${h}.`);
+    const most = Math.min(maxTile, gl.getParameter(gl.MAX_RENDERBUFFER_SIZE) as number, ...(gl.getParameter(gl.MAX_VIEWPORT_DIMS) as Int32Array));
     const css = this.renderer.getSize(new Vector2());
     const ratio = this.renderer.getPixelRatio();
     const camera = this.camera.clone();
     const target = this.controls.target.clone();
-    const moved = this.moved;
-    this.renderer.setPixelRatio(1);
-    this.renderer.setSize(w, h, false);
     this.camera.aspect = w / h;
     this.camera.updateProjectionMatrix();
     const fabric = this.fabricScene.current;
-    if (!moved && fabric && this.renderSpec) applyView(this.camera, fitView(framingBounds(fabric), this.renderSpec.view, this.camera.aspect));
+    if (!this.moved && fabric && this.renderSpec) applyView(this.camera, fitView(framingBounds(fabric), this.renderSpec.view, this.camera.aspect));
+    this.renderer.setPixelRatio(1);
     try {
-      this.renderNow();
-      return { dataUrl: this.canvas.toDataURL('image/png'), width: w, height: h };
+      if (w <= most && h <= most) {
+        this.renderer.setSize(w, h, false);
+        this.renderNow();
+        return { dataUrl: this.canvas.toDataURL('image/png'), width: w, height: h };
+      }
+      const sheet = document.createElement('canvas');
+      Object.assign(sheet, { width: w, height: h });
+      const ctx = sheet.getContext('2d');
+      if (!ctx) throw new Error('The browser gave no 2D canvas to put the screenshot together on.');
+      const tile = Math.min(most, 2048);
+      for (let y = 0; y < h; y += tile) {
+        for (let x = 0; x < w; x += tile) {
+          const tw = Math.min(tile, w - x), th = Math.min(tile, h - y);
+          this.renderer.setSize(tw, th, false);
+          this.camera.setViewOffset(w, h, x, y, tw, th);
+          this.renderNow();
+          ctx.drawImage(this.canvas, 0, 0, tw, th, x, y, tw, th);
+        }
+      }
+      return { dataUrl: sheet.toDataURL('image/png'), width: w, height: h };
     } finally {
+      this.camera.clearViewOffset();
       this.renderer.setPixelRatio(ratio);
       this.renderer.setSize(css.x, css.y, false);
       this.camera.copy(camera);

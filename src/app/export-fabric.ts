@@ -1,0 +1,86 @@
+/**
+ * The designer's exports of the fabric on screen (issue 13 item 5), the CLI's formats made in the
+ * browser: GLB (glb-export.ts: PBR maps as PNG, replicated tiles by EXT_mesh_gpu_instancing), OBJ,
+ * the yarn centerlines with their radius as JSON (`--dump centerlines`) or CSV, and a PNG of the
+ * view up to 4096 px wide (tiled where the GPU draws less). Each answers a file, or throws one
+ * sentence (a fabric over an export's limit).
+ */
+import { centerlineCsvChunks } from '../fabric/centerline-csv';
+import { MAX_DUMP_POINTS, centerlineDumpPoints, dumpCenterlines } from '../fabric/centerline-dump';
+import { ExportLimitError, glbBytes } from '../fabric/glb-export';
+import type { BuiltFabric } from '../fabric/built-fabric';
+import { objChunks } from '../fabric/obj-export';
+import { SPEC_LIMITS } from '../fabric/spec-limits';
+import { appearanceById } from '../image/appearance-registry';
+import type { RgbaImage } from '../yarn/appearance';
+import type { FabricViewer } from '../render/fabric-viewer';
+
+import { MAX_EXPORT_WIDTH, type ExportFormat } from './export-formats';
+
+export interface ExportedFile {
+  name: string;
+  blob: Blob;
+}
+
+const meanColorOf = (id: string) => appearanceById(id).meanColor;
+
+/** PNG bytes of an RGBA image through a 2D canvas (the browser's encoder). */
+async function canvasPng(image: RgbaImage): Promise<Uint8Array> {
+  const canvas = new OffscreenCanvas(image.width, image.height);
+  const ctx = canvas.getContext('2d') as OffscreenCanvasRenderingContext2D;
+  ctx.putImageData(new ImageData(new Uint8ClampedArray(image.data), image.width, image.height), 0, 0);
+  return new Uint8Array(await (await canvas.convertToBlob({ type: 'image/png' })).arrayBuffer());
+}
+
+function checkVertices(fabric: BuiltFabric, vertices: number, what: string): void {
+  if (vertices > SPEC_LIMITS.maxVertices) {
+    throw new Error(`The fabric has ${vertices.toLocaleString('en-US')} ${what}, over the ${SPEC_LIMITS.maxVertices.toLocaleString('en-US')} this export writes; lower wales or courses.`);
+  }
+}
+
+export async function exportFabric(format: ExportFormat, fabric: BuiltFabric, viewer: FabricViewer, pngWidth = 2048): Promise<ExportedFile> {
+  const { spec } = fabric;
+  const base = `yarnlab-${spec.kind}-${spec.wales}x${spec.courses}`;
+  switch (format) {
+    case 'glb':
+      try {
+        const bytes = await glbBytes(fabric, { appearanceOf: appearanceById, encodePng: canvasPng });
+        return { name: `${base}.glb`, blob: new Blob([bytes as Uint8Array<ArrayBuffer>], { type: 'model/gltf-binary' }) };
+      } catch (error) {
+        if (error instanceof ExportLimitError) throw new Error(`${error.message[0].toUpperCase()}${error.message.slice(1)}`, { cause: error });
+        throw error;
+      }
+    case 'obj':
+      checkVertices(fabric, fabric.stats.vertices, 'vertices once its instances are expanded');
+      return { name: `${base}.obj`, blob: new Blob([...objChunks(fabric)], { type: 'model/obj' }) };
+    case 'centerlines-json':
+    case 'centerlines-csv': {
+      const points = centerlineDumpPoints(fabric);
+      if (points > MAX_DUMP_POINTS) throw new Error(`The fabric has up to ${points.toLocaleString('en-US')} centerline points, over the ${MAX_DUMP_POINTS.toLocaleString('en-US')} an export writes; lower wales, courses or samples per loop.`);
+      if (format === 'centerlines-csv') return { name: `${base}-centerlines.csv`, blob: new Blob([...centerlineCsvChunks(fabric, meanColorOf)], { type: 'text/csv' }) };
+      return { name: `${base}-centerlines.json`, blob: new Blob([JSON.stringify(dumpCenterlines(fabric, meanColorOf))], { type: 'application/json' }) };
+    }
+    case 'png': {
+      if (!Number.isInteger(pngWidth) || pngWidth < 16 || pngWidth > MAX_EXPORT_WIDTH) throw new Error(`The image width must be a whole number of pixels, 16–${MAX_EXPORT_WIDTH}, got ${pngWidth}.`);
+      const { dataUrl } = viewer.snapshot(pngWidth);
+      return { name: `${base}-${spec.render.view}.png`, blob: dataUrlBlob(dataUrl) };
+    }
+  }
+}
+
+/** The bytes of a base64 data URL (no fetch: a page's connect-src may refuse data:). */
+function dataUrlBlob(dataUrl: string): Blob {
+  const [head, body] = dataUrl.split(',', 2);
+  const binary = atob(body);
+  return new Blob([Uint8Array.from(binary, (c) => c.charCodeAt(0))], { type: /^data:([^;,]+)/.exec(head)?.[1] ?? 'application/octet-stream' });
+}
+
+/** Offers the file to the user as a download. */
+export function download(file: ExportedFile): void {
+  const url = URL.createObjectURL(file.blob);
+  const a = Object.assign(document.createElement('a'), { href: url, download: file.name });
+  document.body.append(a);
+  a.click();
+  a.remove();
+  setTimeout(() => URL.revokeObjectURL(url), 60_000);
+}
