@@ -16,7 +16,8 @@ import type { FabricStats } from '../fabric/spec-types';
 import { WifError } from '../fabric/woven/wif/wif-sections';
 import { PatternError } from '../image/pattern-image';
 import { PhotoError } from '../image/photo-error';
-import { boot } from './boot';
+import { boot, showFirst } from './boot';
+import { ProjectControls, photoAppearancesOf } from './project-controls';
 import { BuildProgress } from './build-progress';
 import { installDropTarget, installPageDrop } from './file-drop';
 import { designerWords } from './designer-words';
@@ -26,9 +27,10 @@ import { PhotoPanel } from './photo-panel';
 import type { PhotoProgress } from './photo-controller';
 import type { SampleInfo } from './photo-controller';
 import { installStageDrop } from './stage-drop';
-import { urlForSpec } from './url-spec';
+import { specFromUrl, urlForSpec } from './url-spec';
 import { userMessage } from './page-state';
 import { EXPORT_FORMATS, type ExportFormat } from './export-formats';
+import { download } from './download';
 import { isWifFile } from './woven-files';
 
 const canvas = document.getElementById('viewport') as HTMLCanvasElement;
@@ -60,10 +62,12 @@ function showProgress(p: PhotoProgress | null): void {
 }
 
 let panelReady: Panel | null = null;
+let projectControls: ProjectControls | null = null;
 const booted = boot(
   canvas,
   {
     onSpec(spec, live) {
+      projectControls?.shown(spec, live);
       // a live edit whose build finished later in the worker also came from the panel
       if (!fromPanel && !live) panel.reflect(spec);
       else panel.reflectResolved(spec);
@@ -88,8 +92,11 @@ const booted = boot(
     onView: (view) => photoPanel.show(view),
   },
   { onDraft: (info) => panel.showDraft(info) },
+  { firstLoad: false },
 );
 const { controller, viewer, photos, drafts } = booted;
+// the page opens on the address's design, else the autosaved one (with its photo yarns), else the sample
+void ProjectControls.firstDesign(specFromUrl()).then((first) => showFirst(controller, first).catch(() => undefined));
 
 // the file readers show their errors in #message (the fabric stays): nothing to catch here
 const openWif = (file: File) => void drafts.loadWif(file, file.name).catch(() => undefined);
@@ -231,7 +238,7 @@ function installExportRow(): void {
     button.textContent = 'Exporting…';
     const messageEl = document.getElementById('message') as HTMLElement;
     try {
-      const { download, exportFabric } = await import('./export-fabric');
+      const { exportFabric } = await import('./export-fabric');
       download(await exportFabric(format.value as ExportFormat, fabric, viewer, Number(width.value)));
       if (messageEl.previousElementSibling === row) showPanelMessage(null); // an export's own message goes
     } catch (error) {
@@ -245,5 +252,19 @@ function installExportRow(): void {
 }
 document.getElementById('copy-link')?.addEventListener('click', () => {
   const spec = controller.current;
-  if (spec) void navigator.clipboard?.writeText(urlForSpec(spec));
+  if (!spec) return;
+  // a link carries the spec, not the maps of a photo of the user's: say so rather than send a link that fails
+  const own = photoAppearancesOf(spec);
+  if (own.length > 0) {
+    const names = own.map((a) => `“${a.label.replace(/^Photo:\s*/, '')}”`).join(', ');
+    showPanelMessage(`A link cannot carry your photo yarn ${names}; use Save… to keep the design in a project file, and send that instead.`);
+    return;
+  }
+  void navigator.clipboard?.writeText(urlForSpec(spec));
 });
+const projectRow = document.getElementById('project-row') as HTMLElement;
+projectControls = new ProjectControls(controller, projectRow, panelRoot, (message) => {
+  showPanelMessage(message);
+  if (message !== null) projectRow.after(document.getElementById('message') as HTMLElement);
+});
+if (controller.current) projectControls.shown(controller.current);

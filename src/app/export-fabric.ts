@@ -15,12 +15,8 @@ import { appearanceById } from '../image/appearance-registry';
 import type { RgbaImage } from '../yarn/appearance';
 import type { FabricViewer } from '../render/fabric-viewer';
 
+import type { ExportedFile } from './download';
 import { MAX_EXPORT_WIDTH, type ExportFormat } from './export-formats';
-
-export interface ExportedFile {
-  name: string;
-  blob: Blob;
-}
 
 const meanColorOf = (id: string) => appearanceById(id).meanColor;
 
@@ -73,14 +69,4 @@ function dataUrlBlob(dataUrl: string): Blob {
   const [head, body] = dataUrl.split(',', 2);
   const binary = atob(body);
   return new Blob([Uint8Array.from(binary, (c) => c.charCodeAt(0))], { type: /^data:([^;,]+)/.exec(head)?.[1] ?? 'application/octet-stream' });
-}
-
-/** Offers the file to the user as a download. */
-export function download(file: ExportedFile): void {
-  const url = URL.createObjectURL(file.blob);
-  const a = Object.assign(document.createElement('a'), { href: url, download: file.name });
-  document.body.append(a);
-  a.click();
-  a.remove();
-  setTimeout(() => URL.revokeObjectURL(url), 60_000);
 }
