@@ -9,7 +9,8 @@ import { centerlineCsvChunks } from '../fabric/centerline-csv';
 import { MAX_DUMP_POINTS, centerlineDumpPoints, dumpCenterlines } from '../fabric/centerline-dump';
 import { ExportLimitError, glbBytes } from '../fabric/glb-export';
 import type { BuiltFabric } from '../fabric/built-fabric';
-import { objChunks } from '../fabric/obj-export';
+import { mtlFiles, objChunks } from '../fabric/obj-export';
+import { strToU8, zipSync } from 'fflate';
 import { SPEC_LIMITS } from '../fabric/spec-limits';
 import { appearanceById } from '../image/appearance-registry';
 import type { RgbaImage } from '../yarn/appearance';
@@ -46,9 +47,13 @@ export async function exportFabric(format: ExportFormat, fabric: BuiltFabric, vi
         if (error instanceof ExportLimitError) throw new Error(`${error.message[0].toUpperCase()}${error.message.slice(1)}`, { cause: error });
         throw error;
       }
-    case 'obj':
+    case 'obj': {
+      // the OBJ, its material library and textures, in one zip (a page offers one download at a time)
       checkVertices(fabric, fabric.stats.vertices, 'vertices once its instances are expanded');
-      return { name: `${base}.obj`, blob: new Blob([...objChunks(fabric)], { type: 'model/obj' }) };
+      const files: Record<string, Uint8Array> = { [`${base}.obj`]: strToU8([...objChunks(fabric, 20000, `${base}.mtl`)].join('')) };
+      for (const f of mtlFiles(fabric, base, appearanceById)) files[f.name] = 'text' in f ? strToU8(f.text) : await canvasPng(f.image);
+      return { name: `${base}.obj.zip`, blob: new Blob([zipSync(files, { level: 6 }) as Uint8Array<ArrayBuffer>], { type: 'application/zip' }) };
+    }
     case 'centerlines-json':
     case 'centerlines-csv': {
       const points = centerlineDumpPoints(fabric);

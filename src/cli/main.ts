@@ -1,11 +1,11 @@
 import { once } from 'node:events';
 import { open, readdir, stat, writeFile } from 'node:fs/promises';
-import { basename, join } from 'node:path';
+import { basename, dirname, join } from 'node:path';
 import { parseArgs, type ParseArgsConfig } from 'node:util';
 import { buildFabric } from '../image/registered-build';
 import type { BuiltFabric } from '../fabric/built-fabric';
 import { MAX_DUMP_POINTS, centerlineChains, centerlineDumpPoints } from '../fabric/centerline-dump';
-import { objChunks } from '../fabric/obj-export';
+import { mtlFiles, objChunks } from '../fabric/obj-export';
 import { ExportLimitError, glbBytes, glbVertices } from '../fabric/glb-export';
 import { encodePng } from './png-encode';
 import { centerlineCsvChunks } from '../fabric/centerline-csv';
@@ -178,11 +178,16 @@ async function writeOut(out: string, format: OutFormat | undefined, fabric: Buil
     }
     return;
   }
+  // an OBJ comes with its material library and textures beside it (fabric.mtl, fabric-<yarn>-albedo.png, …)
+  const base = basename(out).replace(/\.obj$/i, '');
   const handle = await open(out, 'w');
   try {
-    for (const chunk of format === 'csv' ? centerlineCsvChunks(fabric, meanColorOf) : objChunks(fabric)) await handle.write(chunk);
+    for (const chunk of format === 'csv' ? centerlineCsvChunks(fabric, meanColorOf) : objChunks(fabric, 20000, `${base}.mtl`)) await handle.write(chunk);
   } finally {
     await handle.close();
+  }
+  if (format === 'obj') {
+    for (const file of mtlFiles(fabric, base, appearanceById)) await writeFile(join(dirname(out), file.name), 'text' in file ? file.text : encodePng(file.image));
   }
 }
 

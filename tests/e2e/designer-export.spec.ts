@@ -9,6 +9,7 @@ import { NodeIO } from '@gltf-transform/core';
 import { EXTMeshGPUInstancing } from '@gltf-transform/extensions';
 import { expect, test, type Page } from '@playwright/test';
 import { PNG } from 'pngjs';
+import { strFromU8, unzipSync } from 'fflate';
 import { loadSpec, openPage, waitForState } from './page-helpers';
 
 const SPEC = {
@@ -58,8 +59,21 @@ test('every export of the designer reads back as the fabric on screen', async ({
   expect([...materials]).toEqual(['wool']);
 
   const obj = await exportAs(page, 'obj');
-  expect(obj.name).toBe('yarnlab-weft-knit-24x24.obj');
-  expect(obj.bytes.toString('utf8').match(/^v /gm)?.length).toBe(stats!.vertices);
+  expect(obj.name).toBe('yarnlab-weft-knit-24x24.obj.zip');
+  const zip = unzipSync(new Uint8Array(obj.bytes));
+  expect(Object.keys(zip).sort()).toEqual([
+    'yarnlab-weft-knit-24x24-builtin-red-albedo.png',
+    'yarnlab-weft-knit-24x24-builtin-red-normal.png',
+    'yarnlab-weft-knit-24x24-builtin-red-opacity.png',
+    'yarnlab-weft-knit-24x24-builtin-red-roughness.png',
+    'yarnlab-weft-knit-24x24.mtl',
+    'yarnlab-weft-knit-24x24.obj',
+  ]);
+  const objText = strFromU8(zip['yarnlab-weft-knit-24x24.obj']);
+  expect(objText.match(/^v /gm)?.length).toBe(stats!.vertices);
+  expect(objText.split('\n')[1]).toBe('mtllib yarnlab-weft-knit-24x24.mtl');
+  expect(strFromU8(zip['yarnlab-weft-knit-24x24.mtl'])).toContain('newmtl wool\n');
+  expect(PNG.sync.read(Buffer.from(zip['yarnlab-weft-knit-24x24-builtin-red-albedo.png'])).width).toBeGreaterThan(16);
 
   const json = await exportAs(page, 'centerlines-json');
   const dump = JSON.parse(json.bytes.toString('utf8'));

@@ -1,6 +1,7 @@
 import { mkdtempSync, readFileSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
+import { PNG } from 'pngjs';
 import { describe, expect, it } from 'vitest';
 import { yarnlabProcess } from './run-yarnlab';
 import { buildFabric } from '../../../src/image/registered-build';
@@ -92,6 +93,22 @@ describe('yarnlab build', () => {
     expect(v).toBe((2 * (2 * 24 + 1) + TURN_SAMPLES) * 9);
     expect(f).toBe((2 * 2 * 24 + TURN_SAMPLES - 1) * 8 * 2);
     expect(text).toContain('o a\n');
+    // with its material library and textures beside it, as three's OBJ and MTL loaders read them
+    expect(text.split('\n')[1]).toBe('mtllib fabric.mtl');
+    expect(text).toContain('usemtl a\n');
+    const mtl = readFileSync(join(dir, 'fabric.mtl'), 'utf8');
+    const { MTLLoader } = await import('three/examples/jsm/loaders/MTLLoader.js');
+    const { OBJLoader } = await import('three/examples/jsm/loaders/OBJLoader.js');
+    const info = new MTLLoader().parse(mtl, '').materialsInfo as Record<string, Record<string, string>>;
+    expect(Object.keys(info)).toEqual(['a']);
+    for (const key of ['map_kd', 'map_d', 'map_bump']) {
+      const png = PNG.sync.read(readFileSync(join(dir, info.a[key])));
+      expect(png.width, key).toBeGreaterThan(8);
+    }
+    const object = new OBJLoader().parse(text);
+    const meshes = object.children as unknown as { material: { name: string }; geometry: { getAttribute(n: string): { count: number; getY(i: number): number } } }[];
+    expect(meshes.map((m) => m.material.name)).toEqual(['a']);
+    expect(meshes[0].geometry.getAttribute('position').count).toBe(f * 3); // (OBJLoader unindexes the faces)
   });
 
   it.each([

@@ -14,7 +14,10 @@ import { main } from '../../../src/cli/main';
 import { syntheticYarnPhoto } from '../../../samples/synthetic-photo/synthetic-yarn-photo';
 import { fuzzRuns, fuzzTimeout } from './fuzz-settings';
 
-vi.mock('../../../src/cli/render-command', () => ({ renderToPng: async () => ({ stubbed: true }) }));
+vi.mock('../../../src/cli/render-command', () => ({
+  renderToPng: async () => ({ stubbed: true }),
+  renderBatch: async (req: { jobs: unknown[]; onImage(job: unknown, i: number, stats: unknown, ms: number): void }) => req.jobs.forEach((job, i) => req.onImage(job, i, { stubbed: true }, 0)),
+}));
 vi.mock('../../../bench/run-bench', () => ({ runBench: async () => undefined }));
 
 const dir = mkdtempSync(join(tmpdir(), 'yarnlab-cli-fuzz-'));
