@@ -16,7 +16,7 @@ import { readRequest, type EmbedRequest } from './embed-messages';
 import { originPolicy } from './embed-origins';
 import { readEmbedParams, withRenderDefaults } from './embed-params';
 import { isSuperseded } from './fabric-controller';
-import { userMessage } from './page-state';
+import { showMessage, userMessage } from './page-state';
 import { installViewReset } from './view-reset';
 import { fetchSpecText } from './spec-fetch';
 
@@ -95,24 +95,32 @@ function change(input: (current: FabricSpec) => unknown): Promise<FabricStats> {
   );
 }
 
+/** A yarnlab:load from the page came first: the URL's own fabric (still being fetched, or lazy) is not shown over it. */
+let loadedByPage = false;
+
 async function start(): Promise<void> {
+  if (loadedByPage) return;
   const sample = defaultSpec(REGISTERED_APPEARANCES);
-  let first: unknown = { ...sample, render: { ...sample.render, ...params.render } };
+  const withLook = { ...sample, render: { ...sample.render, ...params.render } };
+  let first: unknown = withLook;
   try {
     if (params.spec !== null) first = withDefaults(params.spec);
     else if (params.src !== null) first = withDefaults(await fetchSpecText(params.src));
   } catch (error) {
+    if (loadedByPage) return;
     // the src could not be fetched: the sample, with the sentence over it
-    await showFirst(controller, null).catch(() => undefined);
+    await settle(controller.load(withLook)).catch(() => undefined);
     controller.reportError(userMessage(error), error);
     announce({ type: 'yarnlab:error', message: userMessage(error) });
     return;
   }
+  if (loadedByPage) return;
   const shown = settle(showFirst(controller, first));
   try {
     const stats = await shown;
     poster?.remove();
-    if (problems.length > 0) controller.reportError(problems[0]);
+    // a parameter left out is said, but the fabric is fine: data-state stays ready
+    if (problems.length > 0) showMessage(problems[0]);
     announce({ type: 'yarnlab:ready', stats });
   } catch (error) {
     poster?.remove();
@@ -138,7 +146,9 @@ async function handle(request: EmbedRequest): Promise<object[]> {
   const id = request.id;
   switch (request.type) {
     case 'yarnlab:load': {
+      loadedByPage = true;
       const stats = await settle(controller.load(withDefaults(request.spec)));
+      poster?.remove();
       return [{ type: 'yarnlab:ready', id, stats }, { type: 'yarnlab:loaded', id, stats }];
     }
     case 'yarnlab:set':

@@ -54,6 +54,18 @@
     return btoa(binary).replace(/\+/g, '-').replace(/\//g, '_').replace(/=+$/, '');
   }
 
+  /** The spec attribute's JSON text (it may be written as base64url of it, as the frame's parameter may). */
+  function specText(value: string): string {
+    const t = value.trim();
+    if (t.startsWith('{')) return t;
+    try {
+      const binary = atob(t.replace(/-/g, '+').replace(/_/g, '/'));
+      return new TextDecoder().decode(Uint8Array.from(binary, (c) => c.charCodeAt(0)));
+    } catch {
+      return t; // the viewer says what is wrong with it
+    }
+  }
+
   /** A boolean attribute as the frame's parameter: present (or "true"/"on"/"1") is on. */
   function flag(value: string | null): string {
     return value !== null && !/^(0|false|off|no)$/i.test(value.trim()) ? '1' : '0';
@@ -101,7 +113,7 @@
       if (RELOAD.includes(name) || (name === 'spec' && value === null)) {
         this.closeFrame(new Error('The viewer was reloaded.'));
         this.openFrame();
-      } else if (name === 'spec') this.request({ type: 'yarnlab:load', spec: value }).catch(() => undefined);
+      } else if (name === 'spec') this.request({ type: 'yarnlab:load', spec: specText(value as string) }).catch(() => undefined);
       else if (name === 'controls' || name === 'autorotate') this.request({ type: 'yarnlab:view', [name]: flag(value) === '1' }).catch(() => undefined);
       else if (value !== null) this.request({ type: 'yarnlab:view', [name]: value }).catch(() => undefined);
     }

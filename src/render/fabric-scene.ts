@@ -13,6 +13,7 @@
  * the same InstancedMesh with the custom depth material, so shadows are cast by every copy.
  */
 import { Box3, BufferAttribute, BufferGeometry, Group, InstancedBufferAttribute, InstancedMesh, Mesh, Sphere, Vector3 } from 'three';
+import type { Frustum } from 'three';
 import { releaseFabric } from '../fabric/build';
 import type { BuiltFabric, BuiltYarn, YarnInstances } from '../fabric/built-fabric';
 import type { FuzzRendering } from '../fabric/spec-types';
@@ -24,6 +25,9 @@ import type { YarnMaterialSet } from './yarn-material';
 import type { Material } from 'three';
 
 export type AppearanceResolver = (id: string) => YarnAppearance;
+
+/** scratch for cullInstances. */
+const cullSphere = new Sphere();
 
 /** materials kept beyond the ones in use, so toggling a preset back does not recompile. */
 const MATERIAL_CACHE_LIMIT = 24;
@@ -97,6 +101,24 @@ interface DrawnYarn {
   mesh: Mesh | InstancedMesh;
   /** soft fuzz: the same geometry (and instances) drawn again with the blended fuzz material. */
   fuzz: Mesh | InstancedMesh | null;
+  /** a replicated patch: every copy's matrix (the instance buffer holds the ones in view, cullInstances). */
+  copies?: Float32Array;
+  /** the copies in the instance buffer now, by index (-1 past the count). */
+  inView?: Int32Array;
+}
+
+/** See FabricScene.impostorFrame (mm, fabric coordinates). */
+export interface ImpostorFrame {
+  /** one period of the copies, seamless, as the stand-in's texture shows it. */
+  window: { x: number; y: number; dx: number; dy: number };
+  /** per drawn mesh (in order), the copies the window's picture needs. */
+  blocks: number[][];
+  /** what the copies cover. */
+  region: { x0: number; x1: number; y0: number; y1: number };
+  /** middle, front and back depth of the copies. */
+  z: number;
+  front: number;
+  back: number;
 }
 
 /** How the yarns are drawn: Fig. 9a unlit or lit, and how the fuzz is drawn. */
@@ -157,11 +179,13 @@ export class FabricScene {
       used.add(key);
       let mesh: Mesh | InstancedMesh;
       let fuzz: Mesh | InstancedMesh | null = null;
+      let copies: Float32Array | undefined;
       if (y.instances) {
         // a tile patch: its own bounds (raycasts test each copy against them); the copies
         // together span the fabric, and culling (camera and shadow frustum) uses that box.
         const geometry = this.geometryFor(y.mesh, null);
-        const matrices = new InstancedBufferAttribute(instanceMatrices(y.instances), 16);
+        copies = instanceMatrices(y.instances);
+        const matrices = new InstancedBufferAttribute(copies.slice(), 16);
         const instanced = (material: Material): InstancedMesh => {
           const im = new InstancedMesh(geometry, material, 0);
           im.instanceMatrix = matrices; // the fuzz pass shares the copies' matrices
@@ -190,9 +214,140 @@ export class FabricScene {
         fuzz.receiveShadow = true;
         this.group.add(fuzz);
       }
-      this.drawn.push({ yarn: y, mesh, fuzz });
+      this.drawn.push(copies ? { yarn: y, mesh, fuzz, copies, inView: Int32Array.from({ length: y.instances!.count }, (_, i) => i) } : { yarn: y, mesh, fuzz });
     }
     this.pruneMaterials(used);
+  }
+
+  /**
+   * Level of detail for replicated fabrics (issue 13 item 8): each instanced patch draws only the
+   * copies whose bounds meet `frustum` (grown by `margin` mm, so a copy just outside still casts
+   * its shadow in), so a close view of a 1000 × 1000 fabric draws a few copies, not 28,000. The
+   * instance buffer is rewritten only when the set in view changes. Returns the triangles one
+   * pass over the fabric now draws (every mesh, every copy in view).
+   */
+  /**
+   * Where a far view's stand-in for the replicated copies goes (see FabricViewer's level of
+   * detail): the period of the copies (dx, dy, mm: the smallest steps between their offsets), the
+   * window of one period centred on the copy nearest the middle of the fabric (seamless: it is cut
+   * from a block of that copy and its neighbours), the copies of that block per instanced mesh,
+   * the region the copies cover, and the fabric's middle depth. Null when nothing is replicated.
+   */
+  impostorFrame(): ImpostorFrame | null {
+    // the period and the middle copy come from the patch with the most copies (the inner tile;
+    // edge patches repeat along one side only)
+    let main: DrawnYarn | null = null;
+    for (const d of this.drawn) if (d.copies && (!main || d.copies.length > (main.copies as Float32Array).length)) main = d;
+    if (!main || !main.copies) return null;
+    const copies = main.copies;
+    const n = copies.length / 16;
+    const step = (axis: number): number => {
+      const values = [...new Set(Array.from({ length: n }, (_, i) => Math.round(copies[16 * i + 12 + axis] * 1000)))].sort((a, b) => a - b);
+      let d = Infinity;
+      for (let i = 1; i < values.length; i++) d = Math.min(d, values[i] - values[i - 1]);
+      return d / 1000;
+    };
+    const mainBox = main.mesh.geometry.boundingBox as Box3;
+    const mainSize = mainBox.getSize(new Vector3());
+    const dx = Number.isFinite(step(0)) ? step(0) : mainSize.x;
+    const dy = Number.isFinite(step(1)) ? step(1) : mainSize.y;
+    let mx = 0, my = 0;
+    for (let i = 0; i < n; i++) [mx, my] = [mx + copies[16 * i + 12] / n, my + copies[16 * i + 13] / n];
+    let best = 0, bestD = Infinity;
+    for (let i = 0; i < n; i++) {
+      const dd = (copies[16 * i + 12] - mx) ** 2 + (copies[16 * i + 13] - my) ** 2;
+      if (dd < bestD) [best, bestD] = [i, dd];
+    }
+    const c = mainBox.getCenter(new Vector3());
+    const wx = c.x + copies[16 * best + 12], wy = c.y + copies[16 * best + 13];
+    const window = { x: wx - dx / 2, y: wy - dy / 2, dx, dy };
+    // every copy (of any patch) that reaches into the window, and what all copies cover
+    const region = { x0: Infinity, x1: -Infinity, y0: Infinity, y1: -Infinity };
+    let front = -Infinity, back = Infinity;
+    const blocks = this.drawn.map((d) => {
+      if (!d.copies) return [];
+      const box = d.mesh.geometry.boundingBox as Box3;
+      front = Math.max(front, box.max.z);
+      back = Math.min(back, box.min.z);
+      const out: number[] = [];
+      for (let i = 0; i < d.copies.length / 16; i++) {
+        const ox = d.copies[16 * i + 12], oy = d.copies[16 * i + 13];
+        region.x0 = Math.min(region.x0, box.min.x + ox);
+        region.x1 = Math.max(region.x1, box.max.x + ox);
+        region.y0 = Math.min(region.y0, box.min.y + oy);
+        region.y1 = Math.max(region.y1, box.max.y + oy);
+        if (box.max.x + ox > window.x && box.min.x + ox < window.x + dx && box.max.y + oy > window.y && box.min.y + oy < window.y + dy) out.push(i);
+      }
+      return out;
+    });
+    return { window, blocks, region, z: c.z, front, back };
+  }
+
+  /** Shows only the copies `blocks[k]` of each instanced mesh k (impostorFrame's block), for the stand-in's picture; cullInstances puts the view's back. */
+  showBlock(blocks: readonly number[][]): void {
+    this.drawn.forEach((d, k) => {
+      const mesh = d.mesh;
+      if (!(mesh instanceof InstancedMesh) || !d.copies || !d.inView) return;
+      const out = mesh.instanceMatrix.array as Float32Array;
+      blocks[k].forEach((i, j) => {
+        out.set(d.copies!.subarray(16 * i, 16 * i + 16), 16 * j);
+        d.inView![j] = -1; // (the next cull rewrites them)
+      });
+      mesh.count = blocks[k].length;
+      if (d.fuzz instanceof InstancedMesh) d.fuzz.count = mesh.count;
+      mesh.instanceMatrix.clearUpdateRanges();
+      mesh.instanceMatrix.needsUpdate = true;
+    });
+  }
+
+  /** The meshes that are not replicated copies (edges, a loop-by-loop fabric): hidden while the stand-in's picture is taken. */
+  get plainMeshes(): (Mesh | InstancedMesh)[] {
+    return this.drawn.filter((d) => !d.copies).flatMap((d) => (d.fuzz ? [d.mesh, d.fuzz] : [d.mesh]));
+  }
+
+  /** The replicated copies' meshes (and their fuzz passes): hidden while the stand-in is drawn. */
+  get copyMeshes(): (Mesh | InstancedMesh)[] {
+    return this.drawn.filter((d) => d.copies).flatMap((d) => (d.fuzz ? [d.mesh, d.fuzz] : [d.mesh]));
+  }
+
+  cullInstances(frustum: Frustum, margin: number): number {
+    let triangles = 0;
+    for (const d of this.drawn) {
+      const mesh = d.mesh;
+      const perCopy = (mesh.geometry.index?.count ?? 0) / 3;
+      if (!(mesh instanceof InstancedMesh) || !d.copies || !d.inView) {
+        triangles += perCopy;
+        continue;
+      }
+      const bounds = mesh.geometry.boundingSphere as Sphere;
+      const all = d.copies;
+      const out = mesh.instanceMatrix.array as Float32Array;
+      const total = all.length / 16;
+      cullSphere.radius = bounds.radius + margin;
+      let n = 0;
+      let changed = false;
+      for (let i = 0; i < total; i++) {
+        const o = 16 * i;
+        cullSphere.center.set(bounds.center.x + all[o + 12], bounds.center.y + all[o + 13], bounds.center.z + all[o + 14]);
+        if (!frustum.intersectsSphere(cullSphere)) continue;
+        if (d.inView[n] !== i) {
+          d.inView[n] = i;
+          out.set(all.subarray(o, o + 16), 16 * n);
+          changed = true;
+        }
+        n++;
+      }
+      if (changed || n !== mesh.count) {
+        if (n < total) d.inView[n] = -1;
+        mesh.count = n;
+        if (d.fuzz instanceof InstancedMesh) d.fuzz.count = n;
+        mesh.instanceMatrix.clearUpdateRanges();
+        mesh.instanceMatrix.addUpdateRange(0, 16 * n);
+        mesh.instanceMatrix.needsUpdate = true;
+      }
+      triangles += perCopy * n;
+    }
+    return triangles;
   }
 
   /**
@@ -235,7 +390,7 @@ export class FabricScene {
     for (const { mesh, fuzz } of this.drawn) {
       if (mesh instanceof InstancedMesh) {
         info.instancedMeshes++;
-        info.instances += mesh.count;
+        info.instances += mesh.instanceMatrix.count; // every copy, in view or not
         info.instanceBytes += mesh.instanceMatrix.array.byteLength;
       } else {
         info.meshes++;

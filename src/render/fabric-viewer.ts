@@ -3,14 +3,14 @@
  * (a change or a control move schedules one frame), never in a busy loop, so headless pages
  * stay idle between screenshots.
  */
-import { Color, PerspectiveCamera, Scene, Vector2 } from 'three';
-import type { InstancedMesh, Mesh, Object3D, WebGLRenderer } from 'three';
+import { CanvasTexture, Color, DoubleSide, Frustum, Matrix4, Mesh, MeshBasicMaterial, OrthographicCamera, PerspectiveCamera, PlaneGeometry, RepeatWrapping, Scene, SRGBColorSpace, Vector2 } from 'three';
+import type { InstancedMesh, Object3D, WebGLRenderer } from 'three';
 import type { OrbitControls } from 'three/addons/controls/OrbitControls.js';
 import type { BuiltFabric } from '../fabric/built-fabric';
 import type { RenderSpec } from '../fabric/spec-types';
 import { Backdrop } from './backdrop';
 import { FabricScene } from './fabric-scene';
-import type { AppearanceResolver, FabricGeometryInfo, YarnLook } from './fabric-scene';
+import type { AppearanceResolver, FabricGeometryInfo, ImpostorFrame, YarnLook } from './fabric-scene';
 import { applyLighting, createLightRig, shadowMapTypeFor } from './lights';
 import type { LightRig } from './lights';
 import { RENDERER_DEFAULTS, createControls, createRenderer } from './renderer';
@@ -20,6 +20,14 @@ import { applyView, fitView, framingBounds } from './views';
 function lookOf(render: RenderSpec): YarnLook {
   return { unlit: render.lighting === 'none', fuzz: render.fuzz };
 }
+
+/** The most triangles a frame's main pass draws of a replicated fabric before a stand-in takes over (issue 13 item 8). */
+export const LOD_TRIANGLES = 2_000_000;
+/** Width of the stand-in's picture of one period. */
+const IMPOSTOR_PIXELS = 256;
+
+const cullFrustum = new Frustum();
+const cullMatrix = new Matrix4();
 
 /** An onAfterRender that adds the triangles its mesh drew (its draw range or group, times its instances) to `viewer.triangles`. */
 function countTrianglesInto(viewer: { triangles: number }): Object3D['onAfterRender'] {
@@ -49,6 +57,8 @@ export class FabricViewer {
   /** the auto-rotate frame loop's request, 0 when it is off. */
   private spin = 0;
   private disposed = false;
+  /** the far view's stand-in for the replicated copies (useImpostor), with what it was taken of. */
+  private impostor: { mesh: Mesh; fabric: BuiltFabric | null; key: string } | null = null;
   /** true between webglcontextlost and webglcontextrestored (nothing can be drawn). */
   contextLost = false;
   /** told when the camera leaves its fitted view (true) or is fitted again (false). */
@@ -74,6 +84,7 @@ export class FabricViewer {
     this.controls.addEventListener('end', () => (interacting = false));
     this.controls.addEventListener('change', () => {
       if (interacting) this.setMoved(true);
+      this.fitDepthRange();
     });
     // a double click puts the fitted view back (the embed has no panel to pick a view with)
     canvas.addEventListener('dblclick', () => this.resetView());
@@ -123,6 +134,25 @@ export class FabricViewer {
       },
       { once: true },
     );
+  }
+
+  /**
+   * Near and far planes for the camera's distance now, by the rule fitView uses for the fitted one
+   * (views.ts): zoomed in on a large fabric, the fitted near plane (metres away) would cut away
+   * everything in front of it.
+   */
+  private fitDepthRange(): void {
+    const fabric = this.fabricScene.current;
+    if (!fabric) return;
+    const { min, max } = fabric.bounds;
+    const radius = Math.hypot(max[0] - min[0], max[1] - min[1], max[2] - min[2]) / 2 + 1e-3;
+    const dist = Math.max(this.camera.position.distanceTo(this.controls.target), 1e-2);
+    const near = Math.max(dist - radius * 1.5, dist * 0.02);
+    const far = dist + radius * 4;
+    if (near === this.camera.near && far === this.camera.far) return;
+    this.camera.near = near;
+    this.camera.far = far;
+    this.camera.updateProjectionMatrix();
   }
 
   /** The fitted view of the current render settings, whatever the user did with the camera. */
@@ -207,12 +237,114 @@ export class FabricViewer {
     // every mesh of the fabric counts what it draws in the main pass (onAfterRender: the shadow pass calls
     // onAfterShadow instead), so `triangles` is the main pass's, fuzz pass included
     this.triangles = 0;
+    this.cull();
     this.fabricScene.group.traverse((o) => {
       if ((o as Mesh).isMesh && o.onAfterRender !== this.countTriangles) o.onAfterRender = this.countTriangles;
     });
     this.renderer.render(this.scene, this.camera);
     this.drawCalls = this.renderer.info.render.calls;
     this.frames++;
+  }
+
+  /**
+   * Copies of a replicated fabric outside the view are not drawn (FabricScene.cullInstances); the
+   * margin keeps the ones whose shadow can fall into view: a few fabric thicknesses.
+   */
+  private cull(): void {
+    const fabric = this.fabricScene.current;
+    if (!fabric) return;
+    this.camera.updateMatrixWorld();
+    cullFrustum.setFromProjectionMatrix(cullMatrix.multiplyMatrices(this.camera.projectionMatrix, this.camera.matrixWorldInverse));
+    const thickness = fabric.bounds.max[2] - fabric.bounds.min[2];
+    const passes = this.fabricScene.fuzzMeshes.length > 0 ? 2 : 1;
+    const triangles = this.fabricScene.cullInstances(cullFrustum, Math.max(4, 4 * thickness)) * passes;
+    this.useImpostor(triangles > LOD_TRIANGLES);
+  }
+
+  /**
+   * Level of detail (issue 13 item 8): when the copies in view of a replicated fabric would draw
+   * more than LOD_TRIANGLES, one textured plane stands in for them: a picture of one period of
+   * the copies (cut from a block of neighbours, so it repeats without a seam), taken once with the
+   * fabric's own materials and lights, drawn unlit (its pixels are already lit and tone mapped)
+   * and mip-mapped, so a far view is a few triangles and its loops average instead of aliasing;
+   * the fuzz passes are not drawn then either. Up close the copies come back. The picture is
+   * taken again when the fabric, its lighting, background or side (back view) changes.
+   */
+  private useImpostor(far: boolean): void {
+    const render = this.renderSpec;
+    const frame = far && render ? this.fabricScene.impostorFrame() : null;
+    if (frame === null || render === null) {
+      if (this.impostor) this.impostor.mesh.visible = false;
+      for (const m of this.fabricScene.copyMeshes) m.visible = true;
+      return;
+    }
+    const back = render.view === 'back';
+    const key = `${render.lighting}|${render.background}|${render.fuzz}|${back}`;
+    if (!this.impostor || this.impostor.fabric !== this.fabricScene.current || this.impostor.key !== key) {
+      this.disposeImpostor();
+      const texture = this.captureImpostor(frame, back);
+      const { region, window: w } = frame;
+      texture.repeat.set((region.x1 - region.x0) / w.dx, (region.y1 - region.y0) / w.dy);
+      texture.offset.set((region.x0 - w.x) / w.dx, (region.y0 - w.y) / w.dy);
+      const mesh = new Mesh(new PlaneGeometry(region.x1 - region.x0, region.y1 - region.y0), new MeshBasicMaterial({ map: texture, toneMapped: false, side: DoubleSide }));
+      mesh.position.set((region.x0 + region.x1) / 2, (region.y0 + region.y1) / 2, frame.z);
+      mesh.castShadow = true;
+      mesh.name = 'fabric-impostor';
+      mesh.onAfterRender = this.countTriangles;
+      this.scene.add(mesh);
+      this.impostor = { mesh, fabric: this.fabricScene.current, key };
+    }
+    this.impostor.mesh.visible = true;
+    for (const m of this.fabricScene.copyMeshes) m.visible = false;
+  }
+
+  /** The stand-in's picture: the block of copies, alone, from the front (or the back, mirrored to read along +x), orthographic. */
+  private captureImpostor(frame: ImpostorFrame, back: boolean): CanvasTexture {
+    const w = frame.window;
+    const px = IMPOSTOR_PIXELS;
+    const py = Math.max(16, Math.min(4 * IMPOSTOR_PIXELS, Math.round((px * w.dy) / w.dx)));
+    const camera = new OrthographicCamera(-w.dx / 2, w.dx / 2, w.dy / 2, -w.dy / 2, 0.1, 10 * (frame.front - frame.back) + 1000);
+    const cx = w.x + w.dx / 2, cy = w.y + w.dy / 2;
+    camera.position.set(cx, cy, back ? frame.back - 100 : frame.front + 100);
+    camera.up.set(0, 1, 0);
+    camera.lookAt(cx, cy, frame.z);
+    camera.updateMatrixWorld();
+    const hide = [...this.fabricScene.plainMeshes, this.backdrop.mesh].filter((m) => m.visible);
+    for (const m of hide) m.visible = false;
+    for (const m of this.fabricScene.copyMeshes) m.visible = true;
+    this.fabricScene.showBlock(frame.blocks);
+    const css = this.renderer.getSize(new Vector2());
+    const ratio = this.renderer.getPixelRatio();
+    const sheet = document.createElement('canvas');
+    Object.assign(sheet, { width: px, height: py });
+    try {
+      this.renderer.setPixelRatio(1);
+      this.renderer.setSize(px, py, false);
+      this.renderer.render(this.scene, camera);
+      const ctx = sheet.getContext('2d') as CanvasRenderingContext2D;
+      if (back) ctx.setTransform(-1, 0, 0, 1, px, 0); // seen from behind, +x runs leftward: mirrored back
+      ctx.drawImage(this.canvas, 0, 0, px, py, 0, 0, px, py);
+    } finally {
+      for (const m of hide) m.visible = true;
+      this.renderer.setPixelRatio(ratio);
+      this.renderer.setSize(css.x, css.y, false);
+    }
+    // (the block's copies stay in the instance buffers until the next cull puts the view's back)
+    const texture = new CanvasTexture(sheet);
+    texture.colorSpace = SRGBColorSpace;
+    texture.wrapS = texture.wrapT = RepeatWrapping;
+    texture.anisotropy = 8;
+    return texture;
+  }
+
+  private disposeImpostor(): void {
+    if (!this.impostor) return;
+    this.scene.remove(this.impostor.mesh);
+    this.impostor.mesh.geometry.dispose();
+    const material = this.impostor.mesh.material as MeshBasicMaterial;
+    material.map?.dispose();
+    material.dispose();
+    this.impostor = null;
   }
 
   /**
@@ -350,6 +482,7 @@ export class FabricViewer {
 
   dispose(): void {
     this.disposed = true;
+    this.disposeImpostor();
     this.setAutoRotate(false);
     this.resizeObserver?.disconnect();
     this.controls.dispose();

@@ -166,6 +166,10 @@ test('URL parameters: a base64url spec with its view, lighting and background; a
   expect(await frame.evaluate(() => window.yarnlab!.spec()!.render)).toMatchObject({ view: 'side', lighting: 'ambient', background: '#f0ece4' });
   expect(await frame.evaluate(() => document.getElementById('message')!.hidden)).toBe(true);
 
+  // a parameter it cannot read is said over the fabric, which is fine: data-state is ready
+  frame = await shopPage(page, shop.origin, `?spec=${spec}&view=top&lighting=ambient`);
+  expect(await frame.evaluate(() => [document.getElementById('message')!.textContent, window.yarnlab!.spec()!.render.lighting])).toEqual(['The view parameter must be front, back, side or iso, got "top".', 'ambient']);
+
   frame = await shopPage(page, shop.origin, '?src=specs/cable-sweater.json&view=iso');
   expect(await frame.evaluate(() => [window.yarnlab!.stats()!.loops, window.yarnlab!.spec()!.render.view])).toEqual([320, 'front']); // the file's own view wins
 
@@ -220,6 +224,9 @@ for (const t of ['yarnlab:ready', 'yarnlab:error']) v.addEventListener(t, (e) =>
   await page.evaluate(() => document.getElementById('v')!.setAttribute('view', 'side'));
   await expect.poll(() => frame.evaluate(() => window.yarnlab!.spec()!.render.view)).toBe('side');
   expect(await frame.evaluate(() => window.yarnlab!.spec()!.yarns[0].color)).toBe('#3355aa');
+  // a new spec attribute (here as base64url) is loaded into the same frame
+  await page.evaluate((b64) => document.getElementById('v')!.setAttribute('spec', b64), Buffer.from(JSON.stringify(small(4))).toString('base64url'));
+  await expect.poll(() => frame.evaluate(() => window.yarnlab!.stats()?.loops)).toBe(20);
 
   await page.evaluate(() => document.getElementById('v')!.remove());
   await expect.poll(() => page.frames().length).toBe(1);
