@@ -26,8 +26,39 @@ import type { Material } from 'three';
 
 export type AppearanceResolver = (id: string) => YarnAppearance;
 
+/** Loop-by-loop geometries past this many triangles (a fabric a close view should not draw whole) are drawn in pieces. */
+const CHUNKED_PAST = 1_000_000;
+/** Triangles of one piece (chunkGeometries): some forty loops of yarn. */
+const CHUNK_TRIANGLES = 16_384;
+
+/**
+ * A big geometry as pieces along its index buffer (the sweep writes the yarn in order, so a run of
+ * triangles is a stretch of yarn, compact in space), each with its own bounds and sharing the
+ * vertex buffers, so a close view draws only the pieces it sees (cullInstances). One piece: [geometry].
+ */
+function chunkGeometries(geometry: BufferGeometry, mesh: MeshData): BufferGeometry[] {
+  const indices = mesh.indices;
+  if (indices.length <= 3 * CHUNKED_PAST) return [geometry];
+  const out: BufferGeometry[] = [];
+  const p = mesh.positions;
+  for (let start = 0; start < indices.length; start += 3 * CHUNK_TRIANGLES) {
+    const part = indices.subarray(start, Math.min(indices.length, start + 3 * CHUNK_TRIANGLES));
+    const g = new BufferGeometry();
+    for (const name of ['position', 'normal', 'uv']) g.setAttribute(name, geometry.getAttribute(name));
+    g.setIndex(new BufferAttribute(part, 1));
+    const box = new Box3();
+    const v = new Vector3();
+    for (let i = 0; i < part.length; i++) box.expandByPoint(v.set(p[3 * part[i]], p[3 * part[i] + 1], p[3 * part[i] + 2]));
+    g.boundingBox = box;
+    g.boundingSphere = box.getBoundingSphere(new Sphere());
+    out.push(g);
+  }
+  return out;
+}
+
 /** scratch for cullInstances. */
 const cullSphere = new Sphere();
+const cullBox = new Box3();
 
 /** materials kept beyond the ones in use, so toggling a preset back does not recompile. */
 const MATERIAL_CACHE_LIMIT = 24;
@@ -111,7 +142,7 @@ interface DrawnYarn {
 export interface ImpostorFrame {
   /** one period of the copies, seamless, as the stand-in's texture shows it. */
   window: { x: number; y: number; dx: number; dy: number };
-  /** per drawn mesh (in order), the copies the window's picture needs. */
+  /** per drawn mesh (in order), the copies the window's picture needs; empty for a whole loop-by-loop fabric (every mesh in the picture). */
   blocks: number[][];
   /** what the copies cover. */
   region: { x0: number; x1: number; y0: number; y1: number };
@@ -139,6 +170,8 @@ export class FabricScene {
   private drawn: DrawnYarn[] = [];
   /** one geometry per distinct MeshData of the current fabric. */
   private geometries = new Map<MeshData, BufferGeometry>();
+  /** pieces of big loop-by-loop geometries (chunkGeometries), sharing their vertex buffers. */
+  private chunks: BufferGeometry[] = [];
   private look: YarnLook = { unlit: false, fuzz: 'soft' };
   private fabric: BuiltFabric | null = null;
 
@@ -198,33 +231,44 @@ export class FabricScene {
         if (set.fuzz) fuzz = instanced(set.fuzz);
       } else {
         const geometry = this.geometryFor(y.mesh, box);
+        const chunks = chunkGeometries(geometry, y.mesh);
+        if (chunks.length > 1) {
+          // a big loop-by-loop mesh in pieces along the yarn, so a close view culls what it does not see
+          this.chunks.push(...chunks);
+          for (const [i, g] of chunks.entries()) this.addDrawn(y, new Mesh(g, set.material), set.fuzz ? new Mesh(g, set.fuzz) : null, set, `${i}`);
+          continue;
+        }
         mesh = new Mesh(geometry, set.material);
         if (set.fuzz) fuzz = new Mesh(geometry, set.fuzz);
       }
-      mesh.name = `yarn:${y.yarn.id}`;
-      mesh.customDepthMaterial = set.depth;
-      mesh.customDistanceMaterial = set.distance;
-      mesh.castShadow = true;
-      mesh.receiveShadow = true;
-      this.group.add(mesh);
-      if (fuzz) {
-        // the opaque pass casts the whole yarn's shadow (hashed fuzz included)
-        fuzz.name = `yarn:${y.yarn.id}:fuzz`;
-        fuzz.castShadow = false;
-        fuzz.receiveShadow = true;
-        this.group.add(fuzz);
-      }
-      this.drawn.push(copies ? { yarn: y, mesh, fuzz, copies, inView: Int32Array.from({ length: y.instances!.count }, (_, i) => i) } : { yarn: y, mesh, fuzz });
+      this.addDrawn(y, mesh, fuzz, set, '', copies);
     }
     this.pruneMaterials(used);
+  }
+
+  private addDrawn(y: BuiltYarn, mesh: Mesh | InstancedMesh, fuzz: Mesh | InstancedMesh | null, set: YarnMaterialSet, part: string, copies?: Float32Array): void {
+    mesh.name = `yarn:${y.yarn.id}${part ? `#${part}` : ''}`;
+    mesh.customDepthMaterial = set.depth;
+    mesh.customDistanceMaterial = set.distance;
+    mesh.castShadow = true;
+    mesh.receiveShadow = true;
+    this.group.add(mesh);
+    if (fuzz) {
+      // the opaque pass casts the whole yarn's shadow (hashed fuzz included)
+      fuzz.name = `${mesh.name}:fuzz`;
+      fuzz.castShadow = false;
+      fuzz.receiveShadow = true;
+      this.group.add(fuzz);
+    }
+    this.drawn.push(copies ? { yarn: y, mesh, fuzz, copies, inView: Int32Array.from({ length: y.instances!.count }, (_, i) => i) } : { yarn: y, mesh, fuzz });
   }
 
   /**
    * Level of detail for replicated fabrics (issue 13 item 8): each instanced patch draws only the
    * copies whose bounds meet `frustum` (grown by `margin` mm, so a copy just outside still casts
    * its shadow in), so a close view of a 1000 × 1000 fabric draws a few copies, not 28,000. The
-   * instance buffer is rewritten only when the set in view changes. Returns the triangles one
-   * pass over the fabric now draws (every mesh, every copy in view).
+   * instance buffer is rewritten only when the set in view changes. Returns the triangles a frame's
+   * main pass now draws of the fabric (every mesh in view, every copy in view, fuzz passes too).
    */
   /**
    * Where a far view's stand-in for the replicated copies goes (see FabricViewer's level of
@@ -283,6 +327,21 @@ export class FabricScene {
     return { window, blocks, region, z: c.z, front, back };
   }
 
+  /** The stand-in frame of a loop-by-loop fabric: its whole front, once (no blocks: every mesh is in the picture). */
+  wholeFrame(): ImpostorFrame | null {
+    const fabric = this.fabric;
+    if (!fabric || this.drawn.length === 0) return null;
+    const { min, max } = fabric.bounds;
+    const window = { x: min[0], y: min[1], dx: max[0] - min[0], dy: max[1] - min[1] };
+    if (!(window.dx > 0 && window.dy > 0)) return null;
+    return { window, blocks: [], region: { x0: min[0], x1: max[0], y0: min[1], y1: max[1] }, z: (min[2] + max[2]) / 2, front: max[2], back: min[2] };
+  }
+
+  /** Every mesh of the fabric (and fuzz pass). */
+  get allMeshes(): (Mesh | InstancedMesh)[] {
+    return this.drawn.flatMap((d) => (d.fuzz ? [d.mesh, d.fuzz] : [d.mesh]));
+  }
+
   /** Shows only the copies `blocks[k]` of each instanced mesh k (impostorFrame's block), for the stand-in's picture; cullInstances puts the view's back. */
   showBlock(blocks: readonly number[][]): void {
     this.drawn.forEach((d, k) => {
@@ -305,7 +364,7 @@ export class FabricScene {
     return this.drawn.filter((d) => !d.copies).flatMap((d) => (d.fuzz ? [d.mesh, d.fuzz] : [d.mesh]));
   }
 
-  /** The replicated copies' meshes (and their fuzz passes): hidden while the stand-in is drawn. */
+  /** The replicated copies' meshes (and their fuzz passes): hidden while the stand-in is drawn (the other meshes are shown or hidden by cullInstances). */
   get copyMeshes(): (Mesh | InstancedMesh)[] {
     return this.drawn.filter((d) => d.copies).flatMap((d) => (d.fuzz ? [d.mesh, d.fuzz] : [d.mesh]));
   }
@@ -314,9 +373,14 @@ export class FabricScene {
     let triangles = 0;
     for (const d of this.drawn) {
       const mesh = d.mesh;
-      const perCopy = (mesh.geometry.index?.count ?? 0) / 3;
+      const perCopy = ((mesh.geometry.index?.count ?? 0) / 3) * (d.fuzz ? 2 : 1); // (the fuzz pass draws it again)
       if (!(mesh instanceof InstancedMesh) || !d.copies || !d.inView) {
-        triangles += perCopy;
+        // a piece of a big loop-by-loop yarn (long and thin along its course: its box, not a sphere)
+        const box = mesh.geometry.boundingBox;
+        const seen = !box || frustum.intersectsBox(cullBox.copy(box).expandByScalar(margin));
+        mesh.visible = seen;
+        if (d.fuzz) d.fuzz.visible = seen;
+        if (seen) triangles += perCopy;
         continue;
       }
       const bounds = mesh.geometry.boundingSphere as Sphere;
@@ -472,6 +536,8 @@ export class FabricScene {
       }
     }
     for (const g of this.geometries.values()) g.dispose();
+    for (const g of this.chunks) g.dispose();
+    this.chunks = [];
     this.drawn = [];
     this.geometries = new Map();
   }

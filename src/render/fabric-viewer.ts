@@ -25,6 +25,8 @@ function lookOf(render: RenderSpec): YarnLook {
 export const LOD_TRIANGLES = 2_000_000;
 /** Width of the stand-in's picture of one period. */
 const IMPOSTOR_PIXELS = 256;
+/** Longer side of the stand-in's picture of a whole loop-by-loop fabric. */
+const WHOLE_IMPOSTOR_PIXELS = 2048;
 
 const cullFrustum = new Frustum();
 const cullMatrix = new Matrix4();
@@ -256,8 +258,7 @@ export class FabricViewer {
     this.camera.updateMatrixWorld();
     cullFrustum.setFromProjectionMatrix(cullMatrix.multiplyMatrices(this.camera.projectionMatrix, this.camera.matrixWorldInverse));
     const thickness = fabric.bounds.max[2] - fabric.bounds.min[2];
-    const passes = this.fabricScene.fuzzMeshes.length > 0 ? 2 : 1;
-    const triangles = this.fabricScene.cullInstances(cullFrustum, Math.max(4, 4 * thickness)) * passes;
+    const triangles = this.fabricScene.cullInstances(cullFrustum, Math.max(4, 4 * thickness));
     this.useImpostor(triangles > LOD_TRIANGLES);
   }
 
@@ -272,8 +273,10 @@ export class FabricViewer {
    */
   private useImpostor(far: boolean): void {
     const render = this.renderSpec;
-    const frame = far && render ? this.fabricScene.impostorFrame() : null;
+    const frame = far && render ? (this.fabricScene.impostorFrame() ?? this.fabricScene.wholeFrame()) : null;
+    const standsFor = frame?.blocks.length ? this.fabricScene.copyMeshes : this.fabricScene.allMeshes;
     if (frame === null || render === null) {
+      // (the other meshes: as cullInstances left them)
       if (this.impostor) this.impostor.mesh.visible = false;
       for (const m of this.fabricScene.copyMeshes) m.visible = true;
       return;
@@ -295,24 +298,28 @@ export class FabricViewer {
       this.impostor = { mesh, fabric: this.fabricScene.current, key };
     }
     this.impostor.mesh.visible = true;
-    for (const m of this.fabricScene.copyMeshes) m.visible = false;
+    for (const m of standsFor) m.visible = false;
   }
 
   /** The stand-in's picture: the block of copies, alone, from the front (or the back, mirrored to read along +x), orthographic. */
   private captureImpostor(frame: ImpostorFrame, back: boolean): CanvasTexture {
     const w = frame.window;
-    const px = IMPOSTOR_PIXELS;
-    const py = Math.max(16, Math.min(4 * IMPOSTOR_PIXELS, Math.round((px * w.dy) / w.dx)));
+    // one period: 256 px wide; a whole fabric: up to 2048 px on its longer side
+    const long = frame.blocks.length > 0 ? IMPOSTOR_PIXELS : WHOLE_IMPOSTOR_PIXELS;
+    const px = frame.blocks.length > 0 ? long : Math.max(16, Math.round(w.dx >= w.dy ? long : (long * w.dx) / w.dy));
+    const py = Math.max(16, Math.min(4 * long, Math.round((px * w.dy) / w.dx)));
     const camera = new OrthographicCamera(-w.dx / 2, w.dx / 2, w.dy / 2, -w.dy / 2, 0.1, 10 * (frame.front - frame.back) + 1000);
     const cx = w.x + w.dx / 2, cy = w.y + w.dy / 2;
     camera.position.set(cx, cy, back ? frame.back - 100 : frame.front + 100);
     camera.up.set(0, 1, 0);
     camera.lookAt(cx, cy, frame.z);
     camera.updateMatrixWorld();
-    const hide = [...this.fabricScene.plainMeshes, this.backdrop.mesh].filter((m) => m.visible);
+    // a replicated fabric's picture is of its block of copies alone; a loop-by-loop one's of all of it
+    const replicated = frame.blocks.length > 0;
+    const hide = [...(replicated ? this.fabricScene.plainMeshes : []), this.backdrop.mesh].filter((m) => m.visible);
     for (const m of hide) m.visible = false;
-    for (const m of this.fabricScene.copyMeshes) m.visible = true;
-    this.fabricScene.showBlock(frame.blocks);
+    for (const m of replicated ? this.fabricScene.copyMeshes : this.fabricScene.allMeshes) m.visible = true;
+    if (replicated) this.fabricScene.showBlock(frame.blocks);
     const css = this.renderer.getSize(new Vector2());
     const ratio = this.renderer.getPixelRatio();
     const sheet = document.createElement('canvas');

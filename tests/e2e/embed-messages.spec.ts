@@ -7,6 +7,7 @@
  */
 import { createServer, type Server } from 'node:http';
 import { expect, test, type Frame, type Page } from '@playwright/test';
+import { PNG } from 'pngjs';
 
 const VIEWER = 'http://127.0.0.1:4173';
 const small = (wales: number) => ({ version: 1, kind: 'weft-knit', wales, courses: 5 });
@@ -165,6 +166,26 @@ test('URL parameters: a base64url spec with its view, lighting and background; a
   expect(await loops(frame)).toBe(40);
   expect(await frame.evaluate(() => window.yarnlab!.spec()!.render)).toMatchObject({ view: 'side', lighting: 'ambient', background: '#f0ece4' });
   expect(await frame.evaluate(() => document.getElementById('message')!.hidden)).toBe(true);
+  // controls=0: a drag over the fabric does not turn the camera (the Reset view button, shown once it moves, stays hidden)
+  const drag = async () => {
+    const box = (await page.locator('#viewer').boundingBox())!;
+    await page.mouse.move(box.x + 160, box.y + 120);
+    await page.mouse.down();
+    await page.mouse.move(box.x + 260, box.y + 150, { steps: 5 });
+    await page.mouse.up();
+  };
+  await drag();
+  await page.waitForTimeout(300);
+  expect(await frame.evaluate(() => document.getElementById('view-reset')!.hidden)).toBe(true);
+  // (and with controls the same drag does)
+  frame = await shopPage(page, shop.origin, `?spec=${spec}`);
+  await drag();
+  await expect.poll(() => frame.evaluate(() => document.getElementById('view-reset')!.hidden)).toBe(false);
+
+  // autorotate: the camera turns on its own, frame after frame
+  frame = await shopPage(page, shop.origin, `?spec=${spec}&autorotate`);
+  const frames = await frame.evaluate(() => window.yarnlab!.renderInfo().frames);
+  await expect.poll(() => frame.evaluate(() => window.yarnlab!.renderInfo().frames)).toBeGreaterThan(frames + 3);
 
   // a parameter it cannot read is said over the fabric, which is fine: data-state is ready
   frame = await shopPage(page, shop.origin, `?spec=${spec}&view=top&lighting=ambient`);
@@ -183,7 +204,9 @@ test('URL parameters: a base64url spec with its view, lighting and background; a
 
 test('loading=lazy builds nothing until the frame is scrolled into view', async ({ page }) => {
   test.setTimeout(120_000);
-  await page.goto(`${shop.origin}/?below=1&q=${encodeURIComponent(`?loading=lazy&origins=${shop.origin}`)}`);
+  // (a poster: a 1 × 1 PNG, shown until the first frame)
+  const poster = `data:image/png;base64,${PNG.sync.write(Object.assign(new PNG({ width: 1, height: 1 }), { data: Buffer.from([200, 40, 40, 255]) })).toString('base64')}`;
+  await page.goto(`${shop.origin}/?below=1&q=${encodeURIComponent(`?loading=lazy&origins=${shop.origin}&poster=${encodeURIComponent(poster)}`)}`);
   const viewer = (): Frame | undefined => page.frames().find((f) => f.url().startsWith(`${VIEWER}/embed.html`));
   await expect.poll(() => viewer()?.url(), { timeout: 30_000 }).toContain('/embed.html');
   const frame = viewer()!;
@@ -191,8 +214,10 @@ test('loading=lazy builds nothing until the frame is scrolled into view', async 
   expect(await frame.evaluate(() => document.documentElement.dataset.lazy)).toBe('waiting');
   await page.waitForTimeout(3000); // (an eager frame has drawn the sample by now)
   expect(await frame.evaluate(() => [window.yarnlab!.stats(), window.yarnlab!.renderInfo().frames, document.documentElement.dataset.lazy])).toEqual([null, 0, 'waiting']);
+  expect(await frame.evaluate(() => (document.getElementById('poster') as HTMLImageElement | null)?.complete)).toBe(true);
   await page.evaluate(() => document.getElementById('viewer')!.scrollIntoView());
   await frame.waitForFunction(() => document.documentElement.dataset.state === 'ready', null, { timeout: 60_000 });
+  expect(await frame.evaluate(() => document.getElementById('poster'))).toBeNull();
   expect(await frame.evaluate(() => window.yarnlab!.stats()!.loops)).toBe(16 * 12);
 });
 

@@ -51,3 +51,26 @@ test('a 1000 × 1000 fabric from the whole to one loop: at most 2 M triangles a 
   expect(seen.at(-1)!).toBeGreaterThan(whole);
   expect(seen.at(-1)!).toBeLessThan(stats!.triangles / 100);
 });
+
+test('a loop-by-loop fabric over the budget: its whole drawn as one picture, a close view in pieces of yarn, at most 2 M triangles a frame', async ({ page }) => {
+  test.setTimeout(240_000);
+  await openPage(page, 'embed.html');
+  await waitForState(page, 'ready');
+  const { stats, error } = await loadSpec(page, { version: 1, kind: 'weft-knit', wales: 110, courses: 110, replicate: 'never', render: { background: '#1e2226' } });
+  expect(error).toBeNull();
+  expect(2 * stats!.triangles).toBeGreaterThan(2_000_000); // core and fuzz pass: over the budget in full
+  const whole = (await info(page)).triangles;
+  expect(whole).toBeLessThanOrEqual(2_000_000);
+  expect(fabricShare(await canvasShot(page))).toBeGreaterThan(0.3);
+  const box = (await page.locator('#viewport').boundingBox())!;
+  await page.mouse.move(box.x + box.width / 2, box.y + box.height / 2);
+  const frames = (await info(page)).frames;
+  await page.mouse.wheel(0, -wheelFor(12));
+  await expect.poll(async () => (await info(page)).frames, { timeout: 120_000 }).toBeGreaterThan(frames);
+  await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
+  const close = (await info(page)).triangles;
+  // the yarn itself, but only the pieces in view
+  expect(close).toBeGreaterThan(whole);
+  expect(close).toBeLessThanOrEqual(2_000_000);
+  expect(fabricShare(await canvasShot(page))).toBeGreaterThan(0.3);
+});
