@@ -19,42 +19,14 @@ import type { BuiltFabric, BuiltYarn, YarnInstances } from '../fabric/built-fabr
 import type { FuzzRendering } from '../fabric/spec-types';
 import type { MeshData } from '../yarn/mesh-data';
 import type { YarnAppearance } from '../yarn/appearance';
+import { chunkGeometries } from './chunk-geometry';
+import { periodFrame, type ImpostorFrame } from './stand-in-frame';
 import { TextureCache } from './textures';
 import { YARN_MATERIAL_DEFAULTS, createYarnMaterial, disposeYarnMaterial } from './yarn-material';
 import type { YarnMaterialSet } from './yarn-material';
 import type { Material } from 'three';
 
 export type AppearanceResolver = (id: string) => YarnAppearance;
-
-/** Loop-by-loop geometries past this many triangles (a fabric a close view should not draw whole) are drawn in pieces. */
-const CHUNKED_PAST = 1_000_000;
-/** Triangles of one piece (chunkGeometries): some forty loops of yarn. */
-const CHUNK_TRIANGLES = 16_384;
-
-/**
- * A big geometry as pieces along its index buffer (the sweep writes the yarn in order, so a run of
- * triangles is a stretch of yarn, compact in space), each with its own bounds and sharing the
- * vertex buffers, so a close view draws only the pieces it sees (cullInstances). One piece: [geometry].
- */
-function chunkGeometries(geometry: BufferGeometry, mesh: MeshData): BufferGeometry[] {
-  const indices = mesh.indices;
-  if (indices.length <= 3 * CHUNKED_PAST) return [geometry];
-  const out: BufferGeometry[] = [];
-  const p = mesh.positions;
-  for (let start = 0; start < indices.length; start += 3 * CHUNK_TRIANGLES) {
-    const part = indices.subarray(start, Math.min(indices.length, start + 3 * CHUNK_TRIANGLES));
-    const g = new BufferGeometry();
-    for (const name of ['position', 'normal', 'uv']) g.setAttribute(name, geometry.getAttribute(name));
-    g.setIndex(new BufferAttribute(part, 1));
-    const box = new Box3();
-    const v = new Vector3();
-    for (let i = 0; i < part.length; i++) box.expandByPoint(v.set(p[3 * part[i]], p[3 * part[i] + 1], p[3 * part[i] + 2]));
-    g.boundingBox = box;
-    g.boundingSphere = box.getBoundingSphere(new Sphere());
-    out.push(g);
-  }
-  return out;
-}
 
 /** scratch for cullInstances. */
 const cullSphere = new Sphere();
@@ -138,20 +110,6 @@ interface DrawnYarn {
   inView?: Int32Array;
 }
 
-/** See FabricScene.impostorFrame (mm, fabric coordinates). */
-export interface ImpostorFrame {
-  /** one period of the copies, seamless, as the stand-in's texture shows it. */
-  window: { x: number; y: number; dx: number; dy: number };
-  /** per drawn mesh (in order), the copies the window's picture needs; empty for a whole loop-by-loop fabric (every mesh in the picture). */
-  blocks: number[][];
-  /** what the copies cover. */
-  region: { x0: number; x1: number; y0: number; y1: number };
-  /** middle, front and back depth of the copies. */
-  z: number;
-  front: number;
-  back: number;
-}
-
 /** How the yarns are drawn: Fig. 9a unlit or lit, and how the fuzz is drawn. */
 export interface YarnLook {
   unlit: boolean;
@@ -162,6 +120,8 @@ export interface YarnLook {
 function appearanceOfKey(key: string): string {
   return key.slice(0, key.indexOf('|'));
 }
+
+export type { ImpostorFrame } from './stand-in-frame';
 
 export class FabricScene {
   readonly group = new Group();
@@ -263,68 +223,9 @@ export class FabricScene {
     this.drawn.push(copies ? { yarn: y, mesh, fuzz, copies, inView: Int32Array.from({ length: y.instances!.count }, (_, i) => i) } : { yarn: y, mesh, fuzz });
   }
 
-  /**
-   * Level of detail for replicated fabrics (issue 13 item 8): each instanced patch draws only the
-   * copies whose bounds meet `frustum` (grown by `margin` mm, so a copy just outside still casts
-   * its shadow in), so a close view of a 1000 × 1000 fabric draws a few copies, not 28,000. The
-   * instance buffer is rewritten only when the set in view changes. Returns the triangles a frame's
-   * main pass now draws of the fabric (every mesh in view, every copy in view, fuzz passes too).
-   */
-  /**
-   * Where a far view's stand-in for the replicated copies goes (see FabricViewer's level of
-   * detail): the period of the copies (dx, dy, mm: the smallest steps between their offsets), the
-   * window of one period centred on the copy nearest the middle of the fabric (seamless: it is cut
-   * from a block of that copy and its neighbours), the copies of that block per instanced mesh,
-   * the region the copies cover, and the fabric's middle depth. Null when nothing is replicated.
-   */
+  /** Where the far view's stand-in for the replicated copies goes (stand-in-frame.ts); null when nothing is replicated. */
   impostorFrame(): ImpostorFrame | null {
-    // the period and the middle copy come from the patch with the most copies (the inner tile;
-    // edge patches repeat along one side only)
-    let main: DrawnYarn | null = null;
-    for (const d of this.drawn) if (d.copies && (!main || d.copies.length > (main.copies as Float32Array).length)) main = d;
-    if (!main || !main.copies) return null;
-    const copies = main.copies;
-    const n = copies.length / 16;
-    const step = (axis: number): number => {
-      const values = [...new Set(Array.from({ length: n }, (_, i) => Math.round(copies[16 * i + 12 + axis] * 1000)))].sort((a, b) => a - b);
-      let d = Infinity;
-      for (let i = 1; i < values.length; i++) d = Math.min(d, values[i] - values[i - 1]);
-      return d / 1000;
-    };
-    const mainBox = main.mesh.geometry.boundingBox as Box3;
-    const mainSize = mainBox.getSize(new Vector3());
-    const dx = Number.isFinite(step(0)) ? step(0) : mainSize.x;
-    const dy = Number.isFinite(step(1)) ? step(1) : mainSize.y;
-    let mx = 0, my = 0;
-    for (let i = 0; i < n; i++) [mx, my] = [mx + copies[16 * i + 12] / n, my + copies[16 * i + 13] / n];
-    let best = 0, bestD = Infinity;
-    for (let i = 0; i < n; i++) {
-      const dd = (copies[16 * i + 12] - mx) ** 2 + (copies[16 * i + 13] - my) ** 2;
-      if (dd < bestD) [best, bestD] = [i, dd];
-    }
-    const c = mainBox.getCenter(new Vector3());
-    const wx = c.x + copies[16 * best + 12], wy = c.y + copies[16 * best + 13];
-    const window = { x: wx - dx / 2, y: wy - dy / 2, dx, dy };
-    // every copy (of any patch) that reaches into the window, and what all copies cover
-    const region = { x0: Infinity, x1: -Infinity, y0: Infinity, y1: -Infinity };
-    let front = -Infinity, back = Infinity;
-    const blocks = this.drawn.map((d) => {
-      if (!d.copies) return [];
-      const box = d.mesh.geometry.boundingBox as Box3;
-      front = Math.max(front, box.max.z);
-      back = Math.min(back, box.min.z);
-      const out: number[] = [];
-      for (let i = 0; i < d.copies.length / 16; i++) {
-        const ox = d.copies[16 * i + 12], oy = d.copies[16 * i + 13];
-        region.x0 = Math.min(region.x0, box.min.x + ox);
-        region.x1 = Math.max(region.x1, box.max.x + ox);
-        region.y0 = Math.min(region.y0, box.min.y + oy);
-        region.y1 = Math.max(region.y1, box.max.y + oy);
-        if (box.max.x + ox > window.x && box.min.x + ox < window.x + dx && box.max.y + oy > window.y && box.min.y + oy < window.y + dy) out.push(i);
-      }
-      return out;
-    });
-    return { window, blocks, region, z: c.z, front, back };
+    return periodFrame(this.drawn);
   }
 
   /** The stand-in frame of a loop-by-loop fabric: its whole front, once (no blocks: every mesh is in the picture). */
@@ -369,6 +270,14 @@ export class FabricScene {
     return this.drawn.filter((d) => d.copies).flatMap((d) => (d.fuzz ? [d.mesh, d.fuzz] : [d.mesh]));
   }
 
+  /**
+   * Level of detail (issue 13 item 8): each instanced patch draws only the copies whose bounds
+   * meet `frustum` (grown by `margin` mm, so a copy just outside still casts its shadow in), so a
+   * close view of a 1000 × 1000 fabric draws a few copies, not 28,000; each piece of a big
+   * loop-by-loop yarn (chunk-geometry.ts) is drawn only when its box does. The instance buffer is
+   * rewritten only when the set in view changes. Returns the triangles a frame's
+   * main pass now draws of the fabric (every mesh in view, every copy in view, fuzz passes too).
+   */
   cullInstances(frustum: Frustum, margin: number): number {
     let triangles = 0;
     for (const d of this.drawn) {

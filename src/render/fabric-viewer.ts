@@ -3,14 +3,15 @@
  * (a change or a control move schedules one frame), never in a busy loop, so headless pages
  * stay idle between screenshots.
  */
-import { CanvasTexture, Color, DoubleSide, Frustum, Matrix4, Mesh, MeshBasicMaterial, OrthographicCamera, PerspectiveCamera, PlaneGeometry, RepeatWrapping, Scene, SRGBColorSpace, Vector2 } from 'three';
-import type { InstancedMesh, Object3D, WebGLRenderer } from 'three';
+import { Color, Frustum, Matrix4, PerspectiveCamera, Scene, Vector2 } from 'three';
+import type { InstancedMesh, Mesh, Object3D, WebGLRenderer } from 'three';
 import type { OrbitControls } from 'three/addons/controls/OrbitControls.js';
 import type { BuiltFabric } from '../fabric/built-fabric';
 import type { RenderSpec } from '../fabric/spec-types';
 import { Backdrop } from './backdrop';
+import { FabricStandIn } from './fabric-stand-in';
 import { FabricScene } from './fabric-scene';
-import type { AppearanceResolver, FabricGeometryInfo, ImpostorFrame, YarnLook } from './fabric-scene';
+import type { AppearanceResolver, FabricGeometryInfo, YarnLook } from './fabric-scene';
 import { applyLighting, createLightRig, shadowMapTypeFor } from './lights';
 import type { LightRig } from './lights';
 import { RENDERER_DEFAULTS, createControls, createRenderer } from './renderer';
@@ -21,12 +22,8 @@ function lookOf(render: RenderSpec): YarnLook {
   return { unlit: render.lighting === 'none', fuzz: render.fuzz };
 }
 
-/** The most triangles a frame's main pass draws of a replicated fabric before a stand-in takes over (issue 13 item 8). */
+/** The most triangles a frame's main pass draws of a fabric before a stand-in takes over (issue 13 item 8). */
 export const LOD_TRIANGLES = 2_000_000;
-/** Width of the stand-in's picture of one period. */
-const IMPOSTOR_PIXELS = 256;
-/** Longer side of the stand-in's picture of a whole loop-by-loop fabric. */
-const WHOLE_IMPOSTOR_PIXELS = 2048;
 
 const cullFrustum = new Frustum();
 const cullMatrix = new Matrix4();
@@ -59,8 +56,8 @@ export class FabricViewer {
   /** the auto-rotate frame loop's request, 0 when it is off. */
   private spin = 0;
   private disposed = false;
-  /** the far view's stand-in for the replicated copies (useImpostor), with what it was taken of. */
-  private impostor: { mesh: Mesh; fabric: BuiltFabric | null; key: string } | null = null;
+  /** the far view's stand-in (fabric-stand-in.ts). */
+  private readonly standIn: FabricStandIn;
   /** true between webglcontextlost and webglcontextrestored (nothing can be drawn). */
   contextLost = false;
   /** told when the camera leaves its fitted view (true) or is fitted again (false). */
@@ -80,6 +77,7 @@ export class FabricViewer {
     this.rig = createLightRig();
     this.scene.add(this.fabricScene.group, this.rig.group, this.backdrop.mesh);
     this.controls = createControls(this.camera, canvas, () => this.requestRender());
+    this.standIn = new FabricStandIn(this.renderer, this.scene, canvas, this.fabricScene, this.backdrop.mesh, this.countTriangles);
     // (a click with no drag starts and ends without a change: the camera did not move)
     let interacting = false;
     this.controls.addEventListener('start', () => (interacting = true));
@@ -259,99 +257,7 @@ export class FabricViewer {
     cullFrustum.setFromProjectionMatrix(cullMatrix.multiplyMatrices(this.camera.projectionMatrix, this.camera.matrixWorldInverse));
     const thickness = fabric.bounds.max[2] - fabric.bounds.min[2];
     const triangles = this.fabricScene.cullInstances(cullFrustum, Math.max(4, 4 * thickness));
-    this.useImpostor(triangles > LOD_TRIANGLES);
-  }
-
-  /**
-   * Level of detail (issue 13 item 8): when the copies in view of a replicated fabric would draw
-   * more than LOD_TRIANGLES, one textured plane stands in for them: a picture of one period of
-   * the copies (cut from a block of neighbours, so it repeats without a seam), taken once with the
-   * fabric's own materials and lights, drawn unlit (its pixels are already lit and tone mapped)
-   * and mip-mapped, so a far view is a few triangles and its loops average instead of aliasing;
-   * the fuzz passes are not drawn then either. Up close the copies come back. The picture is
-   * taken again when the fabric, its lighting, background or side (back view) changes.
-   */
-  private useImpostor(far: boolean): void {
-    const render = this.renderSpec;
-    const frame = far && render ? (this.fabricScene.impostorFrame() ?? this.fabricScene.wholeFrame()) : null;
-    const standsFor = frame?.blocks.length ? this.fabricScene.copyMeshes : this.fabricScene.allMeshes;
-    if (frame === null || render === null) {
-      // (the other meshes: as cullInstances left them)
-      if (this.impostor) this.impostor.mesh.visible = false;
-      for (const m of this.fabricScene.copyMeshes) m.visible = true;
-      return;
-    }
-    const back = render.view === 'back';
-    const key = `${render.lighting}|${render.background}|${render.fuzz}|${back}`;
-    if (!this.impostor || this.impostor.fabric !== this.fabricScene.current || this.impostor.key !== key) {
-      this.disposeImpostor();
-      const texture = this.captureImpostor(frame, back);
-      const { region, window: w } = frame;
-      texture.repeat.set((region.x1 - region.x0) / w.dx, (region.y1 - region.y0) / w.dy);
-      texture.offset.set((region.x0 - w.x) / w.dx, (region.y0 - w.y) / w.dy);
-      const mesh = new Mesh(new PlaneGeometry(region.x1 - region.x0, region.y1 - region.y0), new MeshBasicMaterial({ map: texture, toneMapped: false, side: DoubleSide }));
-      mesh.position.set((region.x0 + region.x1) / 2, (region.y0 + region.y1) / 2, frame.z);
-      mesh.castShadow = true;
-      mesh.name = 'fabric-impostor';
-      mesh.onAfterRender = this.countTriangles;
-      this.scene.add(mesh);
-      this.impostor = { mesh, fabric: this.fabricScene.current, key };
-    }
-    this.impostor.mesh.visible = true;
-    for (const m of standsFor) m.visible = false;
-  }
-
-  /** The stand-in's picture: the block of copies, alone, from the front (or the back, mirrored to read along +x), orthographic. */
-  private captureImpostor(frame: ImpostorFrame, back: boolean): CanvasTexture {
-    const w = frame.window;
-    // one period: 256 px wide; a whole fabric: up to 2048 px on its longer side
-    const long = frame.blocks.length > 0 ? IMPOSTOR_PIXELS : WHOLE_IMPOSTOR_PIXELS;
-    const px = frame.blocks.length > 0 ? long : Math.max(16, Math.round(w.dx >= w.dy ? long : (long * w.dx) / w.dy));
-    const py = Math.max(16, Math.min(4 * long, Math.round((px * w.dy) / w.dx)));
-    const camera = new OrthographicCamera(-w.dx / 2, w.dx / 2, w.dy / 2, -w.dy / 2, 0.1, 10 * (frame.front - frame.back) + 1000);
-    const cx = w.x + w.dx / 2, cy = w.y + w.dy / 2;
-    camera.position.set(cx, cy, back ? frame.back - 100 : frame.front + 100);
-    camera.up.set(0, 1, 0);
-    camera.lookAt(cx, cy, frame.z);
-    camera.updateMatrixWorld();
-    // a replicated fabric's picture is of its block of copies alone; a loop-by-loop one's of all of it
-    const replicated = frame.blocks.length > 0;
-    const hide = [...(replicated ? this.fabricScene.plainMeshes : []), this.backdrop.mesh].filter((m) => m.visible);
-    for (const m of hide) m.visible = false;
-    for (const m of replicated ? this.fabricScene.copyMeshes : this.fabricScene.allMeshes) m.visible = true;
-    if (replicated) this.fabricScene.showBlock(frame.blocks);
-    const css = this.renderer.getSize(new Vector2());
-    const ratio = this.renderer.getPixelRatio();
-    const sheet = document.createElement('canvas');
-    Object.assign(sheet, { width: px, height: py });
-    try {
-      this.renderer.setPixelRatio(1);
-      this.renderer.setSize(px, py, false);
-      this.renderer.render(this.scene, camera);
-      const ctx = sheet.getContext('2d') as CanvasRenderingContext2D;
-      if (back) ctx.setTransform(-1, 0, 0, 1, px, 0); // seen from behind, +x runs leftward: mirrored back
-      ctx.drawImage(this.canvas, 0, 0, px, py, 0, 0, px, py);
-    } finally {
-      for (const m of hide) m.visible = true;
-      this.renderer.setPixelRatio(ratio);
-      this.renderer.setSize(css.x, css.y, false);
-    }
-    // (the block's copies stay in the instance buffers until the next cull puts the view's back)
-    const texture = new CanvasTexture(sheet);
-    texture.colorSpace = SRGBColorSpace;
-    texture.wrapS = texture.wrapT = RepeatWrapping;
-    texture.anisotropy = 8;
-    return texture;
-  }
-
-  private disposeImpostor(): void {
-    if (!this.impostor) return;
-    this.scene.remove(this.impostor.mesh);
-    this.impostor.mesh.geometry.dispose();
-    const material = this.impostor.mesh.material as MeshBasicMaterial;
-    material.map?.dispose();
-    material.dispose();
-    this.impostor = null;
+    if (this.renderSpec) this.standIn.use(triangles > LOD_TRIANGLES, this.renderSpec);
   }
 
   /**
@@ -489,7 +395,7 @@ export class FabricViewer {
 
   dispose(): void {
     this.disposed = true;
-    this.disposeImpostor();
+    this.standIn.dispose();
     this.setAutoRotate(false);
     this.resizeObserver?.disconnect();
     this.controls.dispose();
