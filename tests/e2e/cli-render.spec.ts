@@ -80,7 +80,7 @@ test.describe('yarnlab render (puppeteer-core + the built embed page)', () => {
     writeFileSync(join(specs, 'notes.txt'), 'not a spec');
     writeFileSync(join(dir, 'z.json'), jersey); // a copy of a, rendered last
     const out = join(dir, 'shots');
-    const size = ['--width', '200', '--height', '150'];
+    const size = ['--width', '120', '--height', '90'];
     const { stdout, stderr } = await run(process.execPath, [BIN, 'render', specs, join(dir, 'z.json'), '--out', out, '--view', 'front,side', ...size], { timeout: 230_000 });
     const names = ['a-front.png', 'a-side.png', 'b-front.png', 'b-side.png', 'z-front.png', 'z-side.png'];
     expect(readdirSync(out).sort()).toEqual(names);

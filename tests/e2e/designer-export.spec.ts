@@ -20,6 +20,7 @@ const SPEC = {
   replicate: 'always',
   yarns: [{ id: 'wool', model: 'grooved-ribbon', coreDiameter: 1, appearance: 'builtin:red', color: '#ffe0c0' }],
   mesh: { samplesPerLoop: 12, radialSegments: 6 },
+  render: { lighting: 'directional' }, // (no shadow pass: quicker frames)
 };
 
 async function exportAs(page: Page, format: string, width?: number): Promise<{ name: string; bytes: Buffer }> {
@@ -98,19 +99,20 @@ test('a screenshot drawn in tiles is the picture drawn whole', async ({ page }) 
   test.setTimeout(90_000);
   await openPage(page, 'embed.html');
   await waitForState(page, 'ready');
+  // (directional light without shadows: a quick frame, still shaded)
   await loadSpec(page, { ...SPEC, wales: 8, courses: 6, replicate: 'never' });
-  const shot = (tile?: number) => page.evaluate((t) => window.yarnlab!.screenshot({ width: 400, height: 300, tile: t }), tile);
+  const shot = (tile?: number) => page.evaluate((t) => window.yarnlab!.screenshot({ width: 240, height: 180, tile: t }), tile);
   const decode = (url: string) => PNG.sync.read(Buffer.from(url.split(',')[1], 'base64'));
   const whole = decode(await shot());
-  const tiled = decode(await shot(128));
-  expect([tiled.width, tiled.height]).toEqual([400, 300]);
+  const tiled = decode(await shot(80));
+  expect([tiled.width, tiled.height]).toEqual([240, 180]);
   let differ = 0;
   for (let i = 0; i < whole.data.length; i += 4) if (Math.abs(whole.data[i] - tiled.data[i]) + Math.abs(whole.data[i + 1] - tiled.data[i + 1]) + Math.abs(whole.data[i + 2] - tiled.data[i + 2]) > 24) differ++;
-  expect(differ / (400 * 300)).toBeLessThan(0.002);
+  expect(differ / (240 * 180)).toBeLessThan(0.002);
   // (and the measure sees a different picture: the side view)
-  await loadSpec(page, { ...SPEC, wales: 8, courses: 6, replicate: 'never', render: { view: 'side' } });
-  const side = decode(await shot(128));
+  await loadSpec(page, { ...SPEC, wales: 8, courses: 6, replicate: 'never', render: { lighting: 'directional', view: 'side' } });
+  const side = decode(await shot(80));
   let sideDiffer = 0;
   for (let i = 0; i < whole.data.length; i += 4) if (Math.abs(whole.data[i] - side.data[i]) + Math.abs(whole.data[i + 1] - side.data[i + 1]) + Math.abs(whole.data[i + 2] - side.data[i + 2]) > 24) sideDiffer++;
-  expect(sideDiffer / (400 * 300)).toBeGreaterThan(0.05);
+  expect(sideDiffer / (240 * 180)).toBeGreaterThan(0.05);
 });

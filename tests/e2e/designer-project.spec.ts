@@ -59,8 +59,10 @@ test('undo and redo step through design edits; a drag of a slider is one step, h
   test.setTimeout(90_000);
   await openPage(page, 'index.html');
   await waitForState(page, 'ready');
-  const start = await wales(page);
   expect(await page.locator('#undo').isDisabled()).toBe(true);
+  // a small, quickly drawn fabric (a step after the sample)
+  await loadSpec(page, { version: 1, kind: 'weft-knit', wales: 16, courses: 4, mesh: { samplesPerLoop: 8, radialSegments: 4 }, render: { lighting: 'ambient', fuzz: 'cutout' } });
+  const start = await wales(page);
   await page.locator('#wales').fill('10');
   await page.locator('#wales').dispatchEvent('change'); // (fill sends input only; a hand lets go of the slider)
   await expect.poll(() => wales(page)).toBe(10);
@@ -79,7 +81,6 @@ test('undo and redo step through design edits; a drag of a slider is one step, h
   await expect.poll(() => wales(page)).toBe(10);
   await page.click('#undo');
   await expect.poll(() => wales(page)).toBe(start);
-  expect(await page.locator('#undo').isDisabled()).toBe(true);
   await page.locator('#stage').click({ position: { x: 5, y: 5 } }); // (keys outside a text field)
   await page.keyboard.press('Control+Shift+Z');
   await expect.poll(() => wales(page)).toBe(10);

@@ -101,7 +101,7 @@ test('embed.html runs under a strict Content-Security-Policy without a violation
   await ready(page);
   expect(await page.evaluate(() => window.yarnlab!.stats()!.loops)).toBe(30);
   // a big build goes to the worker (worker-src 'self'), and the photo samples are fetched (connect-src 'self')
-  expect(await page.evaluate(() => window.yarnlab!.load({ version: 1, kind: 'weft-knit', wales: 160, courses: 160, replicate: 'never', mesh: { samplesPerLoop: 8, radialSegments: 4 } }).then((s) => s.loops))).toBe(25600);
+  expect(await page.evaluate(() => window.yarnlab!.load({ version: 1, kind: 'weft-knit', wales: 160, courses: 160, replicate: 'never', mesh: { samplesPerLoop: 8, radialSegments: 4 }, render: { lighting: 'ambient', fuzz: 'cutout' } }).then((s) => s.loops))).toBe(25600);
   expect((await page.evaluate(() => window.yarnlab!.samples())).length).toBeGreaterThan(0);
   expect(await violations()).toEqual([]);
 });

@@ -56,7 +56,7 @@ test('a loop-by-loop fabric over the budget: its whole drawn as one picture, a c
   test.setTimeout(240_000);
   await openPage(page, 'embed.html');
   await waitForState(page, 'ready');
-  const { stats, error } = await loadSpec(page, { version: 1, kind: 'weft-knit', wales: 110, courses: 110, replicate: 'never', render: { background: '#1e2226' } });
+  const { stats, error } = await loadSpec(page, { version: 1, kind: 'weft-knit', wales: 90, courses: 90, replicate: 'never', render: { background: '#1e2226', lighting: 'directional' } });
   expect(error).toBeNull();
   expect(2 * stats!.triangles).toBeGreaterThan(2_000_000); // core and fuzz pass: over the budget in full
   const whole = (await info(page)).triangles;
@@ -65,7 +65,7 @@ test('a loop-by-loop fabric over the budget: its whole drawn as one picture, a c
   const box = (await page.locator('#viewport').boundingBox())!;
   await page.mouse.move(box.x + box.width / 2, box.y + box.height / 2);
   const frames = (await info(page)).frames;
-  await page.mouse.wheel(0, -wheelFor(12));
+  await page.mouse.wheel(0, -wheelFor(9));
   await expect.poll(async () => (await info(page)).frames, { timeout: 120_000 }).toBeGreaterThan(frames);
   await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
   const close = (await info(page)).triangles;
