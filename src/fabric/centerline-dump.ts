@@ -1,4 +1,4 @@
-import { linearToSrgb, srgbToLinear } from '../math/srgb';
+import { hexToLinear, linearToSrgb } from '../math/srgb';
 import type { BuiltFabric, BuiltYarn, YarnRole } from './built-fabric';
 
 /** `--dump centerlines` (DESIGN.md "CLI"): every yarn piece of the whole fabric, mm. */
@@ -197,7 +197,7 @@ function round(x: number): number {
 
 /** A linear mean colour (0..1) times an sRGB "#rrggbb" tint, as sRGB "#rrggbb". */
 export function tintedHex(meanLinear: [number, number, number], tint: string): string {
-  const t = [1, 3, 5].map((i) => srgbToLinear(parseInt(tint.slice(i, i + 2), 16) / 255));
+  const t = hexToLinear(tint);
   return '#' + meanLinear.map((m, i) => Math.round(linearToSrgb(Math.min(1, Math.max(0, m * t[i]))) * 255).toString(16).padStart(2, '0')).join('');
 }
 

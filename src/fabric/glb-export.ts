@@ -1,6 +1,6 @@
 import { Document, TextureInfo, WebIO, type Material, type Texture } from '@gltf-transform/core';
 import { EXTMeshGPUInstancing } from '@gltf-transform/extensions';
-import { srgbToLinear } from '../math/srgb';
+import { hexToLinear } from '../math/srgb';
 import type { RgbaImage, YarnAppearance } from '../yarn/appearance';
 import type { BuiltFabric, BuiltYarn } from './built-fabric';
 import { tintedHex } from './centerline-dump';
@@ -89,7 +89,7 @@ export async function glbBytes(fabric: BuiltFabric, options: GlbOptions): Promis
       m = doc.createMaterial(y.yarn.id).setMetallicFactor(1).setRoughnessFactor(1).setDoubleSided(y.yarn.model !== 'tube' && y.yarn.model !== 'plied');
       if (options.encodePng) {
         const t = texturesOf(appearance, options.encodePng);
-        m.setBaseColorFactor([...linearOf(y.yarn.color), 1] as [number, number, number, number])
+        m.setBaseColorFactor([...hexToLinear(y.yarn.color), 1] as [number, number, number, number])
           .setBaseColorTexture(t.color)
           .setAlphaMode('MASK')
           .setAlphaCutoff(GLB_ALPHA_CUTOFF)
@@ -101,7 +101,7 @@ export async function glbBytes(fabric: BuiltFabric, options: GlbOptions): Promis
         }
       } else {
         const hex = tintedHex(appearance.meanColor, y.yarn.color);
-        m.setBaseColorFactor([...linearOf(hex), 1] as [number, number, number, number]).setMetallicFactor(0).setRoughnessFactor(0.8);
+        m.setBaseColorFactor([...hexToLinear(hex), 1] as [number, number, number, number]).setMetallicFactor(0).setRoughnessFactor(0.8);
       }
       materials.set(y.yarn.id, m);
     }
@@ -135,10 +135,6 @@ export async function glbBytes(fabric: BuiltFabric, options: GlbOptions): Promis
   });
   await Promise.all(encoding);
   return new WebIO().registerExtensions([EXTMeshGPUInstancing]).writeBinary(doc); // WebIO: no file system needed, so fabric/ stays platform-neutral
-}
-
-function linearOf(hex: string): number[] {
-  return [1, 3, 5].map((i) => srgbToLinear(parseInt(hex.slice(i, i + 2), 16) / 255));
 }
 
 /** One RGBA image of the size of `like` whose channel c is channel `from[c][1]` of image `from[c][0]` (null: 255). */

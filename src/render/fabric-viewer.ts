@@ -15,7 +15,7 @@ import type { AppearanceResolver, FabricGeometryInfo, YarnLook } from './fabric-
 import { applyLighting, createLightRig, shadowMapTypeFor } from './lights';
 import type { LightRig } from './lights';
 import { RENDERER_DEFAULTS, createControls, createRenderer } from './renderer';
-import { applyView, fitView, framingBounds } from './views';
+import { applyView, depthRange, fitView, framingBounds } from './views';
 
 /** Lighting "none" is the unlit Fig. 9a material; the fuzz key picks soft or cut-out fuzz. */
 function lookOf(render: RenderSpec): YarnLook {
@@ -137,8 +137,8 @@ export class FabricViewer {
   }
 
   /**
-   * Near and far planes for the camera's distance now, by the rule fitView uses for the fitted one
-   * (views.ts): zoomed in on a large fabric, the fitted near plane (metres away) would cut away
+   * Near and far planes for the camera's distance now (views.ts depthRange, the fitted view's
+   * rule): zoomed in on a large fabric, the fitted near plane (metres away) would cut away
    * everything in front of it.
    */
   private fitDepthRange(): void {
@@ -147,8 +147,8 @@ export class FabricViewer {
     const { min, max } = fabric.bounds;
     const radius = Math.hypot(max[0] - min[0], max[1] - min[1], max[2] - min[2]) / 2 + 1e-3;
     const dist = Math.max(this.camera.position.distanceTo(this.controls.target), 1e-2);
-    const near = Math.max(dist - radius * 1.5, dist * 0.02);
-    const far = dist + radius * 4;
+    // (any view: the depth toward the camera is at most the radius)
+    const { near, far } = depthRange(dist, radius, radius);
     if (near === this.camera.near && far === this.camera.far) return;
     this.camera.near = near;
     this.camera.far = far;

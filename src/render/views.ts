@@ -77,9 +77,17 @@ export function fitView(bounds: Bounds, view: ViewName, aspect: number, options:
     frame,
     position,
     target,
-    near: Math.max(dist - radius * 1.5, dist * 0.02),
-    far: dist + radius * 3 + maxDepth,
+    ...depthRange(dist, radius, maxDepth),
   };
+}
+
+/**
+ * Near and far planes for a camera `dist` from the middle of a fabric of bounding radius
+ * `radius` whose depth toward the camera is at most `maxDepth`: the fitted view's, and the
+ * viewer's again whenever the camera moves (zoomed in, the fitted near plane would cut the fabric away).
+ */
+export function depthRange(dist: number, radius: number, maxDepth: number): { near: number; far: number } {
+  return { near: Math.max(dist - radius * 1.5, dist * 0.02), far: dist + radius * 3 + maxDepth };
 }
 
 export function applyView(camera: PerspectiveCamera, fitted: FittedView, options: ViewOptions = VIEW_DEFAULTS): void {
