@@ -130,6 +130,8 @@ export class FabricScene {
   private drawn: DrawnYarn[] = [];
   /** one geometry per distinct MeshData of the current fabric. */
   private geometries = new Map<MeshData, BufferGeometry>();
+  /** the stand-in frame of the meshes drawn now (undefined: not worked out yet). */
+  private frame: ImpostorFrame | null | undefined = undefined;
   /** pieces of big loop-by-loop geometries (chunkGeometries), sharing their vertex buffers. */
   private chunks: BufferGeometry[] = [];
   private look: YarnLook = { unlit: false, fuzz: 'soft' };
@@ -225,7 +227,9 @@ export class FabricScene {
 
   /** Where the far view's stand-in for the replicated copies goes (stand-in-frame.ts); null when nothing is replicated. */
   impostorFrame(): ImpostorFrame | null {
-    return periodFrame(this.drawn);
+    // (asked every frame of a far view: worked out once per fabric)
+    if (this.frame === undefined) this.frame = periodFrame(this.drawn);
+    return this.frame;
   }
 
   /** The stand-in frame of a loop-by-loop fabric: its whole front, once (no blocks: every mesh is in the picture). */
@@ -447,6 +451,7 @@ export class FabricScene {
     for (const g of this.geometries.values()) g.dispose();
     for (const g of this.chunks) g.dispose();
     this.chunks = [];
+    this.frame = undefined;
     this.drawn = [];
     this.geometries = new Map();
   }
