@@ -1,0 +1,81 @@
+/**
+ * The shared sweep, to the last bit (issue 14 item 1): whatever is done to make the build faster
+ * (bounds taken while sweeping, indices written once per topology, no per-sample allocation),
+ * every family's fabrics keep exactly the vertices, normals, uvs, indices and bounds they had
+ * before. sweep-exact.json holds SHA-256 hashes of those bytes, written by the build of
+ * cbb9662 (before the speed work) with `YARNLAB_WRITE_SWEEP_HASHES=1 npx vitest run
+ * tests/unit/fabric/sweep-exact.test.ts`; a change that moves one float by one ulp fails here.
+ */
+import { createHash } from 'node:crypto';
+import { readFileSync, writeFileSync } from 'node:fs';
+import { join } from 'node:path';
+import { describe, expect, it } from 'vitest';
+import { buildFabric, releaseFabric } from '../../../src/image/registered-build';
+import { parseSpec } from '../../../src/fabric/spec';
+import { WARP_KNIT_PRESETS } from '../../../src/fabric/warp-knit/presets';
+import { REGISTERED_APPEARANCES } from '../../../src/image/appearance-registry';
+import type { BuiltFabric } from '../../../src/fabric/built-fabric';
+
+const yarns = [
+  { id: 'a', model: 'tube', coreDiameter: 1, appearance: 'builtin:smooth' },
+  { id: 'b', model: 'grooved-ribbon', coreDiameter: 0.9, appearance: 'builtin:fuzzy' },
+  { id: 'c', model: 'ribbon', coreDiameter: 0.8, appearance: 'builtin:red' },
+  { id: 'd', model: 'plied', coreDiameter: 0.7, plies: 3, appearance: 'builtin:red' },
+];
+const mesh = { samplesPerLoop: 16, radialSegments: 6 };
+const knit = (extra: Record<string, unknown>): Record<string, unknown> => ({ version: 1, kind: 'weft-knit', wales: 14, courses: 12, yarns: [yarns[0]], mesh, ...extra });
+
+const CASES: Array<[string, Record<string, unknown>]> = [
+  ['jersey tube, cut edges', knit({ edges: 'cut', replicate: 'never' })],
+  ['jersey grooved ribbon, selvedge', knit({ yarns: [yarns[1]], replicate: 'never' })],
+  ['jersey ribbon, replicated', knit({ yarns: [yarns[2]], wales: 30, courses: 30, replicate: 'always' })],
+  ['jersey plied, 24 samples, 8 segments', knit({ yarns: [yarns[3]], mesh: { samplesPerLoop: 24, radialSegments: 8 }, replicate: 'never' })],
+  ['cable-6 in stripes of two yarns', knit({ wales: 20, courses: 16, yarns: yarns.slice(0, 2), chart: { preset: 'cable-6' }, stripes: ['a', 'a', 'b'], replicate: 'never' })],
+  ['seed, intarsia blocks', knit({ wales: 16, courses: 12, yarns: yarns.slice(0, 2), chart: { preset: 'seed' }, blocks: { rows: ['aaaabbbb', 'bbbbaaaa'], key: { a: 'a', b: 'b' } } })],
+  ...(['tricot', 'powernet'] as const).map((name): [string, Record<string, unknown>] => [
+    `warp-knit ${name}`,
+    { version: 1, kind: 'warp-knit', wales: 12, courses: 14, yarns, bars: WARP_KNIT_PRESETS[name].bars.map((b, i) => ({ ...b, yarn: yarns[i % yarns.length].id, twist: i === 1 ? 1.5 : 0 })), mesh },
+  ]),
+  ['woven twill 2/2, two weft yarns turning', { version: 1, kind: 'woven', ends: 20, picks: 18, yarns, weave: 'twill 2/2', warp: { yarns: ['a', 'd'] }, weft: { yarns: ['b', 'c'], selvedge: 'turn' }, mesh }],
+  ['woven satin 5, replicated', { version: 1, kind: 'woven', ends: 40, picks: 40, yarns, weave: 'satin 5', warp: { yarns: ['a'] }, weft: { yarns: ['c'] }, mesh, replicate: 'always' }],
+];
+
+function hashOf(f: BuiltFabric): string {
+  const h = createHash('sha256');
+  for (const y of f.yarns) {
+    for (const a of [y.mesh.positions, y.mesh.normals, y.mesh.uvs, y.mesh.indices]) h.update(new Uint8Array(a.buffer, a.byteOffset, a.byteLength));
+    h.update(JSON.stringify(y.pieces.map((p) => [p.course, p.firstSample, p.sampleCount, p.firstVertex])));
+  }
+  h.update(JSON.stringify(f.bounds));
+  return h.digest('hex');
+}
+
+const file = join(import.meta.dirname, 'sweep-exact.json');
+const stored = JSON.parse(readFileSync(file, 'utf8')) as Record<string, string>;
+const written: Record<string, string> = {};
+
+describe('the sweep keeps every vertex to the last bit', () => {
+  it.each(CASES)('%s', (name, doc) => {
+    const spec = parseSpec(doc, REGISTERED_APPEARANCES);
+    // twice: a rebuild into recycled storage (and any cached indices) is the first build's bytes
+    const first = buildFabric(spec);
+    const a = hashOf(first);
+    releaseFabric(first);
+    const second = buildFabric(spec);
+    const b = hashOf(second);
+    releaseFabric(second);
+    expect(b).toBe(a);
+    written[name] = a;
+    if (process.env.YARNLAB_WRITE_SWEEP_HASHES) writeFileSync(file, JSON.stringify({ ...stored, ...written }, null, 2) + '\n');
+    else expect(a, `${name}: the bytes differ from the build before the speed work`).toBe(stored[name]);
+  });
+
+  it('the hash sees one ulp', () => {
+    const f = buildFabric(parseSpec(CASES[0][1], REGISTERED_APPEARANCES));
+    const before = hashOf(f);
+    const p = f.yarns[0].mesh.positions;
+    new Uint32Array(p.buffer, p.byteOffset, p.length)[p.length >> 1]++; // the next float
+    expect(hashOf(f)).not.toBe(before);
+    releaseFabric(f);
+  });
+});
