@@ -7,12 +7,13 @@
  */
 import { centerlineCsvChunks } from '../fabric/centerline-csv';
 import { MAX_DUMP_POINTS, centerlineDumpPoints, dumpCenterlines } from '../fabric/centerline-dump';
-import { ExportLimitError, glbBytes } from '../fabric/glb-export';
+import { ExportLimitError, glbBytes, glbVertices } from '../fabric/glb-export';
 import type { BuiltFabric } from '../fabric/built-fabric';
 import { mtlFiles, objChunks } from '../fabric/obj-export';
 import { strToU8, zipSync } from 'fflate';
 import { SPEC_LIMITS } from '../fabric/spec-limits';
 import { appearanceById } from '../image/appearance-registry';
+import { buildFabric, releaseFabric } from '../image/registered-build';
 import type { RgbaImage } from '../yarn/appearance';
 import type { FabricViewer } from '../render/fabric-viewer';
 
@@ -29,6 +30,22 @@ async function canvasPng(image: RgbaImage): Promise<Uint8Array> {
   return new Uint8Array(await (await canvas.convertToBlob({ type: 'image/png' })).arrayBuffer());
 }
 
+const glbOptions = { appearanceOf: appearanceById, encodePng: canvasPng };
+
+/**
+ * `write` on the fabric's CPU meshes: a GPU-swept fabric (the viewer's default, whose meshes the
+ * vertex shader makes) is built again with `mesh.sweep: "cpu"` for the export, then let go.
+ */
+async function withCpuMeshes<T>(fabric: BuiltFabric, write: (f: BuiltFabric) => T | Promise<T>): Promise<T> {
+  if (!fabric.yarns.some((y) => y.gpu)) return write(fabric);
+  const meshes = buildFabric(fabric.spec, { sweep: 'cpu' });
+  try {
+    return await write(meshes);
+  } finally {
+    releaseFabric(meshes);
+  }
+}
+
 function checkVertices(fabric: BuiltFabric, vertices: number, what: string): void {
   if (vertices > SPEC_LIMITS.maxVertices) {
     throw new Error(`The fabric has ${vertices.toLocaleString('en-US')} ${what}, over the ${SPEC_LIMITS.maxVertices.toLocaleString('en-US')} this export writes; lower wales or courses.`);
@@ -41,7 +58,8 @@ export async function exportFabric(format: ExportFormat, fabric: BuiltFabric, vi
   switch (format) {
     case 'glb':
       try {
-        const bytes = await glbBytes(fabric, { appearanceOf: appearanceById, encodePng: canvasPng });
+        // (over the limit, glbBytes says so before it reads a vertex)
+        const bytes = glbVertices(fabric) > SPEC_LIMITS.maxVertices ? await glbBytes(fabric, glbOptions) : await withCpuMeshes(fabric, (f) => glbBytes(f, glbOptions));
         return { name: `${base}.glb`, blob: new Blob([bytes as Uint8Array<ArrayBuffer>], { type: 'model/gltf-binary' }) };
       } catch (error) {
         if (error instanceof ExportLimitError) throw new Error(`${error.message[0].toUpperCase()}${error.message.slice(1)}`, { cause: error });
@@ -50,7 +68,7 @@ export async function exportFabric(format: ExportFormat, fabric: BuiltFabric, vi
     case 'obj': {
       // the OBJ, its material library and textures, in one zip (a page offers one download at a time)
       checkVertices(fabric, fabric.stats.vertices, 'vertices once its instances are expanded');
-      const files: Record<string, Uint8Array> = { [`${base}.obj`]: strToU8([...objChunks(fabric, 20000, `${base}.mtl`)].join('')) };
+      const files: Record<string, Uint8Array> = { [`${base}.obj`]: await withCpuMeshes(fabric, (f) => strToU8([...objChunks(f, 20000, `${base}.mtl`)].join(''))) };
       for (const f of mtlFiles(fabric, base, appearanceById)) files[f.name] = 'text' in f ? strToU8(f.text) : await canvasPng(f.image);
       return { name: `${base}.obj.zip`, blob: new Blob([zipSync(files, { level: 6 }) as Uint8Array<ArrayBuffer>], { type: 'application/zip' }) };
     }

@@ -28,6 +28,7 @@ function build(req: BuildRequest): void {
   let posted = 0;
   const fabric = buildFabric(req.spec, {
     appearanceOf,
+    sweep: req.spec.mesh.sweep,
     onProgress: (fraction) => {
       if (!(fraction >= posted + PROGRESS_STEP) || fraction >= 1) return;
       posted = fraction;

@@ -299,7 +299,7 @@ export class FabricController {
     }
     let built: BuiltFabric;
     try {
-      built = buildFabric(spec);
+      built = buildFabric(spec, { sweep: spec.mesh.sweep });
     } catch (error) {
       throw this.fail(error);
     }

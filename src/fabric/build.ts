@@ -2,7 +2,7 @@ import { giveBack } from '../yarn/typed-array-pool';
 import type { Bounds, BuiltFabric, BuiltYarn } from './built-fabric';
 import type { AppearanceInfo } from './family';
 import { familyOf } from './families';
-import type { FabricSpec, YarnSpec } from './spec-types';
+import type { FabricSpec, SweepKind, YarnSpec } from './spec-types';
 import { sweepStrands } from './sweep-strands';
 
 export interface BuildOptions {
@@ -13,6 +13,8 @@ export interface BuildOptions {
   appearanceOf: (yarn: YarnSpec) => AppearanceInfo;
   /** called now and then during a long build with the share done (0..1), e.g. to post progress from a worker. */
   onProgress?: (fraction: number) => void;
+  /** where the meshes are made (default cpu: exports, dumps, the CLI); the viewer asks for the spec's `mesh.sweep`. */
+  sweep?: SweepKind;
 }
 
 const now = (): number => (typeof performance !== 'undefined' ? performance.now() : Date.now());
@@ -31,7 +33,7 @@ export function buildFabric(spec: FabricSpec, options: BuildOptions): BuiltFabri
   const family = familyOf(spec.kind);
   const plan = family.plan(spec);
   const geometry = family.strands(spec, plan, appearanceOf, options.onProgress);
-  const yarns = sweepStrands(spec, geometry, appearanceOf, options.onProgress);
+  const yarns = sweepStrands(spec, geometry, appearanceOf, options.onProgress, options.sweep ?? 'cpu');
   const bounds = fabricBounds(yarns);
   const buildMs = now() - t0;
   let vertices = 0;
@@ -41,11 +43,11 @@ export function buildFabric(spec: FabricSpec, options: BuildOptions): BuiltFabri
   let instances = 0;
   for (const y of yarns) {
     const copies = y.instances?.count ?? 1;
-    const v = y.mesh.positions.length / 3;
+    const v = yarnVertexCount(y);
     vertices += v * copies;
-    triangles += (y.mesh.indices.length / 3) * copies;
+    triangles += yarnTriangleCount(y) * copies;
     storedVertices += v;
-    geometryBytes += y.mesh.positions.byteLength + y.mesh.normals.byteLength + y.mesh.uvs.byteLength + y.mesh.indices.byteLength;
+    geometryBytes += yarnGeometryBytes(y);
     if (y.instances) {
       instances += y.instances.count;
       geometryBytes += y.instances.count * INSTANCE_MATRIX_BYTES;
@@ -80,8 +82,30 @@ export function buildFabric(spec: FabricSpec, options: BuildOptions): BuiltFabri
  * nothing reads the fabric any more (e.g. after its GPU buffers were replaced).
  */
 export function releaseFabric(fabric: BuiltFabric): void {
-  for (const y of fabric.yarns) giveBack(y.mesh.positions, y.mesh.normals, y.mesh.uvs, y.mesh.indices);
+  for (const y of fabric.yarns) {
+    giveBack(y.mesh.positions, y.mesh.normals, y.mesh.uvs, y.mesh.indices);
+    if (y.gpu) giveBack(y.gpu.samples);
+  }
   giveBack(...fabric.storage);
+}
+
+/** Vertices of a yarn's mesh (CPU) or of the mesh its GPU sweep makes (every sample's ring). */
+export function yarnVertexCount(y: BuiltYarn): number {
+  return y.gpu ? y.gpu.sampleCount * y.gpu.pointCount : y.mesh.positions.length / 3;
+}
+
+/** Triangles of a yarn's mesh, either way (the GPU's empty quads between strands not counted). */
+export function yarnTriangleCount(y: BuiltYarn): number {
+  if (!y.gpu) return y.mesh.indices.length / 3;
+  let t = 0;
+  for (const p of y.pieces) t += p.sampleCount > 1 ? 2 * (p.sampleCount - 1) * (y.gpu.pointCount - 1) : 0;
+  return t;
+}
+
+/** Bytes a yarn's geometry takes on the GPU: vertex attributes and indices, or the GPU sweep's samples and section. */
+export function yarnGeometryBytes(y: BuiltYarn): number {
+  if (y.gpu) return y.gpu.samples.byteLength + y.gpu.section.byteLength;
+  return y.mesh.positions.byteLength + y.mesh.normals.byteLength + y.mesh.uvs.byteLength + y.mesh.indices.byteLength;
 }
 
 /** Bounds of every yarn's mesh, grown by its instances' translations. */
@@ -89,8 +113,8 @@ export function fabricBounds(yarns: readonly BuiltYarn[]): Bounds {
   const min: [number, number, number] = [Infinity, Infinity, Infinity];
   const max: [number, number, number] = [-Infinity, -Infinity, -Infinity];
   for (const y of yarns) {
-    const b = meshBounds([y.mesh.positions]);
-    if (y.mesh.positions.length === 0) continue;
+    if (yarnVertexCount(y) === 0) continue;
+    const b = y.meshBounds ?? meshBounds([y.mesh.positions]);
     const o = y.instances?.offsets ?? [0, 0, 0];
     for (let i = 0; i < o.length; i += 3) {
       for (let a = 0; a < 3; a++) {

@@ -1,3 +1,4 @@
+import type { GpuSweep } from '../yarn/gpu-sweep';
 import type { MeshData } from '../yarn/mesh-data';
 import type { FabricSpec, FabricStats, YarnSpec } from './spec-types';
 
@@ -46,8 +47,10 @@ export interface BuiltYarn {
   /** the spec's yarn this geometry uses (id, model, widths, appearance, colour). */
   yarn: YarnSpec;
   role: YarnRole;
-  /** swept geometry of every piece of this yarn in this mesh, merged. */
+  /** swept geometry of every piece of this yarn in this mesh, merged (empty where `gpu` holds it instead). */
   mesh: MeshData;
+  /** the GPU sweep's samples and section (`mesh.sweep: "gpu"`, the viewer's default): the vertex shader builds the mesh. */
+  gpu?: GpuSweep;
   /** sampled centerlines of the stored pieces, xyz triples, mm (= pieces[i].centerline). */
   centerlines: Float64Array[];
   pieces: YarnPiece[];
@@ -55,6 +58,8 @@ export interface BuiltYarn {
   instances: YarnInstances | null;
   /** core radius r, mm. */
   radius: number;
+  /** the extent of `mesh` (its Float32 positions exactly), taken while sweeping; absent: read from the positions. */
+  meshBounds?: Bounds;
 }
 
 export interface Bounds {

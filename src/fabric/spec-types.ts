@@ -49,7 +49,16 @@ export interface MeshSpec {
   samplesPerLoop: number;
   /** segments around a tube section. */
   radialSegments: number;
+  /**
+   * Where the viewer's mesh is made: "gpu" (default) — the vertex shader sweeps the section
+   * along uploaded centerline samples and frames (a tenth of the bytes); "cpu" — the full mesh
+   * is built and uploaded (the fallback). Exports, dumps and the CLI's builds are always CPU meshes.
+   */
+  sweep: SweepKind;
 }
+
+/** Where a mesh is swept: on the CPU into vertex arrays, or on the GPU from samples (yarn/gpu-sweep.ts). */
+export type SweepKind = 'gpu' | 'cpu';
 
 /**
  * How fuzz is drawn: "soft" — graded transparency (an opaque core pass, then the fuzz

@@ -16,7 +16,8 @@ const COMMON_KEYS = ['version', 'kind', 'wales', 'courses', 'yarns', 'mesh', 're
 const YARN_KEYS = ['id', 'model', 'coreDiameter', 'flatness', 'fuzzWidth', 'appearance', 'color', 'plies'] as const;
 /** Plies of a "plied" yarn: two to eight circles fit round an axis and still read as plies. */
 const PLIES = { min: 2, max: 8, fallback: 3 } as const;
-const MESH_KEYS = ['samplesPerLoop', 'radialSegments'] as const;
+const MESH_KEYS = ['samplesPerLoop', 'radialSegments', 'sweep'] as const;
+const SWEEPS = ['gpu', 'cpu'] as const;
 const RENDER_KEYS = ['view', 'lighting', 'background', 'fuzz'] as const;
 const MODELS: readonly YarnModel[] = ['tube', 'ribbon', 'grooved-ribbon', 'plied'];
 export const VIEWS: readonly ViewName[] = ['front', 'back', 'side', 'iso'];
@@ -35,7 +36,7 @@ export const DEFAULT_SPEC_INPUT = {
   wales: 16,
   courses: 12,
   yarns: [{ id: 'mohair', model: 'grooved-ribbon', coreDiameter: 1.0, fuzzWidth: 1.0, appearance: 'builtin:fuzzy' }],
-  mesh: { samplesPerLoop: 24, radialSegments: 8 },
+  mesh: { samplesPerLoop: 24, radialSegments: 8, sweep: 'gpu' },
   replicate: 'auto',
   seed: 1,
   render: { view: 'front', lighting: 'vsm' },
@@ -150,6 +151,7 @@ function readMesh(top: JsonObject): FabricSpec['mesh'] {
   return {
     samplesPerLoop: readInteger(o, 'samplesPerLoop', 'mesh', SPEC_LIMITS.samplesPerLoop.min, SPEC_LIMITS.samplesPerLoop.max, 24),
     radialSegments: readInteger(o, 'radialSegments', 'mesh', SPEC_LIMITS.radialSegments.min, SPEC_LIMITS.radialSegments.max, 8),
+    sweep: readEnum(o, 'sweep', 'mesh', SWEEPS, 'gpu'),
   };
 }
 

@@ -5,11 +5,12 @@ import { mapCoreBandToCore } from '../yarn/core-band-mapping';
 import type { CrossSection } from '../yarn/cross-section';
 import type { MeshData } from '../yarn/mesh-data';
 import { sectionForModel } from '../yarn/section-for-model';
-import { sweepIndexCount, sweepInto, sweepVertexCount } from '../yarn/sweep';
+import { gpuRowSamples, gpuSampleFloats, gpuSection, packSweepInto, type GpuSweep } from '../yarn/gpu-sweep';
+import { sweepIndexCount, sweepInto } from '../yarn/sweep';
 import { giveBack, takeFloat32, takeFloat64, takeUint32 } from '../yarn/typed-array-pool';
-import type { BuiltYarn, YarnInstances, YarnPiece } from './built-fabric';
+import type { Bounds, BuiltYarn, YarnInstances, YarnPiece } from './built-fabric';
 import type { AppearanceInfo, FamilyGeometry, Patch } from './family';
-import type { FabricSpec, YarnSpec } from './spec-types';
+import type { FabricSpec, SweepKind, YarnSpec } from './spec-types';
 
 /** The section a yarn is swept with, its texture core band mapped onto its geometric core. */
 export function yarnSection(yarn: YarnSpec, radialSegments: number, appearance: AppearanceInfo): CrossSection {
@@ -48,7 +49,7 @@ function instancesOf(list: Patch['instances']): YarnInstances | null {
  * drawn at the patch's instances. Progress runs from 0.25 (the family's strands) to 1, by
  * strands swept. The scratch arrays go back to the pool when all is swept.
  */
-export function sweepStrands(spec: FabricSpec, geometry: FamilyGeometry, appearanceOf: (yarn: YarnSpec) => AppearanceInfo, onProgress?: (fraction: number) => void): BuiltYarn[] {
+export function sweepStrands(spec: FabricSpec, geometry: FamilyGeometry, appearanceOf: (yarn: YarnSpec) => AppearanceInfo, onProgress?: (fraction: number) => void, sweep: SweepKind = 'cpu'): BuiltYarn[] {
   const sections = spec.yarns.map((yarn) => yarnSection(yarn, spec.mesh.radialSegments, appearanceOf(yarn)));
   let longest = 0;
   let total = 0;
@@ -69,7 +70,7 @@ export function sweepStrands(spec: FabricSpec, geometry: FamilyGeometry, appeara
     for (const role of roles) {
       spec.yarns.forEach((yarn, yi) => {
         const mine = patch.strands.filter((s) => s.yarn === yi && (s.role ?? geometry.role) === role);
-        if (mine.length > 0) yarns.push(sweepYarn(mine, yarn, sections[yi], instances, role, frames, () => (++swept, report(false))));
+        if (mine.length > 0) yarns.push(sweepYarn(mine, yarn, sections[yi], instances, role, frames, sweep, () => (++swept, report(false))));
       });
     }
     report(true);
@@ -78,28 +79,40 @@ export function sweepStrands(spec: FabricSpec, geometry: FamilyGeometry, appeara
   return yarns;
 }
 
-function sweepYarn(strands: Patch['strands'], yarn: YarnSpec, section: CrossSection, instances: YarnInstances | null, role: BuiltYarn['role'], frames: Float64Array, onStrand: () => void): BuiltYarn {
-  let vertices = 0;
+/** A mesh with nothing in it: a GPU-swept yarn's (its geometry is in BuiltYarn.gpu). */
+const NO_MESH: MeshData = { positions: new Float32Array(0), normals: new Float32Array(0), uvs: new Float32Array(0), indices: new Uint32Array(0) };
+
+function sweepYarn(strands: Patch['strands'], yarn: YarnSpec, section: CrossSection, instances: YarnInstances | null, role: BuiltYarn['role'], frames: Float64Array, sweep: SweepKind, onStrand: () => void): BuiltYarn {
+  const P = section.pointCount;
+  let samples = 0;
   let indices = 0;
   for (const s of strands) {
-    vertices += sweepVertexCount(s.count, section);
+    samples += s.count;
     indices += sweepIndexCount(s.count, section);
   }
-  // Pooled storage (see typed-array-pool.ts): the sweep writes every element.
-  const target: MeshData = { positions: takeFloat32(vertices * 3), normals: takeFloat32(vertices * 3), uvs: takeFloat32(vertices * 2), indices: takeUint32(indices) };
+  // Pooled storage (see typed-array-pool.ts): the sweep writes every element (the GPU samples' row padding is never read).
+  const target: MeshData = sweep === 'gpu' ? NO_MESH : { positions: takeFloat32(samples * P * 3), normals: takeFloat32(samples * P * 3), uvs: takeFloat32(samples * P * 2), indices: takeUint32(indices) };
+  const gpu: GpuSweep | undefined = sweep === 'gpu' ? { samples: takeFloat32(gpuSampleFloats(samples)), sampleCount: samples, rowSamples: gpuRowSamples(samples), section: gpuSection(section), pointCount: P } : undefined;
   const pieces: YarnPiece[] = [];
-  let v = 0;
+  const extent = Float64Array.of(Infinity, Infinity, Infinity, -Infinity, -Infinity, -Infinity);
+  let at = 0;
   let i = 0;
   for (const s of strands) {
     if (s.frames.kind === 'recursive') recursiveSpanFrames(s.positions, s.tangents, s.count, frames, s.frames.starts, s.frames.twistPerMm, s.offset);
     else loopFrames(s.positions, s.tangents, s.count, frames, s.frames.span, s.frames.kind, s.offset);
-    sweepInto(target, v, i, s.positions, frames, s.count, section, { repeatLength: s.repeatLength, uStart: s.uStart }, s.offset);
-    const piece: YarnPiece = { course: s.row, firstSample: s.firstSample, sampleCount: s.count, firstVertex: v, centerline: s.positions.subarray(s.offset * 3, (s.offset + s.count) * 3) };
+    const texture = { repeatLength: s.repeatLength, uStart: s.uStart };
+    if (gpu) packSweepInto(gpu, at, s.positions, frames, s.count, section, texture, s.offset, extent);
+    else sweepInto(target, at * P, i, s.positions, frames, s.count, section, texture, s.offset, extent);
+    const piece: YarnPiece = { course: s.row, firstSample: s.firstSample, sampleCount: s.count, firstVertex: at * P, centerline: s.positions.subarray(s.offset * 3, (s.offset + s.count) * 3) };
     if (s.carry) piece.carry = true;
     pieces.push(piece);
-    v += sweepVertexCount(s.count, section);
+    at += s.count;
     i += sweepIndexCount(s.count, section);
     onStrand();
   }
-  return { yarn, role, mesh: target, centerlines: pieces.map((p) => p.centerline), pieces, instances, radius: yarn.coreDiameter / 2 };
+  const f = Math.fround;
+  const meshBounds: Bounds = { min: [f(extent[0]), f(extent[1]), f(extent[2])], max: [f(extent[3]), f(extent[4]), f(extent[5])] };
+  const built: BuiltYarn = { yarn, role, mesh: target, centerlines: pieces.map((p) => p.centerline), pieces, instances, radius: yarn.coreDiameter / 2, meshBounds };
+  if (gpu) built.gpu = gpu;
+  return built;
 }

@@ -43,6 +43,9 @@ export interface FabricFrameOptions {
  */
 const POLE_BLEND = 0.25;
 
+/** The default initial normal: the fabric normal +z. */
+const FABRIC_NORMAL: readonly [number, number, number] = [0, 0, 1];
+
 // Module-level scratch: no allocation per sample (grown per call only when needed).
 const vec = new Float64Array(3);
 let gapU = new Float64Array(48);
@@ -221,7 +224,7 @@ export function rotationMinimizingFrames(
   if (count === 0) return;
   writeUnitTangents(positions, tangents, off, count, out);
   const f0 = FRAME_STRIDE * off;
-  const n0 = options.initialNormal ?? [0, 0, 1];
+  const n0 = options.initialNormal ?? FABRIC_NORMAL;
   perpendicularPart(n0[0], n0[1], n0[2], out[f0], out[f0 + 1], out[f0 + 2]);
   writeNormal(out, f0, vec[0], vec[1], vec[2]);
   // The double-reflection step of doubleReflection(), inlined with the running frame kept in

@@ -20,11 +20,12 @@ export function loopFrames(positions: Float64Array, tangents: Float64Array, coun
   for (let s0 = 0; s0 < count - 1 || (count === 1 && s0 === 0); s0 += span) {
     const n = Math.min(span, count - 1 - s0) + 1;
     const off = offset + s0;
+    at.offset = off;
     if (kind === 'fabric') {
-      fabricAlignedFrames(positions, tangents, n, out, { offset: off });
+      fabricAlignedFrames(positions, tangents, n, out, at);
       continue;
     }
-    rotationMinimizingFrames(positions, tangents, n, out, { offset: off });
+    rotationMinimizingFrames(positions, tangents, n, out, at);
     closeSpan(positions, tangents, out, off, n);
   }
 }
@@ -49,6 +50,11 @@ export function recursiveSpanFrames(positions: Float64Array, tangents: Float64Ar
   }
 }
 
+/** The options object of the frame calls, reused (these run once per loop of every yarn). */
+const at: { offset: number } = { offset: 0 };
+/** Scratch: the sample steps of the span closeSpan turns (grown when a span is longer). */
+let steps = new Float64Array(64);
+
 /** Turn the frames of a span (n samples from off) so that it ends on the canonical frame of its last sample. */
 function closeSpan(positions: Float64Array, tangents: Float64Array, out: Float64Array, off: number, n: number): void {
   if (n < 2) return;
@@ -56,16 +62,18 @@ function closeSpan(positions: Float64Array, tangents: Float64Array, out: Float64
   const nx = out[e + 3], ny = out[e + 4], nz = out[e + 5];
   const bx = out[e + 6], by = out[e + 7], bz = out[e + 8];
   // The canonical frame at the end sample (the next span starts on it).
-  rotationMinimizingFrames(positions, tangents, 1, out, { offset: off + n - 1 });
+  at.offset = off + n - 1;
+  rotationMinimizingFrames(positions, tangents, 1, out, at);
   const cx = out[e + 3], cy = out[e + 4], cz = out[e + 5];
   const phi = Math.atan2(cx * bx + cy * by + cz * bz, cx * nx + cy * ny + cz * nz);
   if (phi === 0) return;
+  if (steps.length < n) steps = new Float64Array(2 * n);
   let total = 0;
-  for (let i = 1; i < n; i++) total += distance(positions, off + i - 1, off + i);
+  for (let i = 1; i < n; i++) total += steps[i] = distance(positions, off + i - 1, off + i);
   if (!(total > 0)) return;
   let arc = 0;
   for (let i = 1; i < n - 1; i++) {
-    arc += distance(positions, off + i - 1, off + i);
+    arc += steps[i];
     const theta = (phi * arc) / total;
     turnAboutTangent(out, FRAME_STRIDE * (off + i), Math.cos(theta), Math.sin(theta));
   }

@@ -2,9 +2,9 @@ import { Box3, BufferAttribute, BufferGeometry, Sphere, Vector3 } from 'three';
 import type { MeshData } from '../yarn/mesh-data';
 
 /** Loop-by-loop geometries past this many triangles (a fabric a close view should not draw whole) are drawn in pieces. */
-const CHUNKED_PAST = 1_000_000;
+export const CHUNKED_PAST = 1_000_000;
 /** Triangles of one piece (chunkGeometries): some forty loops of yarn. */
-const CHUNK_TRIANGLES = 16_384;
+export const CHUNK_TRIANGLES = 16_384;
 
 /**
  * A big geometry as pieces along its index buffer (the sweep writes the yarn in order, so a run of

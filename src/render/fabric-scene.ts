@@ -14,12 +14,14 @@
  */
 import { Box3, BufferAttribute, BufferGeometry, Group, InstancedBufferAttribute, InstancedMesh, Mesh, Sphere, Vector3 } from 'three';
 import type { Frustum } from 'three';
-import { releaseFabric } from '../fabric/build';
+import { releaseFabric, yarnTriangleCount } from '../fabric/build';
 import type { BuiltFabric, BuiltYarn, YarnInstances } from '../fabric/built-fabric';
 import type { FuzzRendering } from '../fabric/spec-types';
 import type { MeshData } from '../yarn/mesh-data';
 import type { YarnAppearance } from '../yarn/appearance';
 import { chunkGeometries } from './chunk-geometry';
+import { drawnTriangles } from './swept-geometry';
+import { SweptYarns } from './swept-yarns';
 import { periodFrame, type ImpostorFrame } from './stand-in-frame';
 import { TextureCache } from './textures';
 import { YARN_MATERIAL_DEFAULTS, createYarnMaterial, disposeYarnMaterial } from './yarn-material';
@@ -27,6 +29,12 @@ import type { YarnMaterialSet } from './yarn-material';
 import type { Material } from 'three';
 
 export type AppearanceResolver = (id: string) => YarnAppearance;
+
+/** A built yarn's own box (its mesh's extent, from the build, or read from its positions). */
+function meshBox(y: BuiltYarn): Box3 {
+  if (y.meshBounds) return new Box3(new Vector3(...y.meshBounds.min), new Vector3(...y.meshBounds.max));
+  return new Box3().setFromArray(y.mesh.positions);
+}
 
 /** scratch for cullInstances. */
 const cullSphere = new Sphere();
@@ -92,6 +100,8 @@ export interface FabricGeometryInfo {
   vertexBytes: number;
   /** bytes of index buffers. */
   indexBytes: number;
+  /** bytes of the GPU sweep's textures (centerline samples, frames and sections; mesh.sweep "gpu"). */
+  sweepBytes: number;
   /** bytes of instance matrices. */
   instanceBytes: number;
   /** all of the above. */
@@ -134,6 +144,8 @@ export class FabricScene {
   private frame: ImpostorFrame | null | undefined = undefined;
   /** pieces of big loop-by-loop geometries (chunkGeometries), sharing their vertex buffers. */
   private chunks: BufferGeometry[] = [];
+  /** the GPU-swept yarns' textures, geometries and materials (mesh.sweep "gpu"). */
+  private readonly swept = new SweptYarns();
   private look: YarnLook = { unlit: false, fuzz: 'soft' };
   private fabric: BuiltFabric | null = null;
 
@@ -168,9 +180,9 @@ export class FabricScene {
     const sphere = box.getBoundingSphere(new Sphere());
     const used = new Set<string>();
     for (const y of fabric.yarns) {
-      if (y.mesh.indices.length === 0) continue;
+      if (yarnTriangleCount(y) === 0) continue;
       if (y.instances && y.instances.count <= 0) continue;
-      const { key, set } = this.materialFor(y, look);
+      const { key, set } = this.materialsOf(y, look);
       used.add(key);
       let mesh: Mesh | InstancedMesh;
       let fuzz: Mesh | InstancedMesh | null = null;
@@ -178,7 +190,7 @@ export class FabricScene {
       if (y.instances) {
         // a tile patch: its own bounds (raycasts test each copy against them); the copies
         // together span the fabric, and culling (camera and shadow frustum) uses that box.
-        const geometry = this.geometryFor(y.mesh, null);
+        const geometry = y.gpu ? this.swept.geometries(y.gpu, meshBox(y), false)[0] : this.geometryFor(y.mesh, null);
         copies = instanceMatrices(y.instances);
         const matrices = new InstancedBufferAttribute(copies.slice(), 16);
         const instanced = (material: Material): InstancedMesh => {
@@ -192,11 +204,11 @@ export class FabricScene {
         mesh = instanced(set.material);
         if (set.fuzz) fuzz = instanced(set.fuzz);
       } else {
-        const geometry = this.geometryFor(y.mesh, box);
-        const chunks = chunkGeometries(geometry, y.mesh);
+        const chunks = y.gpu ? this.swept.geometries(y.gpu, box, true) : chunkGeometries(this.geometryFor(y.mesh, box), y.mesh);
+        const geometry = chunks[0];
         if (chunks.length > 1) {
           // a big loop-by-loop mesh in pieces along the yarn, so a close view culls what it does not see
-          this.chunks.push(...chunks);
+          if (!y.gpu) this.chunks.push(...chunks);
           for (const [i, g] of chunks.entries()) this.addDrawn(y, new Mesh(g, set.material), set.fuzz ? new Mesh(g, set.fuzz) : null, set, `${i}`);
           continue;
         }
@@ -218,6 +230,10 @@ export class FabricScene {
     if (fuzz) {
       // the opaque pass casts the whole yarn's shadow (hashed fuzz included)
       fuzz.name = `${mesh.name}:fuzz`;
+      if (set.fuzzShadow) {
+        fuzz.customDepthMaterial = set.fuzzShadow.depth;
+        fuzz.customDistanceMaterial = set.fuzzShadow.distance;
+      }
       fuzz.castShadow = false;
       fuzz.receiveShadow = true;
       this.group.add(fuzz);
@@ -286,7 +302,7 @@ export class FabricScene {
     let triangles = 0;
     for (const d of this.drawn) {
       const mesh = d.mesh;
-      const perCopy = ((mesh.geometry.index?.count ?? 0) / 3) * (d.fuzz ? 2 : 1); // (the fuzz pass draws it again)
+      const perCopy = drawnTriangles(mesh.geometry) * (d.fuzz ? 2 : 1); // (the fuzz pass draws it again)
       if (!(mesh instanceof InstancedMesh) || !d.copies || !d.inView) {
         // a piece of a big loop-by-loop yarn (long and thin along its course: its box, not a sphere)
         const box = mesh.geometry.boundingBox;
@@ -339,11 +355,15 @@ export class FabricScene {
     }
     this.look = { ...look };
     for (const { yarn, mesh, fuzz } of this.drawn) {
-      const { set } = this.materialFor(yarn, look);
+      const { set } = this.materialsOf(yarn, look);
       mesh.material = set.material;
       mesh.customDepthMaterial = set.depth;
       mesh.customDistanceMaterial = set.distance;
       if (fuzz && set.fuzz) fuzz.material = set.fuzz;
+      if (fuzz && set.fuzzShadow) {
+        fuzz.customDepthMaterial = set.fuzzShadow.depth;
+        fuzz.customDistanceMaterial = set.fuzzShadow.distance;
+      }
     }
   }
 
@@ -357,9 +377,11 @@ export class FabricScene {
       geometries: this.geometries.size,
       vertexBytes: 0,
       indexBytes: 0,
+      sweepBytes: this.swept.bytes,
       instanceBytes: 0,
       bytes: 0,
     };
+    info.geometries += this.swept.geometryCount;
     for (const g of this.geometries.values()) {
       for (const a of Object.values(g.attributes)) info.vertexBytes += a.array.byteLength;
       if (g.index) info.indexBytes += g.index.array.byteLength;
@@ -374,7 +396,7 @@ export class FabricScene {
       }
       if (fuzz) info.fuzzMeshes++;
     }
-    info.bytes = info.vertexBytes + info.indexBytes + info.instanceBytes;
+    info.bytes = info.vertexBytes + info.indexBytes + info.sweepBytes + info.instanceBytes;
     return info;
   }
 
@@ -388,20 +410,31 @@ export class FabricScene {
     return g;
   }
 
+  /** The yarn's materials: the cached set of its kind, or for a GPU-swept yarn its own set of that kind, patched to read its samples. */
+  private materialsOf(y: BuiltYarn, look: YarnLook): { key: string; set: YarnMaterialSet } {
+    const cached = this.materialFor(y, look);
+    if (!y.gpu) return cached;
+    return { key: cached.key, set: this.swept.materials(y.gpu, () => this.createSet(y, look)) };
+  }
+
+  private createSet(y: BuiltYarn, look: YarnLook): YarnMaterialSet {
+    const appearance = this.resolveAppearance(y.yarn.appearance);
+    return createYarnMaterial({
+      textures: this.textures.get(appearance),
+      model: y.yarn.model,
+      color: y.yarn.color,
+      meanColor: appearance.meanColor,
+      coreRatio: appearance.coreRatio,
+      unlit: look.unlit,
+    }, { ...YARN_MATERIAL_DEFAULTS, alphaMode: look.fuzz });
+  }
+
   private materialFor(y: BuiltYarn, look: YarnLook): { key: string; set: YarnMaterialSet } {
     const { unlit, fuzz } = look;
     const key = `${y.yarn.appearance}|${y.yarn.model}|${y.yarn.color}|${unlit ? 'unlit' : 'lit'}|${fuzz}`;
     let set = this.materials.get(key);
     if (!set) {
-      const appearance = this.resolveAppearance(y.yarn.appearance);
-      set = createYarnMaterial({
-        textures: this.textures.get(appearance),
-        model: y.yarn.model,
-        color: y.yarn.color,
-        meanColor: appearance.meanColor,
-        coreRatio: appearance.coreRatio,
-        unlit,
-      }, { ...YARN_MATERIAL_DEFAULTS, alphaMode: fuzz });
+      set = this.createSet(y, look);
       this.materials.set(key, set);
     } else {
       // refresh LRU order
@@ -450,6 +483,7 @@ export class FabricScene {
     }
     for (const g of this.geometries.values()) g.dispose();
     for (const g of this.chunks) g.dispose();
+    this.swept.clear();
     this.chunks = [];
     this.frame = undefined;
     this.drawn = [];

@@ -77,6 +77,18 @@ export interface YarnMaterialSet {
   depth: MeshDepthMaterial;
   /** distance material for point-light shadows, with the same alpha cut-out. */
   distance: MeshDistanceMaterial;
+  /**
+   * GPU-swept yarns only: the fuzz pass's own shadow materials. A VSM shadow map draws the
+   * meshes that only receive shadows too (three.js), so the fuzz pass is drawn into it as well,
+   * with three's plain depth material (alpha map and test copied from the fuzz material); a
+   * swept yarn needs that material patched to place its vertices.
+   */
+  fuzzShadow?: { depth: MeshDepthMaterial; distance: MeshDistanceMaterial };
+}
+
+/** The shadow materials three.js draws a mesh with when it has none of its own (WebGLShadowMap). */
+export function plainShadowMaterials(): { depth: MeshDepthMaterial; distance: MeshDistanceMaterial } {
+  return { depth: new MeshDepthMaterial({ depthPacking: RGBADepthPacking }), distance: new MeshDistanceMaterial() };
 }
 
 export function sideForModel(model: YarnModel): Side {
@@ -253,4 +265,6 @@ export function disposeYarnMaterial(set: YarnMaterialSet): void {
   set.fuzz?.dispose();
   set.depth.dispose();
   set.distance.dispose();
+  set.fuzzShadow?.depth.dispose();
+  set.fuzzShadow?.distance.dispose();
 }

@@ -29,7 +29,10 @@ export function sweepIndexCount(sampleCount: number, section: CrossSection): num
  * Sweep the section along a sampled centerline (positions xyz per sample, frames 9 per sample, from
  * sampleOffset) into a preallocated MeshData at vertexOffset/indexOffset (in vertices / indices).
  * Indices written are absolute (they include vertexOffset). Returns the u reached at the last
- * sample (arc length / repeatLength + uStart).
+ * sample (arc length / repeatLength + uStart). With `bounds` (min xyz, max xyz), the vertices'
+ * extent is merged into it as they are written — in double precision: Math.fround is monotonic,
+ * so fround of these is exactly the extent of the Float32 positions (meshBounds), without a
+ * second pass over megabytes of vertices.
  */
 export function sweepInto(
   target: MeshData,
@@ -41,6 +44,7 @@ export function sweepInto(
   section: CrossSection,
   options: SweepOptions,
   sampleOffset = 0,
+  bounds?: Float64Array,
 ): number {
   const repeatLength = options.repeatLength;
   if (!(Number.isFinite(repeatLength) && repeatLength > 0)) {
@@ -81,6 +85,8 @@ export function sweepInto(
   let pz = positions[c + 2];
   let arc = 0;
   let u = uStart;
+  let minX = Infinity, minY = Infinity, minZ = Infinity;
+  let maxX = -Infinity, maxY = -Infinity, maxZ = -Infinity;
   for (let j = 0; j < sampleCount; j++, c += 3, f += 9) {
     const cx = positions[c];
     const cy = positions[c + 1];
@@ -102,9 +108,18 @@ export function sweepInto(
     for (let k = 0, k2 = 0; k < P; k++, k2 += 2, o3 += 3, o2 += 2) {
       const s = sp[k2];
       const t = sp[k2 + 1];
-      pos[o3] = cx + s * bx + t * nx;
-      pos[o3 + 1] = cy + s * by + t * ny;
-      pos[o3 + 2] = cz + s * bz + t * nz;
+      const x = cx + s * bx + t * nx;
+      const y = cy + s * by + t * ny;
+      const z = cz + s * bz + t * nz;
+      pos[o3] = x;
+      pos[o3 + 1] = y;
+      pos[o3 + 2] = z;
+      if (x < minX) minX = x;
+      if (x > maxX) maxX = x;
+      if (y < minY) minY = y;
+      if (y > maxY) maxY = y;
+      if (z < minZ) minZ = z;
+      if (z > maxZ) maxZ = z;
       const ns = sn[k2];
       const nt = sn[k2 + 1];
       nor[o3] = ns * bx + nt * nx;
@@ -113,6 +128,15 @@ export function sweepInto(
       uv[o2] = u;
       uv[o2 + 1] = sv[k];
     }
+  }
+
+  if (bounds) {
+    if (minX < bounds[0]) bounds[0] = minX;
+    if (minY < bounds[1]) bounds[1] = minY;
+    if (minZ < bounds[2]) bounds[2] = minZ;
+    if (maxX > bounds[3]) bounds[3] = maxX;
+    if (maxY > bounds[4]) bounds[4] = maxY;
+    if (maxZ > bounds[5]) bounds[5] = maxZ;
   }
 
   // Quads (j,k) (j,k+1) (j+1,k) (j+1,k+1) → triangles (a,b,c), (b,d,c). Counter-clockwise in

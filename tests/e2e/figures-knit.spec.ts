@@ -32,7 +32,7 @@ const fabric = (wales: number, courses: number, yarns: Record<string, unknown>[]
 });
 
 // each figure renders a dozen or more scenes in SwiftShader (goldens and negatives): minutes on 2 loaded cores
-test.describe.configure({ mode: 'serial', timeout: 300_000 });
+test.describe.configure({ timeout: 300_000 });
 
 test.beforeEach(async ({ page }) => {
   await openPage(page, 'embed.html');

@@ -37,7 +37,7 @@ const view = (spec: Spec, v: string): Spec => ({ ...spec, render: { view: v, lig
 const differ = (a: Buffer, b: Buffer): void => expect(diffImages(a, b).fraction).toBeGreaterThan(COMPARE_DEFAULTS.maxDiffFraction * 4);
 
 // a dozen SwiftShader scenes per test: minutes on 2 loaded cores
-test.describe.configure({ mode: 'serial', timeout: 300_000 });
+test.describe.configure({ timeout: 300_000 });
 
 test.beforeEach(async ({ page }) => {
   await openPage(page, 'embed.html');

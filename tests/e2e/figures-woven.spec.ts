@@ -32,7 +32,7 @@ function cloth(weave: string): Spec {
 const view = (spec: Spec, v: string): Spec => ({ ...spec, render: { view: v, lighting: 'vsm' } });
 const differ = (a: Buffer, b: Buffer): void => expect(diffImages(a, b).fraction).toBeGreaterThan(COMPARE_DEFAULTS.maxDiffFraction * 4);
 
-test.describe.configure({ mode: 'serial', timeout: 300_000 });
+test.describe.configure({ timeout: 300_000 });
 
 test.beforeEach(async ({ page }) => {
   await openPage(page, 'embed.html');

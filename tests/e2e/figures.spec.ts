@@ -48,7 +48,7 @@ const fig9Fabric = (lighting: string): Spec => ({
 });
 
 // each figure renders a dozen or more scenes in SwiftShader (goldens and negatives): minutes on 2 loaded cores
-test.describe.configure({ mode: 'serial', timeout: 300_000 });
+test.describe.configure({ timeout: 300_000 });
 
 test.beforeEach(async ({ page }) => {
   await openPage(page, 'embed.html');

@@ -60,7 +60,7 @@ function graded(c: Coverage): boolean {
   return c.spread.every((s) => s >= 0.08);
 }
 
-test.describe.configure({ mode: 'serial', timeout: 240_000 });
+test.describe.configure({ timeout: 240_000 });
 
 test.beforeEach(async ({ page }) => {
   await page.setViewportSize({ width: 800, height: 600 });

@@ -178,6 +178,7 @@ describe('FabricScene', () => {
       geometries: 2,
       vertexBytes: 2 * (4 * 12 + 4 * 12 + 4 * 8),
       indexBytes: 2 * 4 * 6,
+      sweepBytes: 0,
       instanceBytes: 3 * 16 * 4,
       bytes: 2 * quadBytes + 3 * 64,
     });
@@ -193,6 +194,42 @@ describe('FabricScene', () => {
     expect(info.bytes).toBe(quadBytes + 4 * 64);
     expect(scene.meshes[0].geometry).toBe(scene.meshes[1].geometry);
     scene.dispose();
+  });
+
+  it('draws a GPU-swept fabric: six vertices a quad from its textures, no mesh uploaded, every material patched (the fuzz pass’s shadow ones too)', async () => {
+    const { buildFabric, releaseFabric } = await import('../../../src/image/registered-build');
+    const doc = { version: 1, kind: 'weft-knit', wales: 30, courses: 30, chart: { preset: 'seed' }, yarns: [{ id: 'a', model: 'grooved-ribbon', appearance: 'builtin:fuzzy' }], mesh: { samplesPerLoop: 12 }, replicate: 'always' };
+    const spec = parseSpec(doc, REGISTERED_APPEARANCES);
+    const gpu = buildFabric(spec, { sweep: 'gpu' });
+    const cpu = buildFabric(spec, { sweep: 'cpu' });
+    const scene = new FabricScene(resolve);
+    scene.setFabric(gpu, { unlit: false, fuzz: 'soft' });
+    const info = scene.geometryInfo();
+    expect(info.vertexBytes).toBeLessThan(100 * gpu.yarns.length); // (one stand-in vertex each)
+    expect(info.indexBytes).toBe(0);
+    expect(info.sweepBytes).toBe(gpu.yarns.reduce((b, y) => b + y.gpu!.samples.byteLength + y.gpu!.section.byteLength, 0));
+    gpu.yarns.forEach((y, i) => {
+      const mesh = scene.meshes[i];
+      const quads = (y.gpu!.sampleCount - 1) * (y.gpu!.pointCount - 1);
+      expect(mesh.geometry.index).toBeNull();
+      expect(mesh.geometry.drawRange).toEqual({ start: 0, count: 6 * quads });
+      expect(mesh.geometry.getAttribute('position').count).toBe(6 * quads);
+      // the same box as the CPU mesh's
+      expect(mesh.geometry.boundingBox!.min.toArray()).toEqual(cpu.yarns[i].meshBounds!.min);
+    });
+    const keys = [...scene.meshes, ...scene.fuzzMeshes].flatMap((m) => [m.material as Material, m.customDepthMaterial!, m.customDistanceMaterial!]).map((m) => m.customProgramCacheKey());
+    expect(keys.length).toBe(6 * gpu.yarns.length);
+    for (const key of keys) expect(key).toContain('yarn-gpu-sweep');
+    // three's own shaders, patched: the vertex comes from the samples, not from the attributes
+    for (const m of [scene.meshes[0].material as Material, scene.fuzzMeshes[0].material as Material, scene.meshes[0].customDepthMaterial!, scene.fuzzMeshes[0].customDistanceMaterial!]) {
+      const { vertex } = patchedShaders(m);
+      expect(vertex).toContain('sweepVertex();');
+      expect(vertex).toContain('vec3 transformed = sweptPosition;');
+      expect(vertex).not.toMatch(/vec3\( position \)/);
+    }
+    scene.dispose();
+    releaseFabric(gpu);
+    releaseFabric(cpu);
   });
 
   it('draws a yarn without instances as a plain Mesh', () => {
