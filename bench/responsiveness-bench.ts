@@ -12,8 +12,19 @@ import { CHROMIUM_ARGS, CHROMIUM_PATH } from '../src/cli/chromium';
 import { serveFolder } from '../src/cli/static-server';
 import { syntheticYarnPhoto } from '../samples/synthetic-photo/synthetic-yarn-photo';
 
+/** A slider moved in the designer: the loop height changed, rebuilt, drawn (load() resolves once the GPU has finished the frame). */
+export interface SliderTiming {
+  fabric: string;
+  sweep: 'gpu' | 'cpu';
+  /** median of the moves, ms. */
+  ms: number;
+  runs: number;
+}
+
 export interface ResponsivenessResult {
   skipped?: string;
+  /** index.html (the designer): a slider move to its new frame, SwiftShader (a CPU GPU: slower than any real one). */
+  slider?: SliderTiming[];
   megapixels?: number;
   /** posting the photo to the worker → its result on the page. */
   photoMs?: number;
@@ -53,11 +64,44 @@ export async function runResponsivenessBench(): Promise<ResponsivenessResult> {
       const during = tasks.filter((k) => k.start + k.duration > t.postedAt && k.start < t.resultAt);
       return { photoMs: t.resultAt - t.postedAt, longTasks: during.length, longestTaskMs: Math.max(0, ...during.map((k) => k.duration)) };
     }, jpeg);
-    return { megapixels: (photo.width * photo.height) / 1e6, photoMs: Math.round(r.photoMs), longTasks: r.longTasks, longestTaskMs: Math.round(r.longestTaskMs) };
+    const slider = await sliderTimings(await browser.newPage(), `${server.url}/index.html`);
+    return { megapixels: (photo.width * photo.height) / 1e6, photoMs: Math.round(r.photoMs), longTasks: r.longTasks, longestTaskMs: Math.round(r.longestTaskMs), slider };
   } finally {
     await browser.close();
     await server.close();
   }
+}
+
+/** Fabrics of the slider timing: 20 × 20, 100 × 100, and a 300 × 300 one built loop by loop as a non-periodic fabric is. */
+const SLIDER_FABRICS: Array<[string, number, string]> = [
+  ['20 × 20 jersey', 20, 'auto'],
+  ['100 × 100 jersey', 100, 'auto'],
+  ['300 × 300 loop by loop', 300, 'never'],
+];
+
+async function sliderTimings(page: import('puppeteer-core').Page, url: string): Promise<SliderTiming[]> {
+  await page.goto(url, { waitUntil: 'load' });
+  await page.waitForFunction(() => document.documentElement.dataset.state === 'ready', { timeout: 120_000 });
+  const out: SliderTiming[] = [];
+  for (const [fabric, n, replicate] of SLIDER_FABRICS) {
+    for (const sweep of ['gpu', 'cpu'] as const) {
+      const runs = n >= 300 ? 3 : 5;
+      const times = await page.evaluate(async (spec, runs) => {
+        const api = (window as unknown as { yarnlab: { load(s: unknown): Promise<unknown> } }).yarnlab;
+        await api.load(spec);
+        const ms: number[] = [];
+        for (let i = 0; i < runs; i++) {
+          const t0 = performance.now();
+          await api.load({ ...spec, loop: { width: 4, height: i % 2 === 0 ? 3.5 : 3.3, depth: 1 } });
+          ms.push(performance.now() - t0);
+        }
+        return ms;
+      }, { version: 1, kind: 'weft-knit', wales: n, courses: n, yarns: [{ id: 'a', model: 'grooved-ribbon', appearance: 'builtin:fuzzy' }], replicate, mesh: { sweep }, loop: { width: 4, height: 3.3, depth: 1 } }, runs);
+      times.sort((a, b) => a - b);
+      out.push({ fabric, sweep, ms: Math.round(times[times.length >> 1]), runs });
+    }
+  }
+  return out;
 }
 
 export function printResponsivenessBench(r: ResponsivenessResult): void {
@@ -69,4 +113,7 @@ export function printResponsivenessBench(r: ResponsivenessResult): void {
     `\nPage responsiveness while a ${r.megapixels} MP JPEG is decoded and analysed in the photo worker (embed.html, headless Chromium):\n` +
       `photo posted → result ${r.photoMs} ms; main-thread long tasks (≥ 50 ms) meanwhile: ${r.longTasks}, the longest ${r.longestTaskMs} ms.\n`,
   );
+  if (!r.slider) return;
+  process.stdout.write('\nThe designer (index.html, SwiftShader): a slider move (loop height) to its new frame, median ms, GPU sweep and CPU mesh:\n');
+  for (const t of r.slider) process.stdout.write(`${t.fabric.padEnd(24)} ${t.sweep}  ${String(t.ms).padStart(7)} ms  (${t.runs} moves)\n`);
 }

@@ -36,6 +36,11 @@ export interface BenchRow {
   coldSpeedupVsNurbsTube: number;
   coldSpeedupVsCatmullRomTube: number;
   paperLoopByLoopMs: number;
+  /** the same fabric for the GPU sweep (mesh.sweep "gpu", the viewer's default): the CPU work it needs — strands, frames, packed samples — warm. */
+  gpuSweepMs: number;
+  /** what the GPU sweep uploads: samples, frames and section (against the CPU mesh's geometry bytes). */
+  gpuSweepBytes: number;
+  cpuMeshBytes: number;
 }
 
 export async function runBench(options: { json: boolean; runs?: number }): Promise<BenchRow[]> {
@@ -58,7 +63,15 @@ export async function runBench(options: { json: boolean; runs?: number }): Promi
       built = buildFabric(spec);
     });
     setPoolLimit(BENCH_POOL_LIMIT);
+    const cpuMeshBytes = built.stats.geometryBytes;
     releaseFabric(built);
+    let gpu = buildFabric(spec, { sweep: 'gpu' });
+    const gpuSweepMs = medianMs(runs, () => {
+      releaseFabric(gpu);
+      gpu = buildFabric(spec, { sweep: 'gpu' });
+    });
+    const gpuSweepBytes = gpu.stats.geometryBytes;
+    releaseFabric(gpu);
     const r = spec.yarns[0].coreDiameter / 2;
     const baselineRuns = n >= 100 ? Math.max(5, Math.min(runs, 5)) : runs;
     const nurbs = nurbsTubeBaseline(n, n, spec.loop, r, spec.mesh.samplesPerLoop, spec.mesh.radialSegments);
@@ -80,6 +93,9 @@ export async function runBench(options: { json: boolean; runs?: number }): Promi
       coldSpeedupVsNurbsTube: round(nurbsTubeMs / yarnlabColdMs),
       coldSpeedupVsCatmullRomTube: round(catmullRomTubeMs / yarnlabColdMs),
       paperLoopByLoopMs: PAPER_TABLE1[n].loopByLoopMs,
+      gpuSweepMs: round(gpuSweepMs),
+      gpuSweepBytes,
+      cpuMeshBytes,
     });
     if (!options.json) process.stderr.write(`measured ${n}×${n}\n`);
   }
@@ -109,14 +125,16 @@ function round(x: number): number {
 }
 
 function printTable(rows: BenchRow[], runs: number): void {
-  const header = ['size', 'control pts', 'vertices', 'yarnlab ms', 'cold ms', 'NURBSCurve+Tube ms', 'CatmullRom+Tube ms', '× NURBS', '× CatmullRom', '× NURBS cold', '× CR cold', 'paper ms'];
+  const header = ['size', 'control pts', 'vertices', 'yarnlab ms', 'cold ms', 'NURBSCurve+Tube ms', 'CatmullRom+Tube ms', '× NURBS', '× CatmullRom', '× NURBS cold', '× CR cold', 'paper ms', 'GPU sweep ms', 'GPU sweep MB', 'CPU mesh MB'];
+  const mb = (b: number): string => (b / 1e6).toFixed(1);
   const lines = rows.map((r) =>
-    [r.size, r.controlPoints, r.vertices, r.yarnlabMs, r.yarnlabColdMs, r.nurbsTubeMs, r.catmullRomTubeMs, r.speedupVsNurbsTube, r.speedupVsCatmullRomTube, r.coldSpeedupVsNurbsTube, r.coldSpeedupVsCatmullRomTube, r.paperLoopByLoopMs].map(String),
+    [r.size, r.controlPoints, r.vertices, r.yarnlabMs, r.yarnlabColdMs, r.nurbsTubeMs, r.catmullRomTubeMs, r.speedupVsNurbsTube, r.speedupVsCatmullRomTube, r.coldSpeedupVsNurbsTube, r.coldSpeedupVsCatmullRomTube, r.paperLoopByLoopMs, r.gpuSweepMs, mb(r.gpuSweepBytes), mb(r.cpuMeshBytes)].map(String),
   );
   const widths = header.map((h, i) => Math.max(h.length, ...lines.map((l) => l[i].length)));
   const fmt = (cells: string[]): string => cells.map((c, i) => c.padStart(widths[i])).join('  ');
   process.stdout.write(`Jersey, loop by loop (tube, 24 samples/loop, 8 radial segments), median of ${runs} runs after a warm-up.\n`);
   process.stdout.write('yarnlab ms: rebuild with recycled storage (the live-slider case); cold ms: into fresh memory (first-touch page faults included).\n');
+  process.stdout.write('GPU sweep ms: the build for the viewer\'s default mesh.sweep "gpu" (strands, frames, packed samples; the vertex shader makes the mesh), warm; MB: what each path uploads.\n');
   process.stdout.write(fmt(header) + '\n' + lines.map(fmt).join('\n') + '\n');
 }
 

@@ -11,6 +11,8 @@ import { giveBack, takeFloat32, takeFloat64, takeUint32 } from '../yarn/typed-ar
 import type { Bounds, BuiltYarn, YarnInstances, YarnPiece } from './built-fabric';
 import type { AppearanceInfo, FamilyGeometry, Patch } from './family';
 import type { FabricSpec, SweepKind, YarnSpec } from './spec-types';
+import { SPEC_LIMITS } from './spec-limits';
+import { SpecError } from './spec-error';
 
 /** The section a yarn is swept with, its texture core band mapped onto its geometric core. */
 export function yarnSection(yarn: YarnSpec, radialSegments: number, appearance: AppearanceInfo): CrossSection {
@@ -57,6 +59,7 @@ export function sweepStrands(spec: FabricSpec, geometry: FamilyGeometry, appeara
     total += patch.strands.length;
     for (const s of patch.strands) longest = Math.max(longest, s.offset + s.count);
   }
+  if (sweep === 'cpu') checkCpuMesh(geometry, sections, spec.mesh.sweep);
   const frames = takeFloat64(longest * FRAME_STRIDE);
   const yarns: BuiltYarn[] = [];
   let swept = 0;
@@ -77,6 +80,15 @@ export function sweepStrands(spec: FabricSpec, geometry: FamilyGeometry, appeara
   }
   giveBack(frames, ...geometry.scratch);
   return yarns;
+}
+
+/** A CPU mesh must fit a tab (SPEC_LIMITS.maxVertices) even where the spec, drawn by the GPU sweep, may make more. */
+function checkCpuMesh(geometry: FamilyGeometry, sections: CrossSection[], drawnBy: SweepKind): void {
+  let vertices = 0;
+  for (const patch of geometry.patches) for (const s of patch.strands) vertices += s.count * sections[s.yarn].pointCount;
+  if (vertices <= SPEC_LIMITS.maxVertices) return;
+  const gpu = drawnBy === 'gpu' ? `; the viewer's GPU sweep draws it, up to ${SPEC_LIMITS.maxGpuVertices.toLocaleString('en-US')}` : '';
+  throw new SpecError('mesh', `the fabric's mesh would need ${vertices.toLocaleString('en-US')} vertices, over the limit of ${SPEC_LIMITS.maxVertices.toLocaleString('en-US')} for a CPU mesh (exports, dumps and builds outside the viewer)${gpu}; lower wales, courses or mesh.samplesPerLoop.`);
 }
 
 /** A mesh with nothing in it: a GPU-swept yarn's (its geometry is in BuiltYarn.gpu). */

@@ -1,6 +1,6 @@
 import { quoteUserText } from '../../math/user-text';
 import { SpecError, describeValue } from '../spec-error';
-import { SPEC_LIMITS, sectionPoints } from '../spec-limits';
+import { SPEC_LIMITS, sectionPoints, vertexLimit, vertexLimitWords } from '../spec-limits';
 import { join, readNumber, readObject, type JsonObject } from '../spec-reader';
 import type { CommonSpec, WarpBarSpec, WarpKnitSpec } from '../spec-types';
 import { barError, barRef } from './bar-ref';
@@ -133,8 +133,8 @@ function checkSize(spec: WarpKnitSpec, plan: WarpPlan): void {
   // a replicated build stores only its proxy (border + tile + border on each axis)
   const built = plan.replicated && plan.tiles ? proxySize(plan.tiles) : { wales: spec.wales, courses: spec.courses };
   const vertices = spec.bars.length * built.wales * built.courses * spec.beds * perCycle * ring;
-  if (vertices > SPEC_LIMITS.maxVertices) {
-    throw new SpecError('wales', `${spec.bars.length} bars × ${built.wales} needles × ${built.courses} courses${plan.replicated ? ' (the replicated proxy)' : ''} would need up to ${vertices.toLocaleString('en-US')} vertices, over the limit of ${SPEC_LIMITS.maxVertices.toLocaleString('en-US')}; lower wales, courses or mesh.samplesPerLoop${plan.tiles ? '' : ', or make the structure periodic so it replicates'}.`);
+  if (vertices > vertexLimit(spec.mesh.sweep)) {
+    throw new SpecError('wales', `${spec.bars.length} bars × ${built.wales} needles × ${built.courses} courses${plan.replicated ? ' (the replicated proxy)' : ''} would need up to ${vertices.toLocaleString('en-US')} vertices, over the limit of ${vertexLimitWords(spec.mesh.sweep)}; lower wales, courses or mesh.samplesPerLoop${plan.tiles ? '' : ', or make the structure periodic so it replicates'}.`);
   }
 }
 

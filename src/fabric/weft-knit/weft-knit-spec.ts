@@ -1,5 +1,5 @@
 import { SpecError } from '../spec-error';
-import { SPEC_LIMITS, sectionPoints } from '../spec-limits';
+import { SPEC_LIMITS, sectionPoints, vertexLimit, vertexLimitWords } from '../spec-limits';
 import { readEnum, readObject, readNumber, type JsonObject } from '../spec-reader';
 import type { CommonSpec, LoopSpec, WeftKnitSpec } from '../spec-types';
 import { proxySize } from '../period/tile-plan';
@@ -58,10 +58,10 @@ function checkSize(spec: WeftKnitSpec, plan: KnitPlan): void {
   const ring = Math.max(...spec.yarns.map((y) => sectionPoints(y.model, spec.mesh.radialSegments, y.plies)));
   const built = plan.replicated && plan.tiles ? proxySize(plan.tiles) : { wales: spec.wales, courses: spec.courses };
   const vertices = built.courses * (built.wales * spec.mesh.samplesPerLoop + 1) * ring;
-  if (vertices > SPEC_LIMITS.maxVertices) {
+  if (vertices > vertexLimit(spec.mesh.sweep)) {
     throw new SpecError(
       'wales',
-      `wales × courses = ${spec.wales} × ${spec.courses} would need ${vertices.toLocaleString('en-US')} vertices, over the limit of ${SPEC_LIMITS.maxVertices.toLocaleString('en-US')} for a loop-by-loop build; lower wales, courses or mesh.samplesPerLoop${spec.replicate === 'never' ? ', or let it replicate ("replicate": "auto")' : ''}.`,
+      `wales × courses = ${spec.wales} × ${spec.courses} would need ${vertices.toLocaleString('en-US')} vertices, over the limit of ${vertexLimitWords(spec.mesh.sweep)} in a loop-by-loop build; lower wales, courses or mesh.samplesPerLoop${spec.replicate === 'never' ? ', or let it replicate ("replicate": "auto")' : ''}.`,
     );
   }
 }

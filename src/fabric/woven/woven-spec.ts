@@ -1,6 +1,6 @@
 import { quoteUserText } from '../../math/user-text';
 import { SpecError, describeValue } from '../spec-error';
-import { SPEC_LIMITS, sectionPoints } from '../spec-limits';
+import { SPEC_LIMITS, sectionPoints, vertexLimit, vertexLimitWords } from '../spec-limits';
 import { isObject, join, readEnum, readNumber, readObject, type JsonObject } from '../spec-reader';
 import type { CommonSpec, RegionKeySpec, RegionsSpec, WeaveSpec, WovenSpec } from '../spec-types';
 import { proxySize } from '../period/tile-plan';
@@ -139,7 +139,7 @@ function checkSize(spec: WovenSpec): void {
   // warps and wefts: a segment per crossing each, and a float's few points where a pattern has them
   const segments = 2 * built.wales * built.courses + (plan.trajectories ? plan.controlPoints - 2 * spec.ends * spec.picks : built.courses);
   const vertices = (segments * S + built.wales + built.courses) * ring;
-  if (vertices > SPEC_LIMITS.maxVertices) {
-    throw new SpecError('ends', `${built.wales} ends × ${built.courses} picks${plan.replicated ? ' (the replicated proxy)' : ''} would need up to ${vertices.toLocaleString('en-US')} vertices, over the limit of ${SPEC_LIMITS.maxVertices.toLocaleString('en-US')}; lower ends, picks or mesh.samplesPerLoop.`);
+  if (vertices > vertexLimit(spec.mesh.sweep)) {
+    throw new SpecError('ends', `${built.wales} ends × ${built.courses} picks${plan.replicated ? ' (the replicated proxy)' : ''} would need up to ${vertices.toLocaleString('en-US')} vertices, over the limit of ${vertexLimitWords(spec.mesh.sweep)}; lower ends, picks or mesh.samplesPerLoop.`);
   }
 }

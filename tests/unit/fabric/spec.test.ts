@@ -2,6 +2,7 @@ import type { WeftKnitSpec } from '../../../src/fabric/spec-types';
 import { describe, expect, it } from 'vitest';
 import { SpecError, applyOverride, defaultSpec, parseSpec } from '../../../src/fabric/spec';
 import { REGISTERED_APPEARANCES } from '../../../src/image/appearance-registry';
+import { buildFabric, releaseFabric } from '../../../src/image/registered-build';
 
 const MINIMAL = {
   version: 1,
@@ -84,12 +85,27 @@ describe('FabricSpec v1', () => {
     [{ version: 1, kind: 'woven', weave: 'twill 1/1' }, 'weave "twill 1/1" is not a weave: a twill needs at least 3 ends'],
     [{ version: 1, kind: 'woven', ends: 10, wales: 12 }, 'ends is 10 but wales is 12'],
     [{ version: 1, kind: 'woven', weave: { rows: ['+-', '+'] } }, 'weave.rows: row 2 has 1 cells, row 1 has 2'],
-    [{ ...MINIMAL, wales: 2000, courses: 2000 }, 'over the limit of 20,000,000'],
+    [{ ...MINIMAL, wales: 2000, courses: 2000 }, 'over the limit of 60,000,000 for the GPU sweep in a loop-by-loop build'],
+    [{ ...MINIMAL, wales: 500, courses: 500, mesh: { sweep: 'cpu' } }, 'over the limit of 20,000,000 for a CPU mesh (mesh.sweep "cpu")'],
+    [{ ...MINIMAL, mesh: { sweep: 'webgpu' } }, 'mesh.sweep must be one of "gpu", "cpu", got "webgpu".'],
     [[1, 2], 'the spec must be a JSON object, got an array.'],
   ])('rejects %j with one sentence naming the path', (input, expected) => {
     const message = messageOf(input);
     expect(message).toContain(expected);
     expect(message.split(/\.\s/).length).toBe(1); // one sentence
+  });
+
+  it('a fabric the GPU sweep may draw but a CPU mesh could not hold: the viewer takes it, a CPU build says why not in one sentence', () => {
+    // 260 × 260 loop by loop, 36 samples a loop, tube of 9 ring points: 21.9 M vertices (20 M < it ≤ 60 M)
+    const doc = { version: 1, kind: 'weft-knit', wales: 260, courses: 260, replicate: 'never', edges: 'cut', yarns: [{ id: 'a', model: 'tube' }], mesh: { samplesPerLoop: 36 } };
+    const spec = parseSpec(doc, REGISTERED_APPEARANCES);
+    expect(spec.mesh.sweep).toBe('gpu');
+    expect(() => parseSpec({ ...doc, mesh: { samplesPerLoop: 36, sweep: 'cpu' } }, REGISTERED_APPEARANCES)).toThrow(/21,904,740 vertices, over the limit of 20,000,000 for a CPU mesh/);
+    expect(() => buildFabric(spec)).toThrow(SpecError);
+    expect(() => buildFabric(spec)).toThrow(/21,904,740 vertices, over the limit of 20,000,000 for a CPU mesh \(exports, dumps and builds outside the viewer\); the viewer's GPU sweep draws it, up to 60,000,000;/);
+    const drawn = buildFabric(spec, { sweep: 'gpu' });
+    expect(drawn.stats.vertices).toBe(21_904_740);
+    releaseFabric(drawn);
   });
 
   it('applies --set overrides with dotted and indexed paths', () => {
