@@ -85,7 +85,7 @@ async function sliderTimings(page: import('puppeteer-core').Page, url: string): 
   const out: SliderTiming[] = [];
   for (const [fabric, n, replicate] of SLIDER_FABRICS) {
     for (const sweep of ['gpu', 'cpu'] as const) {
-      const runs = n >= 300 ? 3 : 5;
+      const runs = n >= 300 ? 2 : 5;
       const times = await page.evaluate(async (spec, runs) => {
         const api = (window as unknown as { yarnlab: { load(s: unknown): Promise<unknown> } }).yarnlab;
         await api.load(spec);

@@ -10,6 +10,7 @@ import type { BuiltFabric } from '../fabric/built-fabric';
 import type { RenderSpec } from '../fabric/spec-types';
 import { Backdrop } from './backdrop';
 import { FabricStandIn } from './fabric-stand-in';
+import { drawnTriangles } from './swept-geometry';
 import { FabricScene } from './fabric-scene';
 import type { AppearanceResolver, FabricGeometryInfo, YarnLook } from './fabric-scene';
 import { applyLighting, createLightRig, shadowMapTypeFor } from './lights';
@@ -31,12 +32,14 @@ const cullMatrix = new Matrix4();
 /** An onAfterRender that adds the triangles its mesh drew (its draw range or group, times its instances) to `viewer.triangles`. */
 function countTrianglesInto(viewer: { triangles: number }): Object3D['onAfterRender'] {
   return function (this: Object3D, _renderer, _scene, _camera, geometry, _material, group) {
-    const index = geometry.index;
-    const total = index ? index.count : (geometry.getAttribute('position')?.count ?? 0);
-    const range = (group as unknown as { start: number; count: number } | null) ?? geometry.drawRange; // (a geometry group, typed as a Group)
-    const count = Math.max(0, Math.min(total, range.start + range.count) - range.start);
+    const range = group as unknown as { start: number; count: number } | null; // (a geometry group, typed as a Group)
+    let triangles = drawnTriangles(geometry);
+    if (range) {
+      const total = geometry.index ? geometry.index.count : (geometry.getAttribute('position')?.count ?? 0);
+      triangles = Math.floor(Math.max(0, Math.min(total, range.start + range.count) - range.start) / 3);
+    }
     const mesh = this as InstancedMesh;
-    viewer.triangles += Math.floor(count / 3) * (mesh.isInstancedMesh ? mesh.count : 1);
+    viewer.triangles += triangles * (mesh.isInstancedMesh ? mesh.count : 1);
   };
 }
 

@@ -43,12 +43,23 @@ function sectionReach(gpu: GpuSweep): number {
   return r;
 }
 
-function streamGeometry(quads: number, start: number, count: number, box: Box3): BufferGeometry {
+/** Strand ends among samples [j0, j1) (their quads to the next strand are drawn empty). */
+function strandEnds(gpu: GpuSweep, j0: number, j1: number): number {
+  let n = 0;
+  for (let j = j0; j < j1; j++) if (gpu.samples[GPU_SAMPLE_FLOATS * j + 7] !== 0) n++;
+  return n;
+}
+
+function streamGeometry(gpu: GpuSweep, start: number, count: number, box: Box3): BufferGeometry {
+  const ring = gpu.pointCount - 1;
+  const quads = gpuQuadCount(gpu.sampleCount, gpu.pointCount);
   const g = new BufferGeometry();
   const position = new BufferAttribute(new Float32Array(3), 3);
   (position as { count: number }).count = 6 * quads; // the stream's length (three.js bounds a non-indexed draw by it)
   g.setAttribute('position', position);
   g.setDrawRange(6 * start, 6 * count);
+  // the triangles it really draws (renderInfo, the level of detail): not the empty quads between strands
+  g.userData.triangles = 2 * (count - ring * strandEnds(gpu, start / ring, (start + count) / ring));
   g.boundingBox = box;
   g.boundingSphere = box.getBoundingSphere(new Sphere());
   return g;
@@ -61,7 +72,7 @@ function streamGeometry(quads: number, start: number, count: number, box: Box3):
 export function sweptGeometries(gpu: GpuSweep, bounds: Box3, chunked: boolean): BufferGeometry[] {
   const ring = gpu.pointCount - 1;
   const quads = gpuQuadCount(gpu.sampleCount, gpu.pointCount);
-  if (!chunked || 2 * quads <= CHUNKED_PAST) return [streamGeometry(quads, 0, quads, bounds.clone())];
+  if (!chunked || 2 * quads <= CHUNKED_PAST) return [streamGeometry(gpu, 0, quads, bounds.clone())];
   const reach = sectionReach(gpu);
   const step = Math.max(1, Math.floor(CHUNK_TRIANGLES / (2 * ring))); // samples a piece
   const out: BufferGeometry[] = [];
@@ -71,13 +82,14 @@ export function sweptGeometries(gpu: GpuSweep, bounds: Box3, chunked: boolean): 
     const j1 = Math.min(gpu.sampleCount - 1, j0 + step); // quads of samples [j0, j1), reaching sample j1
     const box = new Box3();
     for (let j = j0; j <= j1; j++) box.expandByPoint(v.set(S[GPU_SAMPLE_FLOATS * j], S[GPU_SAMPLE_FLOATS * j + 1], S[GPU_SAMPLE_FLOATS * j + 2]));
-    out.push(streamGeometry(quads, j0 * ring, (j1 - j0) * ring, box.expandByScalar(reach)));
+    out.push(streamGeometry(gpu, j0 * ring, (j1 - j0) * ring, box.expandByScalar(reach)));
   }
   return out;
 }
 
-/** Triangles a geometry's draw makes (its index or its vertex stream, within the draw range). */
+/** Triangles a geometry's draw makes (its index or its vertex stream, within the draw range; a swept stream's own count). */
 export function drawnTriangles(geometry: BufferGeometry): number {
+  if (typeof geometry.userData.triangles === 'number') return geometry.userData.triangles;
   const total = geometry.index ? geometry.index.count : (geometry.getAttribute('position')?.count ?? 0);
   const { start, count } = geometry.drawRange;
   return Math.floor(Math.max(0, Math.min(total, start + count) - start) / 3);

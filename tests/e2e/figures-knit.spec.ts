@@ -14,7 +14,7 @@
 import { expect, test } from '@playwright/test';
 import { checkColourNegatives, checkGolden, checkNegative, render, type Spec } from './figure-checks';
 import { COMPARE_DEFAULTS, diffImages } from './golden';
-import { openPage } from './page-helpers';
+import { openPage, QUIET_START } from './page-helpers';
 
 const yarn = (id: string, appearance: string, model = 'grooved-ribbon'): Record<string, unknown> => ({ id, model, coreDiameter: 1, appearance });
 
@@ -35,7 +35,7 @@ const fabric = (wales: number, courses: number, yarns: Record<string, unknown>[]
 test.describe.configure({ timeout: 300_000 });
 
 test.beforeEach(async ({ page }) => {
-  await openPage(page, 'embed.html');
+  await openPage(page, `embed.html${QUIET_START}`);
 });
 
 test('Fig. 10 — smooth vs grooved ribbon on a fuzz-rich yarn, full view and detail', async ({ page }, info) => {

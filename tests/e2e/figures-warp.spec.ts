@@ -19,7 +19,7 @@ import { expect, test } from '@playwright/test';
 import { WARP_KNIT_PRESETS, type WarpKnitPreset } from '../../src/fabric/warp-knit/presets';
 import { checkColourNegatives, checkGolden, checkNegative, type Spec } from './figure-checks';
 import { COMPARE_DEFAULTS, diffImages } from './golden';
-import { openPage } from './page-helpers';
+import { openPage, QUIET_START } from './page-helpers';
 
 const NYLON = { id: 'n', model: 'tube', coreDiameter: 1, appearance: 'builtin:smooth', color: '#f2ead8' };
 const RED = { id: 'r', model: 'tube', coreDiameter: 1, appearance: 'builtin:red' };
@@ -40,7 +40,7 @@ const differ = (a: Buffer, b: Buffer): void => expect(diffImages(a, b).fraction)
 test.describe.configure({ timeout: 300_000 });
 
 test.beforeEach(async ({ page }) => {
-  await openPage(page, 'embed.html');
+  await openPage(page, `embed.html${QUIET_START}`);
 });
 
 test('warp Fig. 8 and 9 — root tension; an inlay with and without Eq. 5 points', async ({ page }, info) => {

@@ -20,7 +20,7 @@ import { readWif } from '../../src/fabric/woven/wif/wif-draft';
 import { appearanceById } from '../../src/image/appearance-registry';
 import { checkColourNegatives, checkGolden, render, type Spec } from './figure-checks';
 import { COMPARE_DEFAULTS, compareWithExistingGolden, describeDiff, diffImages } from './golden';
-import { openPage } from './page-helpers';
+import { openPage, QUIET_START } from './page-helpers';
 
 const COTTON = { id: 'w', model: 'tube', coreDiameter: 1, appearance: 'builtin:cotton', color: '#f2ead8' };
 const RED = { id: 'r', model: 'tube', coreDiameter: 1, appearance: 'builtin:red' };
@@ -35,7 +35,7 @@ const differ = (a: Buffer, b: Buffer): void => expect(diffImages(a, b).fraction)
 test.describe.configure({ timeout: 300_000 });
 
 test.beforeEach(async ({ page }) => {
-  await openPage(page, 'embed.html');
+  await openPage(page, `embed.html${QUIET_START}`);
 });
 
 test('woven Fig. 10 — segment filling F1 and F2, front and back', async ({ page }, info) => {

@@ -12,7 +12,7 @@
 import { expect, test } from '@playwright/test';
 import { checkColourNegatives, checkGolden, checkNegative, type Spec } from './figure-checks';
 import { diffImages } from './golden';
-import { canvasShot, openPage } from './page-helpers';
+import { canvasShot, openPage, QUIET_START } from './page-helpers';
 
 // The paper's single loop (Fig. 7, 8a–b) is the 9-point NURBS of Eq. 5 with its sinker ends
 // level: cut edges, not the cast-on a one-course fabric would get by default.
@@ -51,7 +51,7 @@ const fig9Fabric = (lighting: string): Spec => ({
 test.describe.configure({ timeout: 300_000 });
 
 test.beforeEach(async ({ page }) => {
-  await openPage(page, 'embed.html');
+  await openPage(page, `embed.html${QUIET_START}`);
 });
 
 test('Fig. 7 — one loop in the three yarn models, front and left views', async ({ page }, info) => {

@@ -13,7 +13,7 @@
 import { expect, test } from '@playwright/test';
 import { PNG } from 'pngjs';
 import { checkColourNegatives, checkGolden } from './figure-checks';
-import { canvasShot, loadSpec, openPage } from './page-helpers';
+import { canvasShot, loadSpec, openPage, QUIET_START } from './page-helpers';
 
 const scene = (appearance: string, fuzz: 'soft' | 'cutout', lighting = 'none'): Record<string, unknown> => ({
   version: 1,
@@ -64,7 +64,7 @@ test.describe.configure({ timeout: 240_000 });
 
 test.beforeEach(async ({ page }) => {
   await page.setViewportSize({ width: 800, height: 600 });
-  await openPage(page, 'embed.html');
+  await openPage(page, `embed.html${QUIET_START}`);
 });
 
 for (const appearance of ['builtin:fuzzy', 'sample:mohair']) {

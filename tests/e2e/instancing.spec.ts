@@ -7,7 +7,7 @@ import { expect, test } from '@playwright/test';
 import type { Page } from '@playwright/test';
 import { PNG } from 'pngjs';
 import { diffImages } from './golden';
-import { canvasShot, loadSpec, openPage, pixelStats, waitForState } from './page-helpers';
+import { canvasShot, loadSpec, openPage, pixelStats, waitForState, QUIET_START } from './page-helpers';
 
 interface Info {
   geometries: number;
@@ -50,7 +50,7 @@ function foregroundBox(png: Buffer, bg: number[]): { x0: number; x1: number; y0:
 }
 
 test('a replicated 60×60 jersey is drawn as instanced tile patches, shadows included', async ({ page }) => {
-  await openPage(page, 'index.html');
+  await openPage(page, `index.html${QUIET_START}`);
   await waitForState(page, 'ready');
   const { stats, error } = await loadSpec(page, jersey(60, 'always'));
   expect(error).toBeNull();
@@ -90,7 +90,7 @@ test('a replicated 60×60 jersey is drawn as instanced tile patches, shadows inc
 
 test('replicated and loop-by-loop builds of one fabric render alike, and replacing frees the instances', async ({ page }) => {
   test.slow(); // four SwiftShader renders with VSM
-  await openPage(page, 'embed.html');
+  await openPage(page, `embed.html${QUIET_START}`);
   await waitForState(page, 'ready');
   let firstPlain: Info | null = null;
   for (const view of ['front', 'iso'] as const) {
@@ -120,7 +120,7 @@ test('replicated and loop-by-loop builds of one fabric render alike, and replaci
 });
 
 test('renderInfo().triangles: what the main pass drew, every instance counted, the fuzz pass too, the shadow pass not', async ({ page }) => {
-  await openPage(page, 'index.html');
+  await openPage(page, `index.html${QUIET_START}`);
   await waitForState(page, 'ready');
   const triangles = () => page.evaluate(() => window.yarnlab!.renderInfo().triangles);
   for (const replicate of ['never', 'always'] as const) {

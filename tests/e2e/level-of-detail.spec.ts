@@ -6,7 +6,7 @@
  */
 import { expect, test, type Page } from '@playwright/test';
 import { PNG } from 'pngjs';
-import { canvasShot, loadSpec, openPage, waitForState } from './page-helpers';
+import { canvasShot, loadSpec, openPage, waitForState, QUIET_START } from './page-helpers';
 
 const BACKGROUND = [0x1e, 0x22, 0x26];
 const info = (page: Page) => page.evaluate(() => window.yarnlab!.renderInfo());
@@ -24,7 +24,7 @@ const wheelFor = (factor: number) => (100 * Math.log(factor)) / Math.log(1 / 0.9
 
 test('a 1000 × 1000 fabric from the whole to one loop: at most 2 M triangles a frame, fabric in every view', async ({ page }) => {
   test.setTimeout(240_000);
-  await openPage(page, 'embed.html');
+  await openPage(page, `embed.html${QUIET_START}`);
   await waitForState(page, 'ready');
   const { stats, error } = await loadSpec(page, { version: 1, kind: 'weft-knit', wales: 1000, courses: 1000, replicate: 'always', render: { background: '#1e2226' } });
   expect(error).toBeNull();
@@ -54,7 +54,7 @@ test('a 1000 × 1000 fabric from the whole to one loop: at most 2 M triangles a 
 
 test('a loop-by-loop fabric over the budget: its whole drawn as one picture, a close view in pieces of yarn, at most 2 M triangles a frame', async ({ page }) => {
   test.setTimeout(240_000);
-  await openPage(page, 'embed.html');
+  await openPage(page, `embed.html${QUIET_START}`);
   await waitForState(page, 'ready');
   const { stats, error } = await loadSpec(page, { version: 1, kind: 'weft-knit', wales: 90, courses: 90, replicate: 'never', render: { background: '#1e2226', lighting: 'directional' } });
   expect(error).toBeNull();

@@ -27,6 +27,13 @@ export async function waitForState(page: Page, state: 'ready' | 'error'): Promis
   await expect(page.locator('html')).toHaveAttribute('data-state', state, { timeout: 60_000 });
 }
 
+/**
+ * A query that opens a page on one plain unlit loop instead of the built-in sample: about 0.7 s
+ * instead of 6 s in SwiftShader (the sample is a fuzzy fabric with soft shadows). For tests that
+ * load their own fabric first thing.
+ */
+export const QUIET_START = `?spec=${encodeURIComponent(JSON.stringify({ version: 1, kind: 'weft-knit', wales: 1, courses: 1, yarns: [{ id: 'a', model: 'tube', appearance: 'builtin:smooth' }], render: { lighting: 'none' } }))}`;
+
 export async function openPage(page: Page, path: string): Promise<void> {
   const errors: string[] = [];
   page.on('pageerror', (e) => errors.push(e.message));

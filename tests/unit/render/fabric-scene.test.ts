@@ -12,6 +12,7 @@ import type { FabricSpec, YarnSpec } from '../../../src/fabric/spec-types';
 import type { YarnAppearance, RgbaImage } from '../../../src/yarn/appearance';
 import type { MeshData } from '../../../src/yarn/mesh-data';
 import { FabricScene, instanceMatrices, type YarnLook } from '../../../src/render/fabric-scene';
+import { drawnTriangles } from '../../../src/render/swept-geometry';
 import { framingBounds, fitView } from '../../../src/render/views';
 import { YARN_MATERIAL_DEFAULTS, createYarnMaterial } from '../../../src/render/yarn-material';
 import { createYarnTextures } from '../../../src/render/textures';
@@ -217,6 +218,9 @@ describe('FabricScene', () => {
       // the same box as the CPU mesh's
       expect(mesh.geometry.boundingBox!.min.toArray()).toEqual(cpu.yarns[i].meshBounds!.min);
     });
+    // what a frame draws, counted without the empty quads between strands: the fabric's triangles
+    const drawn = scene.meshes.reduce((t, m) => t + drawnTriangles(m.geometry) * (m instanceof InstancedMesh ? m.count : 1), 0);
+    expect(drawn).toBe(gpu.stats.triangles);
     const keys = [...scene.meshes, ...scene.fuzzMeshes].flatMap((m) => [m.material as Material, m.customDepthMaterial!, m.customDistanceMaterial!]).map((m) => m.customProgramCacheKey());
     expect(keys.length).toBe(6 * gpu.yarns.length);
     for (const key of keys) expect(key).toContain('yarn-gpu-sweep');
