@@ -16,9 +16,11 @@ import { syntheticYarnPhoto } from '../samples/synthetic-photo/synthetic-yarn-ph
 export interface SliderTiming {
   fabric: string;
   sweep: 'gpu' | 'cpu';
-  /** median of the moves, ms. */
+  /** median of the moves, ms (NaN: failed). */
   ms: number;
   runs: number;
+  /** why the moves did not finish (a timeout past MOVE_LIMIT_MS, the tab out of memory). */
+  failed?: string;
 }
 
 export interface ResponsivenessResult {
@@ -43,7 +45,7 @@ export async function runResponsivenessBench(): Promise<ResponsivenessResult> {
   const dist = await ensureBuiltPage(() => undefined);
   const server = await serveFolder(dist);
   const puppeteer = await import('puppeteer-core');
-  const browser = await puppeteer.launch({ executablePath: CHROMIUM_PATH, headless: true, args: CHROMIUM_ARGS, defaultViewport: { width: 480, height: 360 } });
+  const browser = await puppeteer.launch({ executablePath: CHROMIUM_PATH, headless: true, args: CHROMIUM_ARGS, defaultViewport: { width: 480, height: 360 }, protocolTimeout: MOVE_LIMIT_MS });
   try {
     const page = await browser.newPage();
     await page.goto(`${server.url}/embed.html`, { waitUntil: 'load' });
@@ -64,7 +66,9 @@ export async function runResponsivenessBench(): Promise<ResponsivenessResult> {
       const during = tasks.filter((k) => k.start + k.duration > t.postedAt && k.start < t.resultAt);
       return { photoMs: t.resultAt - t.postedAt, longTasks: during.length, longestTaskMs: Math.max(0, ...during.map((k) => k.duration)) };
     }, jpeg);
-    const slider = await sliderTimings(await browser.newPage(), `${server.url}/index.html`);
+    const sliderPage = await browser.newPage();
+    sliderPage.setDefaultTimeout(MOVE_LIMIT_MS);
+    const slider = await sliderTimings(sliderPage, `${server.url}/index.html`);
     return { megapixels: (photo.width * photo.height) / 1e6, photoMs: Math.round(r.photoMs), longTasks: r.longTasks, longestTaskMs: Math.round(r.longestTaskMs), slider };
   } finally {
     await browser.close();
@@ -79,26 +83,34 @@ const SLIDER_FABRICS: Array<[string, number, string]> = [
   ['300 × 300 loop by loop', 300, 'never'],
 ];
 
+/** A move that takes longer than this is reported as not finished (SwiftShader draws a 300 × 300 CPU mesh of 19 M vertices very slowly). */
+const MOVE_LIMIT_MS = 240_000;
+
 async function sliderTimings(page: import('puppeteer-core').Page, url: string): Promise<SliderTiming[]> {
   await page.goto(url, { waitUntil: 'load' });
   await page.waitForFunction(() => document.documentElement.dataset.state === 'ready', { timeout: 120_000 });
   const out: SliderTiming[] = [];
+  const load = (spec: unknown): Promise<number> =>
+    page.evaluate(async (s) => {
+      const t0 = performance.now();
+      await (window as unknown as { yarnlab: { load(s: unknown): Promise<unknown> } }).yarnlab.load(s);
+      return performance.now() - t0;
+    }, spec);
   for (const [fabric, n, replicate] of SLIDER_FABRICS) {
     for (const sweep of ['gpu', 'cpu'] as const) {
       const runs = n >= 300 ? 2 : 5;
-      const times = await page.evaluate(async (spec, runs) => {
-        const api = (window as unknown as { yarnlab: { load(s: unknown): Promise<unknown> } }).yarnlab;
-        await api.load(spec);
-        const ms: number[] = [];
-        for (let i = 0; i < runs; i++) {
-          const t0 = performance.now();
-          await api.load({ ...spec, loop: { width: 4, height: i % 2 === 0 ? 3.5 : 3.3, depth: 1 } });
-          ms.push(performance.now() - t0);
-        }
-        return ms;
-      }, { version: 1, kind: 'weft-knit', wales: n, courses: n, yarns: [{ id: 'a', model: 'grooved-ribbon', appearance: 'builtin:fuzzy' }], replicate, mesh: { sweep }, loop: { width: 4, height: 3.3, depth: 1 } }, runs);
-      times.sort((a, b) => a - b);
-      out.push({ fabric, sweep, ms: Math.round(times[times.length >> 1]), runs });
+      const spec = (height: number): unknown => ({ version: 1, kind: 'weft-knit', wales: n, courses: n, yarns: [{ id: 'a', model: 'grooved-ribbon', appearance: 'builtin:fuzzy' }], replicate, mesh: { sweep }, loop: { width: 4, height, depth: 1 } });
+      try {
+        await load(spec(3.3));
+        const times: number[] = [];
+        for (let i = 0; i < runs; i++) times.push(await load(spec(i % 2 === 0 ? 3.5 : 3.3)));
+        times.sort((a, b) => a - b);
+        out.push({ fabric, sweep, ms: Math.round(times[times.length >> 1]), runs });
+      } catch (error) {
+        out.push({ fabric, sweep, ms: NaN, runs: 0, failed: error instanceof Error ? error.message.split('\n')[0] : String(error) });
+        await page.goto(url, { waitUntil: 'load' });
+        await page.waitForFunction(() => document.documentElement.dataset.state === 'ready', { timeout: 120_000 });
+      }
     }
   }
   return out;
@@ -115,5 +127,5 @@ export function printResponsivenessBench(r: ResponsivenessResult): void {
   );
   if (!r.slider) return;
   process.stdout.write('\nThe designer (index.html, SwiftShader): a slider move (loop height) to its new frame, median ms, GPU sweep and CPU mesh:\n');
-  for (const t of r.slider) process.stdout.write(`${t.fabric.padEnd(24)} ${t.sweep}  ${String(t.ms).padStart(7)} ms  (${t.runs} moves)\n`);
+  for (const t of r.slider) process.stdout.write(`${t.fabric.padEnd(24)} ${t.sweep}  ${t.failed ? `did not finish: ${t.failed}` : `${String(t.ms).padStart(7)} ms  (${t.runs} moves)`}\n`);
 }
