@@ -12,7 +12,7 @@
  * onBeforeCompile patches leave alone (they edit fragment shaders only). The shadow pass draws
  * the same InstancedMesh with the custom depth material, so shadows are cast by every copy.
  */
-import { Box3, BufferAttribute, BufferGeometry, Group, InstancedBufferAttribute, InstancedMesh, Mesh, Sphere, Vector3 } from 'three';
+import { Box3, BufferGeometry, Group, InstancedBufferAttribute, InstancedMesh, Mesh, Sphere, Vector3 } from 'three';
 import type { Frustum } from 'three';
 import { releaseFabric, yarnTriangleCount } from '../fabric/build';
 import type { BuiltFabric, BuiltYarn, YarnInstances } from '../fabric/built-fabric';
@@ -20,6 +20,7 @@ import type { FuzzRendering } from '../fabric/spec-types';
 import type { MeshData } from '../yarn/mesh-data';
 import type { YarnAppearance } from '../yarn/appearance';
 import { chunkGeometries } from './chunk-geometry';
+import { geometryFromMesh, meshBox } from './mesh-geometry';
 import { drawnTriangles } from './swept-geometry';
 import { SweptYarns } from './swept-yarns';
 import { periodFrame, type ImpostorFrame } from './stand-in-frame';
@@ -30,39 +31,12 @@ import type { Material } from 'three';
 
 export type AppearanceResolver = (id: string) => YarnAppearance;
 
-/** A built yarn's own box (its mesh's extent, from the build, or read from its positions). */
-function meshBox(y: BuiltYarn): Box3 {
-  if (y.meshBounds) return new Box3(new Vector3(...y.meshBounds.min), new Vector3(...y.meshBounds.max));
-  return new Box3().setFromArray(y.mesh.positions);
-}
-
 /** scratch for cullInstances. */
 const cullSphere = new Sphere();
 const cullBox = new Box3();
 
 /** materials kept beyond the ones in use, so toggling a preset back does not recompile. */
 const MATERIAL_CACHE_LIMIT = 24;
-
-export function geometryFromYarn(y: BuiltYarn, fabricBounds?: Box3): BufferGeometry {
-  return geometryFromMesh(y.mesh, fabricBounds);
-}
-
-function geometryFromMesh(mesh: MeshData, bounds?: Box3): BufferGeometry {
-  const g = new BufferGeometry();
-  g.setAttribute('position', new BufferAttribute(mesh.positions, 3));
-  g.setAttribute('normal', new BufferAttribute(mesh.normals, 3));
-  g.setAttribute('uv', new BufferAttribute(mesh.uvs, 2));
-  g.setIndex(new BufferAttribute(mesh.indices, 1));
-  if (bounds) {
-    // the builder already knows the bounds; skip a pass over every vertex.
-    g.boundingBox = bounds.clone();
-    g.boundingSphere = bounds.getBoundingSphere(new Sphere());
-  } else {
-    g.computeBoundingBox();
-    g.computeBoundingSphere();
-  }
-  return g;
-}
 
 /**
  * Column-major 4×4 translation matrices, one per instance (three.js `instanceMatrix` layout:

@@ -19,8 +19,11 @@ import { readFileSync } from 'node:fs';
 
 export type Spec = Record<string, unknown> & { loop?: { width: number; height: number; depth: number } };
 
+/** `YARNLAB_SWEEP=cpu` draws every figure from the CPU mesh instead of the GPU sweep (the default): the goldens hold on both paths. */
+const SWEEP = process.env.YARNLAB_SWEEP;
+
 export async function render(page: Page, spec: Spec): Promise<Buffer> {
-  const { error } = await loadSpec(page, spec);
+  const { error } = await loadSpec(page, SWEEP ? { ...spec, mesh: { ...((spec.mesh as object | undefined) ?? {}), sweep: SWEEP } } : spec);
   expect(error, 'the figure spec is valid').toBeNull();
   return canvasShot(page);
 }

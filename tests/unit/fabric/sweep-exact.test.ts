@@ -10,18 +10,13 @@ import { createHash } from 'node:crypto';
 import { readFileSync, writeFileSync } from 'node:fs';
 import { join } from 'node:path';
 import { describe, expect, it } from 'vitest';
+import { MODEL_YARNS as yarns } from '../yarn/model-yarns';
 import { buildFabric, releaseFabric } from '../../../src/image/registered-build';
 import { parseSpec } from '../../../src/fabric/spec';
 import { WARP_KNIT_PRESETS } from '../../../src/fabric/warp-knit/presets';
 import { REGISTERED_APPEARANCES } from '../../../src/image/appearance-registry';
 import type { BuiltFabric } from '../../../src/fabric/built-fabric';
 
-const yarns = [
-  { id: 'a', model: 'tube', coreDiameter: 1, appearance: 'builtin:smooth' },
-  { id: 'b', model: 'grooved-ribbon', coreDiameter: 0.9, appearance: 'builtin:fuzzy' },
-  { id: 'c', model: 'ribbon', coreDiameter: 0.8, appearance: 'builtin:red' },
-  { id: 'd', model: 'plied', coreDiameter: 0.7, plies: 3, appearance: 'builtin:red' },
-];
 const mesh = { samplesPerLoop: 16, radialSegments: 6 };
 const knit = (extra: Record<string, unknown>): Record<string, unknown> => ({ version: 1, kind: 'weft-knit', wales: 14, courses: 12, yarns: [yarns[0]], mesh, ...extra });
 

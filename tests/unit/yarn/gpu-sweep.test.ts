@@ -6,6 +6,7 @@
  * upload is a small share of the mesh's bytes.
  */
 import { describe, expect, it } from 'vitest';
+import { MODEL_YARNS as yarns } from './model-yarns';
 import { buildFabric, releaseFabric } from '../../../src/image/registered-build';
 import { parseSpec } from '../../../src/fabric/spec';
 import { REGISTERED_APPEARANCES } from '../../../src/image/appearance-registry';
@@ -13,12 +14,6 @@ import { WARP_KNIT_PRESETS } from '../../../src/fabric/warp-knit/presets';
 import { gpuQuadCount, gpuSweepVertex } from '../../../src/yarn/gpu-sweep';
 import type { BuiltYarn } from '../../../src/fabric/built-fabric';
 
-const yarns = [
-  { id: 'a', model: 'tube', coreDiameter: 1, appearance: 'builtin:smooth' },
-  { id: 'b', model: 'grooved-ribbon', coreDiameter: 0.9, appearance: 'builtin:fuzzy' },
-  { id: 'c', model: 'ribbon', coreDiameter: 0.8, appearance: 'builtin:red' },
-  { id: 'd', model: 'plied', coreDiameter: 0.7, plies: 3, appearance: 'builtin:red' },
-];
 const mesh = { samplesPerLoop: 12, radialSegments: 6 };
 const CASES: Array<[string, Record<string, unknown>]> = [
   ...yarns.map((y): [string, Record<string, unknown>] => [`jersey, ${y.model}`, { version: 1, kind: 'weft-knit', wales: 8, courses: 6, yarns: [y], mesh, replicate: 'never' }]),
