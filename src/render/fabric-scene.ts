@@ -21,7 +21,7 @@ import type { MeshData } from '../yarn/mesh-data';
 import type { YarnAppearance } from '../yarn/appearance';
 import { chunkGeometries } from './chunk-geometry';
 import { geometryFromMesh, meshBox } from './mesh-geometry';
-import { drawnTriangles } from './swept-geometry';
+import { drawnTriangles, sweepTextureSize } from './swept-geometry';
 import { SweptYarns } from './swept-yarns';
 import { periodFrame, type ImpostorFrame } from './stand-in-frame';
 import { TextureCache } from './textures';
@@ -141,8 +141,16 @@ export class FabricScene {
     return this.drawn.flatMap((d) => (d.fuzz ? [d.fuzz] : []));
   }
 
-  /** Replaces the meshes with those of `fabric`, drawn with `look`. */
+  /** The GPU's largest texture side (renderer.capabilities.maxTextureSize): a GPU-swept yarn's samples must fit one texture. */
+  maxTextureSize = Infinity;
+
+  /** Replaces the meshes with those of `fabric`, drawn with `look`; throws one sentence, keeping the fabric on screen, when this GPU cannot hold it. */
   setFabric(fabric: BuiltFabric, look: YarnLook): void {
+    for (const y of fabric.yarns) {
+      if (!y.gpu) continue;
+      const [w, h] = sweepTextureSize(y.gpu);
+      if (w > this.maxTextureSize || h > this.maxTextureSize) throw new Error(`The yarn "${y.yarn.id}" needs a ${w} × ${h} texture of samples, over this GPU's limit of ${this.maxTextureSize}; lower wales, courses or samples per loop, or draw it as a CPU mesh ("mesh": { "sweep": "cpu" }).`);
+    }
     const previous = this.fabric;
     this.clearMeshes();
     // The old geometry is disposed: its typed arrays go back to the pool for the next rebuild

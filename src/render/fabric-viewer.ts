@@ -77,6 +77,7 @@ export class FabricViewer {
   constructor(readonly canvas: HTMLCanvasElement, resolveAppearance: AppearanceResolver) {
     this.renderer = createRenderer(canvas);
     this.fabricScene = new FabricScene(resolveAppearance);
+    this.fabricScene.maxTextureSize = this.renderer.capabilities.maxTextureSize;
     this.rig = createLightRig();
     this.scene.add(this.fabricScene.group, this.rig.group, this.backdrop.mesh);
     this.controls = createControls(this.camera, canvas, () => this.requestRender());

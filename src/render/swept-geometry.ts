@@ -20,11 +20,16 @@ function floatTexture(data: Float32Array, width: number, height: number): DataTe
   return t;
 }
 
+/** Width and height (texels) of a swept yarn's samples texture. */
+export function sweepTextureSize(gpu: GpuSweep): [number, number] {
+  return [3 * gpu.rowSamples, gpu.samples.length / (GPU_SAMPLE_FLOATS * gpu.rowSamples)];
+}
+
 /** The two textures of a swept yarn, as its materials' uniforms read them. */
 export function sweepUniforms(gpu: GpuSweep): SweepUniforms {
-  const rows = gpu.samples.length / (GPU_SAMPLE_FLOATS * gpu.rowSamples);
+  const [width, rows] = sweepTextureSize(gpu);
   return {
-    sweepSamples: { value: floatTexture(gpu.samples, 3 * gpu.rowSamples, rows) },
+    sweepSamples: { value: floatTexture(gpu.samples, width, rows) },
     sweepSection: { value: floatTexture(gpu.section, gpu.pointCount, 2) },
     sweepRing: { value: gpu.pointCount - 1 },
     sweepRow: { value: gpu.rowSamples },

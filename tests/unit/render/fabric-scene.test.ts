@@ -231,9 +231,16 @@ describe('FabricScene', () => {
       expect(vertex).toContain('vec3 transformed = sweptPosition;');
       expect(vertex).not.toMatch(/vec3\( position \)/);
     }
+    // a GPU whose textures are too small for the samples: one sentence, and the fabric on screen stays
+    const small = new FabricScene(resolve);
+    small.setFabric(cpu, { unlit: false, fuzz: 'soft' });
+    small.maxTextureSize = 16;
+    expect(() => small.setFabric(gpu, { unlit: false, fuzz: 'soft' })).toThrow(/^The yarn "a" needs a \d+ × \d+ texture of samples, over this GPU's limit of 16; lower wales, courses or samples per loop, or draw it as a CPU mesh \("mesh": \{ "sweep": "cpu" \}\)\.$/);
+    expect(small.current).toBe(cpu);
+    expect(small.meshes.length).toBeGreaterThan(0);
+    small.dispose();
     scene.dispose();
     releaseFabric(gpu);
-    releaseFabric(cpu);
   });
 
   it('draws a yarn without instances as a plain Mesh', () => {
