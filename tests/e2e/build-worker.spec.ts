@@ -6,7 +6,7 @@
  */
 import { expect, test } from '@playwright/test';
 import type { Page } from '@playwright/test';
-import { loadSpec, openPage, waitForState } from './page-helpers';
+import { QUIET_START, loadSpec, openPage, waitForState } from './page-helpers';
 import type { PageStats } from './page-helpers';
 
 const CHEAP = {
@@ -24,10 +24,10 @@ const BIG = jersey(300, 300);
 const MEDIUM = jersey(170, 170);
 const SMALL = jersey(5, 4);
 
-/** Opens the page and settles it on a small unlit fabric (the sample's VSM frame can keep a software GPU busy). */
+/** Opens the page on one plain loop and settles it on a small unlit fabric (the sample's VSM frame can keep a software GPU busy). */
 async function open(page: Page, path = 'index.html'): Promise<void> {
   await page.setViewportSize({ width: 320, height: 200 });
-  await openPage(page, path);
+  await openPage(page, `${path}${QUIET_START}`);
   await waitForState(page, 'ready');
   expect((await loadSpec(page, SMALL)).stats?.loops).toBe(20);
   await page.evaluate(() => new Promise((resolve) => requestAnimationFrame(() => requestAnimationFrame(resolve))));

@@ -22,10 +22,34 @@ export type Spec = Record<string, unknown> & { loop?: { width: number; height: n
 /** `YARNLAB_SWEEP=cpu` draws every figure from the CPU mesh instead of the GPU sweep (the default): the goldens hold on both paths. */
 const SWEEP = process.env.YARNLAB_SWEEP;
 
-export async function render(page: Page, spec: Spec): Promise<Buffer> {
-  const { error } = await loadSpec(page, SWEEP ? { ...spec, mesh: { ...((spec.mesh as object | undefined) ?? {}), sweep: SWEEP } } : spec);
+/**
+ * What each page has drawn: spec (as sent) → its shot and normalized spec. Drawing is
+ * deterministic (the goldens rely on it), so a negative check that needs a scene already drawn on
+ * this page reads it here instead of drawing it again (each draw is seconds in SwiftShader).
+ */
+const drawn = new WeakMap<Page, Map<string, { shot: Buffer; normalized: Spec }>>();
+
+function drawnOn(page: Page): Map<string, { shot: Buffer; normalized: Spec }> {
+  let m = drawn.get(page);
+  if (!m) drawn.set(page, (m = new Map()));
+  return m;
+}
+
+/** Draws `spec` on the page; `reuse`: or, if this page drew it before, its shot then (the page may show another scene). */
+async function draw(page: Page, spec: Spec, reuse = false): Promise<{ shot: Buffer; normalized: Spec }> {
+  const sent = SWEEP ? { ...spec, mesh: { ...((spec.mesh as object | undefined) ?? {}), sweep: SWEEP } } : spec;
+  const key = JSON.stringify(sent);
+  const seen = drawnOn(page).get(key);
+  if (seen && reuse) return seen;
+  const { error } = await loadSpec(page, sent);
   expect(error, 'the figure spec is valid').toBeNull();
-  return canvasShot(page);
+  const result = { shot: await canvasShot(page), normalized: (await currentSpec(page)) as Spec };
+  drawnOn(page).set(key, result);
+  return result;
+}
+
+export async function render(page: Page, spec: Spec): Promise<Buffer> {
+  return (await draw(page, spec)).shot;
 }
 
 /** Scene (normalized spec) → golden name, for this worker's run. */
@@ -33,8 +57,8 @@ const scenes = new Map<string, string>();
 
 /** Returns the shot, for comparisons between panels. */
 export async function checkGolden(page: Page, info: TestInfo, name: string, spec: Spec): Promise<Buffer> {
-  const shot = await render(page, spec);
-  const scene = JSON.stringify(await currentSpec(page));
+  const { shot, normalized } = await draw(page, spec);
+  const scene = JSON.stringify(normalized);
   const other = scenes.get(scene);
   expect(other === undefined || other === name, `${name} shows the same scene as ${other}; give each golden its own scene`).toBe(true);
   scenes.set(scene, name);
@@ -52,8 +76,7 @@ export async function checkGolden(page: Page, info: TestInfo, name: string, spec
 
 /** Same scene, loop height +10 %: the comparator must call it a mismatch. */
 export async function checkNegative(page: Page, info: TestInfo, name: string, spec: Spec): Promise<void> {
-  await loadSpec(page, spec);
-  const normalized = (await currentSpec(page)) as Spec;
+  const { normalized } = await draw(page, spec, true);
   const taller: Spec = { ...spec, loop: { ...normalized.loop!, height: normalized.loop!.height * 1.1 } };
   const shot = await render(page, taller);
   const r = compareWithExistingGolden(name, shot);
@@ -83,13 +106,14 @@ function expectRejected(info: TestInfo, name: string, what: string, r: ReturnTyp
  */
 export async function checkColourNegatives(page: Page, info: TestInfo, name: string, spec: Spec): Promise<void> {
   const golden = PNG.sync.read(readFileSync(goldenPath(name)));
-  const shot = PNG.sync.read(await render(page, spec));
+  const drawnScene = await draw(page, spec, true);
+  const shot = PNG.sync.read(drawnScene.shot);
   for (const [what, f] of RECOLOURINGS) {
     const r = diffPngs(recolourYarn(shot, golden, f), golden);
     expectRejected(info, name, what, r);
     expect(r.colour?.match, `${what}: the colour metric itself rejects it`).toBe(false);
   }
-  const normalized = (await currentSpec(page)) as Spec & { render: { lighting: string }; yarns: { model: string; fuzzWidth: number; appearance: string }[] };
+  const normalized = drawnScene.normalized as Spec & { render: { lighting: string }; yarns: { model: string; fuzzWidth: number; appearance: string }[] };
   if (normalized.render.lighting === 'vsm') {
     const flat = await render(page, { ...spec, render: { ...normalized.render, lighting: 'directional' } });
     expectRejected(info, name, 'VSM shadows off', compareWithExistingGolden(name, flat));
