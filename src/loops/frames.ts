@@ -43,9 +43,7 @@ export interface FabricFrameOptions {
  */
 const POLE_BLEND = 0.25;
 
-/** The default initial normal: the fabric normal +z. */
-const FABRIC_NORMAL: readonly [number, number, number] = [0, 0, 1];
-
+const FABRIC_NORMAL: readonly [number, number, number] = [0, 0, 1]; // the default initial normal (one array, not one a call)
 // Module-level scratch: no allocation per sample (grown per call only when needed).
 const vec = new Float64Array(3);
 let gapU = new Float64Array(48);
