@@ -336,8 +336,11 @@ export class FabricScene {
       return;
     }
     this.look = { ...look };
+    // one set a yarn (a big swept yarn is drawn in thousands of pieces; each must not get its own)
+    const sets = new Map<BuiltYarn, YarnMaterialSet>();
     for (const { yarn, mesh, fuzz } of this.drawn) {
-      const { set } = this.materialsOf(yarn, look);
+      let set = sets.get(yarn);
+      if (!set) sets.set(yarn, (set = this.materialsOf(yarn, look).set));
       mesh.material = set.material;
       mesh.customDepthMaterial = set.depth;
       mesh.customDistanceMaterial = set.distance;

@@ -231,6 +231,10 @@ describe('FabricScene', () => {
       expect(vertex).toContain('vec3 transformed = sweptPosition;');
       expect(vertex).not.toMatch(/vec3\( position \)/);
     }
+    // lit to unlit: every mesh of a yarn (its pieces, its fuzz pass) gets the one new set of that yarn
+    scene.setLook({ unlit: true, fuzz: 'soft' });
+    expect(new Set(scene.meshes.map((m) => m.material)).size).toBe(gpu.yarns.length);
+    expect((scene.meshes[0].material as Material).customProgramCacheKey()).toContain('yarn-gpu-sweep');
     // a GPU whose textures are too small for the samples: one sentence, and the fabric on screen stays
     const small = new FabricScene(resolve);
     small.setFabric(cpu, { unlit: false, fuzz: 'soft' });
@@ -241,6 +245,21 @@ describe('FabricScene', () => {
     small.dispose();
     scene.dispose();
     releaseFabric(gpu);
+  });
+
+  it('draws a big GPU-swept yarn in pieces of one stream, and a change of look gives them all one new set', async () => {
+    const { buildFabric } = await import('../../../src/image/registered-build');
+    const spec = parseSpec({ version: 1, kind: 'weft-knit', wales: 110, courses: 110, yarns: [{ id: 'a', model: 'tube', appearance: 'builtin:smooth' }], replicate: 'never', edges: 'cut' }, REGISTERED_APPEARANCES);
+    const gpu = buildFabric(spec, { sweep: 'gpu' });
+    const scene = new FabricScene(resolve);
+    scene.setFabric(gpu, CUTOUT);
+    expect(scene.meshes.length).toBeGreaterThan(100);
+    expect(scene.meshes.reduce((t, m) => t + drawnTriangles(m.geometry), 0)).toBe(gpu.stats.triangles);
+    // the pieces run on from each other along the one stream
+    scene.meshes.forEach((m, i) => i > 0 && expect(m.geometry.drawRange.start).toBe(scene.meshes[i - 1].geometry.drawRange.start + scene.meshes[i - 1].geometry.drawRange.count));
+    scene.setLook({ ...CUTOUT, unlit: true });
+    expect(new Set(scene.meshes.map((m) => m.material)).size).toBe(1);
+    scene.dispose();
   });
 
   it('draws a yarn without instances as a plain Mesh', () => {
