@@ -17,7 +17,7 @@
  * Training fabrics: a lone n/n right cross and a lone n/n left cross between purl borders
  * (cable-6's frame), and the presets using that size (honeycomb 2/2, cable-6 3/3).
  *
- *   npx tsx scripts/relax-cable-offsets.ts <n> [passes] [target] [step]
+ *   npx tsx scripts/relax-cable-offsets.ts <n> [passes] [target] [step] [honeycomb weight]
  *
  * It continues from the stored table (a zero table for a size without one). The stored tables
  * came from: 1/1 `1 200` from zero (clearance 0.15 → 0.95; it keeps 4 loops drawn through the
@@ -33,7 +33,7 @@ import { STITCH_LOOP_DEFAULTS, crossTableEntry, crossTableRow } from '../src/fab
 import { defaultWeftLoop } from '../src/fabric/weft-knit/weft-loop';
 import { CHART_PRESETS } from '../src/fabric/weft-knit/chart/chart-presets';
 import { basisFunctions, clampedUniformKnots, findSpanIn } from '../src/loops/nurbs';
-import { cableOrderErrors, clearance, crossFrame, fabric, interlaceErrors, type Fabric } from '../tests/unit/fabric/stitch-geometry';
+import { cableOrderErrors, clearance, crossFrame, fabric, interlaceErrors, narrowestCrossingV, widestSinkerStep, type Fabric } from '../tests/unit/fabric/stitch-geometry';
 
 const n = Number(process.argv[2] ?? 3);
 const passes = Number(process.argv[3] ?? 300);
@@ -50,8 +50,9 @@ const FILE = 'src/fabric/weft-knit/cable-offsets.json';
 const loop = defaultWeftLoop(1);
 const { width: w, height: h, depth: d } = loop;
 const train: string[][] = [crossFrame(n, 'R'), crossFrame(n, 'L')];
-// (honeycomb twice: its crosses meet, so its contacts weigh more than a lone cross's)
-if (n === 2) train.push([...CHART_PRESETS.honeycomb], [...CHART_PRESETS.honeycomb]);
+// (honeycomb counted HONEYCOMB times, twice unless told: its crosses meet, so its contacts weigh more than a lone cross's)
+const HONEYCOMB = Number(process.argv[6] ?? 2);
+if (n === 2) for (let i = 0; i < HONEYCOMB; i++) train.push([...CHART_PRESETS.honeycomb]);
 if (n === 3) train.push([...CHART_PRESETS['cable-6']]);
 
 const stored = JSON.parse(readFileSync(FILE, 'utf8')) as Record<string, number[]>;
@@ -67,17 +68,76 @@ function entryOf(f: Fabric, cell: number, i: number): [number, number] {
   return row === null ? [-1, 0] : [crossTableEntry(row, i), row.dir];
 }
 
-function measure(): { min: number; errors: number; where: string } {
+interface Measure { min: number; errors: number; where: string; v: number; step: number; score: number }
+
+function measure(): Measure {
   let min = Infinity;
   let errors = 0;
   let where = '';
+  let v = 180;
+  let step = 0;
   for (const rows of train) {
     const f = fabric(rows, loop, 8, 8);
     const c = clearance(f, 2.2, 1.5);
     if (c.min < min) [min, where] = [c.min, `${rows[3]}: ${c.where}`];
     errors += interlaceErrors(f).length + cableOrderErrors(f).errors.length;
+    v = Math.min(v, narrowestCrossingV(f).degrees);
+    step = Math.max(step, widestSinkerStep(f, w).step);
   }
-  return { min, errors, where };
+  // What is kept: the least clearance, less a penalty for a crossing loop's V under V_KEEP or a sinker step over 2 wales.
+  const score = min - 0.1 * Math.max(0, V_KEEP - v) - 5 * Math.max(0, step - 2);
+  return { min, errors, where, v, step, score };
+}
+
+/** A stack loop's sinkers (P1 to P1 of the next loop) more than STEP_PUSH wales apart are drawn together each pass. */
+const STEP_PUSH = 1.95;
+
+/**
+ * Draw in every stack loop of the size whose sinkers lie more than STEP_PUSH wales apart (a
+ * hole beside the cross): its sinker ends P2 and P8 move toward each other in x.
+ */
+function narrowSteps(f: Fabric, maxMove: number): void {
+  const P = f.points;
+  for (let cell = 0; cell < f.topo.stitch.length; cell++) {
+    if (f.topo.crossHalf[cell] !== n) continue;
+    const c = Math.floor(cell / f.wales);
+    const row = crossTableRow(f.topo, cell, c);
+    if (row === null) continue;
+    const a = 3 * (c * f.pointsPerCourse + 8 * (cell % f.wales));
+    const span = Math.abs(P[a + 24] - P[a]) / w;
+    if (span <= STEP_PUSH) continue;
+    const move = Math.min(maxMove, 0.02 * (span - STEP_PUSH));
+    const sign = row.dir * Math.sign(P[a + 24] - P[a]);
+    table[crossTableEntry(row, 1)] += sign * move;
+    table[crossTableEntry(row, 7)] -= sign * move;
+  }
+}
+
+/** A crossing loop's legs must open at least this much (degrees, the test's 22° and a margin); V_PUSH: those under it are opened each pass. */
+const V_KEEP = 23;
+const V_PUSH = 26;
+
+/**
+ * Open the V of every crossing loop (the lone right cross's loops: the left cross uses the same
+ * rows mirrored) whose legs P2→P4 and P8→P6 open less than V_PUSH: its shoulders P4 and P6 move
+ * apart in x, in proportion to what is missing.
+ */
+function openVs(f: Fabric, maxMove: number): void {
+  const P = f.points;
+  for (let cell = 0; cell < f.topo.stitch.length; cell++) {
+    if (f.topo.crossHalf[cell] !== n) continue;
+    const c = Math.floor(cell / f.wales);
+    const row = crossTableRow(f.topo, cell, c);
+    if (row === null) continue;
+    const a = 3 * (c * f.pointsPerCourse + 8 * (cell % f.wales));
+    const lx = P[a + 9] - P[a + 3], ly = P[a + 10] - P[a + 4];
+    const rx = P[a + 15] - P[a + 21], ry = P[a + 16] - P[a + 22];
+    const angle = (Math.abs(Math.atan2(lx * ry - ly * rx, lx * rx + ly * ry)) * 180) / Math.PI;
+    if (angle >= V_PUSH) continue;
+    const move = Math.min(maxMove, 0.004 * (V_PUSH - angle));
+    table[crossTableEntry(row, 3)] -= row.dir * move;
+    table[crossTableEntry(row, 5)] += row.dir * move;
+  }
 }
 
 /** One pass over a training fabric: the moves its contacts ask of the table entries, added to grad/hits. */
@@ -196,16 +256,18 @@ for (let pass = 0; pass < passes; pass++) {
     const count = hits[Math.floor(e / 3)];
     if (count > 0) table[e] += Math.max(-maxStep, Math.min(maxStep, (STEP * grad[e]) / count));
   }
+  openVs(fabric(train[0], loop, 8, 8), maxStep);
+  for (const rows of train) narrowSteps(fabric(rows, loop, 8, 8), maxStep);
   if (pass % CHECK === CHECK - 1) {
     const m = measure();
     if (m.errors > kept.errors) {
       table.set(kept.table);
       maxStep /= 2;
-    } else if (m.errors < kept.errors || m.min > kept.min) kept = { ...m, table: Float64Array.from(table) };
-    console.error(`${pass + 1}: clearance ${m.min.toFixed(3)} × D, ${m.errors} errors; kept ${kept.min.toFixed(3)}, step ${maxStep}`);
+    } else if (m.errors < kept.errors || m.score > kept.score) kept = { ...m, table: Float64Array.from(table) };
+    console.error(`${pass + 1}: clearance ${m.min.toFixed(3)} × D, V ${m.v.toFixed(1)}°, sinker step ${m.step.toFixed(2)}, ${m.errors} errors; kept ${kept.min.toFixed(3)} (${kept.v.toFixed(1)}°), step ${maxStep}`);
   }
 }
 table.set(kept.table);
 const after = measure();
-console.error(`${n}/${n} end: clearance ${after.min.toFixed(3)} × D at ${after.where}, ${after.errors} interlacing errors`);
+console.error(`${n}/${n} end: clearance ${after.min.toFixed(3)} × D at ${after.where}, V ${after.v.toFixed(1)}°, sinker step ${after.step.toFixed(2)}, ${after.errors} interlacing errors`);
 save();

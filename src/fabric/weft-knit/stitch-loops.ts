@@ -36,21 +36,20 @@ export interface StitchShape {
 }
 
 /**
- * How a cable cross bends the loops it involves. A cross moves a stack of loops (the crossed loop
- * and the ones under it, the crossing loop and the ones over it; see knit-topology.ts) from one
- * set of needles to another. Every control point of a stack loop is warped by its height t (in
- * course heights above the cross course's baseline): sideways by the travel × smoothstep (minus
- * the whole travel for the loops over the cross, which stand on their new needles), and, while
- * under way, toward the viewer for the front group and away from it for the back group, so the
- * groups pass each other in a smooth S; under way a stack loop also takes the `loop` shape.
- * A warp by height keeps each stack's own interlacing. What the warp leaves too close where
- * the groups part and the slanted loops crowd is corrected by per-loop `offsets`, one table per
- * cross size (1/1 to 4/4, cable-offsets.json), found by contact relaxation of lone left and
- * right crosses and of the presets using the size (scripts/relax-cable-offsets.ts): close
- * centerline samples pushed apart to a little over one core diameter, the pushes pooled per
- * table entry, a stretch that adds interlacing errors undone.
+ * How a cable cross of one size bends the loops it involves. A cross moves a stack of loops (the
+ * crossed loop and the ones under it, the crossing loop and the ones over it; see
+ * knit-topology.ts) from one set of needles to another. Every control point of a stack loop is
+ * warped by its height t (in course heights above the cross course's baseline): its group's path
+ * moves sideways by the travel × smoothstep (the loops over the cross stand on their new needles),
+ * and, while under way, toward the viewer for the front group and away from it for the back
+ * group, so the groups pass each other in a smooth S. A pure sideways shift (a shear) lays the
+ * crossing loops' legs side by side: two flat strands instead of a V. So the group's width also
+ * turns with its path (`bend`): across the group, a point sits along the path's normal rather
+ * than along x, so a loop on the diagonal is leaned, not sheared, and keeps its V (as the
+ * diagonal V's of a real cable; ../shared/references/). A warp of the stack as a whole keeps each
+ * stack's own interlacing.
  */
-export interface CableShape {
+export interface CrossWarp {
   /** height t where the travel is half done. */
   center: number;
   /** half the height over which the stack travels. */
@@ -59,13 +58,30 @@ export interface CableShape {
   lift: number;
   /** z drop of the back group (loop depths) while it travels. */
   drop: number;
-  /** share of the lift the sinker ends, legs, shoulders and head take. */
-  liftShare: readonly [number, number, number, number];
   /** travel (wales) over which the lift comes in (and goes again at the end). */
   liftSpread: number;
   /** z step (loop depths) between neighbouring columns of one group while under way (alternating), so slanted neighbours clear. */
   stagger: number;
-  /** own-frame shape of a stack loop before the warp (legs kept apart, so sheared neighbours clear). */
+  /** how far the group's width turns with its path: 0 a shear (x only), 1 along the path's normal (a bend without stretch across it). */
+  bend: number;
+  /** how far a loop well under way goes: the share it takes of the stack-loop shape `CableShape.loop`, of the lift and of the stagger. */
+  loopShare: number;
+}
+
+/**
+ * The warps of the cross sizes, and what each leaves. What the warp leaves too close where the
+ * groups part and the leaning loops crowd is corrected by per-loop `offsets`, one table per cross
+ * size (cable-offsets.json), found by contact relaxation of lone left and right crosses and of
+ * the presets using the size (scripts/relax-cable-offsets.ts): close centerline samples pushed
+ * apart to a little over one core diameter, the pushes pooled per table entry, a crossing loop's
+ * V kept open, a stretch that adds interlacing errors undone.
+ */
+export interface CableShape extends CrossWarp {
+  /** the warp of a size (index: stitches per group) that has its own; the others take the fields above. */
+  sizes: ReadonlyArray<CrossWarp | undefined>;
+  /** share of the lift the sinker ends, legs, shoulders and head take. */
+  liftShare: readonly [number, number, number, number];
+  /** own-frame shape of a stack loop before the warp (legs kept apart, so neighbours clear). */
   loop: LoopShape;
   /**
    * Relaxed corrections per cross size (index: stitches per group), added after the warp: for
@@ -73,6 +89,11 @@ export interface CableShape {
    * (x/w, y/h, z/d), for a cross whose front group moves right (mirrored for the other way).
    */
   offsets: ReadonlyArray<ArrayLike<number> | undefined>;
+}
+
+/** The warp of an n/n cross. */
+export function crossWarp(cable: CableShape, n: number): CrossWarp {
+  return cable.sizes[n] ?? cable;
 }
 
 /** A float (miss): its depth behind the fabric and its rise above the course baseline. */
@@ -146,6 +167,14 @@ const CROSS_OFFSETS: ReadonlyArray<Float64Array | undefined> = Array.from({ leng
   return table && Float64Array.from(table);
 });
 
+/**
+ * The sizes with a warp of their own (searched with scripts/search-cable-warp.ts on lone left and
+ * right crosses, for legs that open ≥ 25° and no loop drawn through the wrong way, then relaxed).
+ */
+const CROSS_WARPS: (CrossWarp | undefined)[] = [];
+CROSS_WARPS[2] = { center: 0.032, spread: 1.4757, lift: 2.5588, drop: 0.5963, liftSpread: 0.3613, stagger: 0.0003, bend: 0.0764, loopShare: 1 };
+CROSS_WARPS[3] = { center: -0.4172, spread: 2.188, lift: 2.9376, drop: 0.982, liftSpread: 0.3611, stagger: 0.0522, bend: 0.338, loopShare: 0.4997 };
+
 export const STITCH_LOOP_DEFAULTS: StitchLoopOptions = {
   cable: {
     center: -0.114,
@@ -155,6 +184,9 @@ export const STITCH_LOOP_DEFAULTS: StitchLoopOptions = {
     liftShare: [0.979, 0.807, 1.111, 0.739],
     liftSpread: 0.325,
     stagger: 0.019,
+    bend: 0,
+    loopShare: 1,
+    sizes: CROSS_WARPS,
     loop: symmetricShape([0.409, 0.078, -1.394], [0.436, 0.543, 1.694], [-0.077, 1.615, 0.19], [1.844, -2.022]),
     offsets: CROSS_OFFSETS,
   },
@@ -250,8 +282,10 @@ function writeLoop(out: Float64Array, o: number, topo: KnitTopology, cell: numbe
   out[o++] = xk + P[7][0] * w; out[o++] = yc + P[7][1] * h; out[o] = s * (P[7][2] + layer) * d;
   if (cross >= 0) {
     const column = k - (c >= cross ? topo.crossTravel[cell] : 0); // the needle the stack stood on below the cross
-    const step = (column & 1 ? 0.5 : -0.5) * options.cable.stagger * d;
-    warpCable(out, o0, P, s, cross * h, loop, topo.crossTravel[cell] * w, c >= cross ? topo.crossTravel[cell] * w : 0, topo.crossLayer[cell] * d, step, options.cable);
+    const warp = crossWarp(options.cable, topo.crossHalf[cell]);
+    const step = (column & 1 ? 0.5 : -0.5) * warp.stagger * d;
+    const u0 = (topo.crossColumn[cell] - topo.crossHalf[cell] / 2) * w - xk; // a point's x across its group, less its own x
+    warpCable(out, o0, P, s, cross * h, loop, topo.crossTravel[cell] * w, c >= cross ? topo.crossTravel[cell] * w : 0, topo.crossLayer[cell] * d, step, u0, warp, options.cable);
     const table = options.cable.offsets[topo.crossHalf[cell]];
     const row = crossTableRow(topo, cell, c);
     if (table !== undefined && row !== null) {
@@ -303,23 +337,31 @@ function smoothstep(t: number): number {
 }
 
 /**
- * Displace the 8 points from `o` of a cable stack loop written from shape `P` (own side `s`),
- * see CableShape. While the loop is under way it also takes the stack-loop shape `cab.loop`.
+ * Displace the 8 points from `o` of a cable stack loop written from shape `P` (own side `s`) by
+ * the warp `cw` (see CrossWarp). `u0` + a point's x is its x across its group (from the group's
+ * middle, before the cross). While the loop is under way it also takes the stack-loop shape.
  */
-function warpCable(out: Float64Array, o: number, P: LoopShape, s: number, y0: number, loop: WeftLoopParams, travel: number, back: number, lift: number, step: number, cab: CableShape): void {
+function warpCable(out: Float64Array, o: number, P: LoopShape, s: number, y0: number, loop: WeftLoopParams, travel: number, back: number, lift: number, step: number, u0: number, cw: CrossWarp, cab: CableShape): void {
   const { width: w, height: h, depth: d } = loop;
   const C = cab.loop;
   for (let i = 0; i < 8; i++, o += 3) {
     const t = (out[o + 1] - y0) / h;
-    const share = smoothstep((t - cab.center + cab.spread) / (2 * cab.spread));
+    const a = (t - cw.center + cw.spread) / (2 * cw.spread);
+    const share = smoothstep(a);
     const away = Math.abs(travel) * Math.min(share, 1 - share); // mm from the nearer rest position
-    const under = smoothstep(away / (cab.liftSpread * w)); // 0 at rest, 1 well under way
+    const under = cw.loopShare * smoothstep(away / (cw.liftSpread * w)); // 0 at rest, 1 well under way
     const dx = travel * share - back;
-    out[o] += dx + under * (C[i][0] - P[i][0]) * w;
-    out[o + 1] += under * (C[i][1] - P[i][1]) * h;
+    // The group's width along its path's normal (rotated by `bend` of the path's slope dX/dy):
+    // the path of the group's middle is X(y) = travel · smoothstep(a), and across it a point at u
+    // moves to X + u·(1, −k)/√(1 + k²), k = bend · dX/dy.
+    const u = out[o] + u0;
+    const k = a > 0 && a < 1 ? (cw.bend * travel * 6 * a * (1 - a)) / (2 * cw.spread * h) : 0;
+    const norm = Math.sqrt(1 + k * k);
+    out[o] += dx + u * (1 / norm - 1) + under * (C[i][0] - P[i][0]) * w;
+    out[o + 1] += (-u * k) / norm + under * (C[i][1] - P[i][1]) * h;
     // Lifted (front group) or dropped (back group) while under way.
     const part = i < 2 || i === 7 ? 0 : i === 2 || i === 6 ? 1 : i === 4 ? 3 : 2;
-    out[o + 2] += under * (s * (C[i][2] - P[i][2]) * d + lift * (lift > 0 ? cab.lift : cab.drop) * cab.liftShare[part] + step);
+    out[o + 2] += under * (s * (C[i][2] - P[i][2]) * d + lift * (lift > 0 ? cw.lift : cw.drop) * cab.liftShare[part] + step);
   }
 }
 

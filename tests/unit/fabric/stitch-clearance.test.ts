@@ -86,21 +86,21 @@ describe('stitch presets: no yarn–yarn interpenetration beyond 10% of the core
     expect(degrees, `narrowest V at ${where}`).toBeGreaterThanOrEqual(22);
   };
   const honeycomb = ['honeycomb', CHART_PRESETS.honeycomb] as const;
-  it.each([...lone([1, 2]), honeycomb])('%s: no hole beside the cross wider than a stitch', (_, rows) => holes(rows));
-  it.each(lone([1]))('%s: the crossing loops keep their V', (_, rows) => keepsV(rows));
+  const cable6 = ['cable-6', CHART_PRESETS['cable-6']] as const;
+  it.each([...lone([1, 2, 3]), honeycomb, cable6])('%s: no hole beside the cross wider than a stitch', (_, rows) => holes(rows));
+  it.each([...lone([1, 2, 3]), honeycomb, cable6])('%s: the crossing loops keep their V', (_, rows) => keepsV(rows));
   it('jersey has no hole and the measures can fail', () => {
     const f = fabric(['k'], defaultWeftLoop(1));
     expect(widestSinkerStep(f, 4).step).toBeCloseTo(1, 6);
     expect(widestSinkerStep(f, 1.9).step).toBeGreaterThan(2);
     expect(narrowestCrossingV(fabric(crossFrame(4), defaultWeftLoop(1))).degrees).toBeLessThan(22);
   });
-  // KNOWN DEFECTS, issue 12 item 2 (measured today): the 3/3 and 4/4 crosses stretch their course
-  // 2.02 and 2.42 wales at the edge; the 2/2 to 4/4 crossing loops shear until their legs open
-  // 3.6°, 5.8° and 0.7° (honeycomb 3.6°): the "long flat strands" of the issue. A search over the
-  // warp's own parameters (centre, spread, lift, the crossing loop's shape) for open V's got 3/3 no
-  // further than 12° without its table.
-  it.fails.each(lone([3, 4]))('%s: no hole beside the cross wider than a stitch', (_, rows) => holes(rows));
-  it.fails.each([...lone([2, 3, 4]), honeycomb])('%s: the crossing loops keep their V', (_, rows) => keepsV(rows));
+  // KNOWN DEFECTS, issue 12 item 2 (measured today): the 2/2 and 3/3 crosses lean their loops
+  // along the path (CrossWarp.bend) and keep V's of 26°; the 4/4 cross still shears (its bent
+  // warps searched so far leave loops drawn through the wrong way that its relaxation cannot
+  // undo): it stretches its course 2.42 wales at the edge and its crossing loops' legs open 0.7°.
+  it.fails.each(lone([4]))('%s: no hole beside the cross wider than a stitch', (_, rows) => holes(rows));
+  it.fails.each(lone([4]))('%s: the crossing loops keep their V', (_, rows) => keepsV(rows));
 
   // Charts whose wales turn from knit to purl inside ribbed courses (the rib-under-purl and
   // rib-over-purl shapes, searched on these: scripts/search-stitch-shapes.ts): double moss, a basketweave, double seed, and a

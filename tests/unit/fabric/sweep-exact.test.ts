@@ -5,6 +5,8 @@
  * before. sweep-exact.json holds SHA-256 hashes of those bytes, written by the build of
  * cbb9662 (before the speed work) with `YARNLAB_WRITE_SWEEP_HASHES=1 npx vitest run
  * tests/unit/fabric/sweep-exact.test.ts`; a change that moves one float by one ulp fails here.
+ * The one hash written since is cable-6's, when its 3/3 cross changed shape (issue 12: the
+ * crossing loops lean along the cable instead of shearing), not the sweep.
  */
 import { createHash } from 'node:crypto';
 import { readFileSync, writeFileSync } from 'node:fs';
