@@ -9,24 +9,34 @@
  * passes its share to the two), and only the table entries of the cross's loops take it: every
  * loop that uses an entry (all crosses of the size, left and right, in every training fabric)
  * pools its moves there, averaged per pass, each step capped. The warp under the table and every
- * other loop stay as they are. Every 10 passes the interlacing is checked: a stretch that adds
- * loops drawn through the wrong way (or group-order errors) is undone and the step halved. At the
- * end it reports the least clearance (segment to segment, the test's measure) and the errors, and
- * writes the best table it kept.
+ * other loop stay as they are. Each pass also opens the V of a crossing loop whose legs open less
+ * than 26° (its shoulders P4, P6 move apart) and draws in a stack loop whose sinkers lie more than
+ * 1.95 wales apart (its sinker ends P2, P8 move together), so the relaxation does not buy
+ * clearance with flat strands or holes. Every 10 passes the interlacing is checked: a stretch
+ * that adds loops drawn through the wrong way (or group-order errors) is undone and the step
+ * halved. What is kept is the least clearance (segment to segment, the test's measure) less a
+ * penalty for a V under 23° or a sinker step over 2 wales. At the end it reports those measures
+ * and the errors, and writes the best table it kept.
  *
  * Training fabrics: a lone n/n right cross and a lone n/n left cross between purl borders
  * (cable-6's frame), and the presets using that size (honeycomb 2/2, cable-6 3/3).
  *
- *   npx tsx scripts/relax-cable-offsets.ts <n> [passes] [target] [step] [honeycomb weight]
+ *   npx tsx scripts/relax-cable-offsets.ts <n> [passes] [target] [step] [honeycomb weight] [V rate]
  *
- * It continues from the stored table (a zero table for a size without one). The stored tables
- * came from: 1/1 `1 200` from zero (clearance 0.15 → 0.95; it keeps 4 loops drawn through the
- * wrong way in each frame, see the test); 2/2 from the table relaxed on honeycomb alone by an
- * earlier search, `2 200 1.1` (honeycomb then counted once) then `2 150` (lone 0.09 → 0.96,
- * honeycomb 0.99 → 0.92); 3/3 as that earlier search left it (0.955); 4/4 from a table of an
- * earlier cut of this script (0.85), `4 200 1.2` then `4 150 1.1 2` (0.08 → 0.97). On 5/5 and
- * 6/6 (0.05 and 0.01: the loops' own legs nearly touch, and 6/6 has 28 loops drawn through the
- * wrong way) the first passes already add interlacing errors, so nothing is kept.
+ * It continues from the stored table (a zero table for a size without one); a size with its own
+ * warp (CROSS_WARPS, found by scripts/search-cable-warp.ts) is relaxed from a zero table under
+ * that warp. The stored tables came from (the numbers are the least clearance, × D):
+ * - 2/2 under its warp, `2 300 1.08 3 3` then `2 200 1.08 3 3` from zero (lone 0.23 → 0.95,
+ *   honeycomb 0.14 → 0.91; V's 25 → 26°, honeycomb's widest sinker step 2.03 → 1.94);
+ * - 3/3 under its warp, `3 40` then `3 200` from zero before this script opened V's (0.14 →
+ *   0.93, but V 26 → 18°), then `3 150` (0.93, V 26°);
+ * - 4/4 under its warp, `4 150 1.08 3 2 0` from zero with the V's left alone (0.01 → 0.88, V 20
+ *   → 14°; opening them from the start added loops drawn through the wrong way) then
+ *   `4 150 1.08 3 2 0.001` (0.91, V 25°);
+ * - 1/1 `1 200` from zero (0.15 → 0.95; it keeps 4 loops drawn through the wrong way in each
+ *   frame, see the test).
+ * On 5/5 and 6/6 (0.05 and 0.01: the loops' own legs nearly touch, and 6/6 has 28 loops drawn
+ * through the wrong way) the first passes already add interlacing errors, so nothing is kept.
  */
 import { readFileSync, writeFileSync } from 'node:fs';
 import { STITCH_LOOP_DEFAULTS, crossTableEntry, crossTableRow } from '../src/fabric/weft-knit/stitch-loops';
@@ -116,6 +126,8 @@ function narrowSteps(f: Fabric, maxMove: number): void {
 /** A crossing loop's legs must open at least this much (degrees, the test's 22° and a margin); V_PUSH: those under it are opened each pass. */
 const V_KEEP = 23;
 const V_PUSH = 26;
+/** how fast an under-open V is opened (loop widths a pass per degree missing; 0: not at all). */
+const V_RATE = Number(process.argv[7] ?? 0.004);
 
 /**
  * Open the V of every crossing loop (the lone right cross's loops: the left cross uses the same
@@ -133,8 +145,8 @@ function openVs(f: Fabric, maxMove: number): void {
     const lx = P[a + 9] - P[a + 3], ly = P[a + 10] - P[a + 4];
     const rx = P[a + 15] - P[a + 21], ry = P[a + 16] - P[a + 22];
     const angle = (Math.abs(Math.atan2(lx * ry - ly * rx, lx * rx + ly * ry)) * 180) / Math.PI;
-    if (angle >= V_PUSH) continue;
-    const move = Math.min(maxMove, 0.004 * (V_PUSH - angle));
+    if (angle >= V_PUSH || V_RATE === 0) continue;
+    const move = Math.min(maxMove, V_RATE * (V_PUSH - angle));
     table[crossTableEntry(row, 3)] -= row.dir * move;
     table[crossTableEntry(row, 5)] += row.dir * move;
   }

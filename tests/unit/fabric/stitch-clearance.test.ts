@@ -46,7 +46,8 @@ describe('stitch presets: no yarn–yarn interpenetration beyond 10% of the core
 
   // A lone n/n cross between purl borders every 8 rows (cable-6's frame), right and left, for
   // every cross size the chart accepts. The corrections of the 1/1 to 4/4 crosses were relaxed on
-  // these frames (and on honeycomb and cable-6) by scripts/relax-cable-offsets.ts.
+  // these frames (and on honeycomb and cable-6) by scripts/relax-cable-offsets.ts, the 2/2 and
+  // 3/3 ones under warps of their own (scripts/search-cable-warp.ts).
   const lone = (sizes: number[]): (readonly [string, string[]])[] =>
     sizes.flatMap((n) => (['R', 'L'] as const).map((x) => [`a lone ${n}/${n} ${x === 'R' ? 'right' : 'left'} cross`, crossFrame(n, x)] as const));
   const clears = (rows: readonly string[], name: string): void => {
@@ -87,20 +88,20 @@ describe('stitch presets: no yarn–yarn interpenetration beyond 10% of the core
   };
   const honeycomb = ['honeycomb', CHART_PRESETS.honeycomb] as const;
   const cable6 = ['cable-6', CHART_PRESETS['cable-6']] as const;
-  it.each([...lone([1, 2, 3]), honeycomb, cable6])('%s: no hole beside the cross wider than a stitch', (_, rows) => holes(rows));
-  it.each([...lone([1, 2, 3]), honeycomb, cable6])('%s: the crossing loops keep their V', (_, rows) => keepsV(rows));
+  it.each([...lone([1, 2, 3, 4]), honeycomb, cable6])('%s: no hole beside the cross wider than a stitch', (_, rows) => holes(rows));
+  it.each([...lone([1, 2, 3, 4]), honeycomb, cable6])('%s: the crossing loops keep their V', (_, rows) => keepsV(rows));
   it('jersey has no hole and the measures can fail', () => {
     const f = fabric(['k'], defaultWeftLoop(1));
     expect(widestSinkerStep(f, 4).step).toBeCloseTo(1, 6);
     expect(widestSinkerStep(f, 1.9).step).toBeGreaterThan(2);
-    expect(narrowestCrossingV(fabric(crossFrame(4), defaultWeftLoop(1))).degrees).toBeLessThan(22);
+    expect(narrowestCrossingV(fabric(crossFrame(5), defaultWeftLoop(1))).degrees).toBeLessThan(22); // (5/5 still shears)
   });
-  // KNOWN DEFECTS, issue 12 item 2 (measured today): the 2/2 and 3/3 crosses lean their loops
-  // along the path (CrossWarp.bend) and keep V's of 26°; the 4/4 cross still shears (its bent
-  // warps searched so far leave loops drawn through the wrong way that its relaxation cannot
-  // undo): it stretches its course 2.42 wales at the edge and its crossing loops' legs open 0.7°.
-  it.fails.each(lone([4]))('%s: no hole beside the cross wider than a stitch', (_, rows) => holes(rows));
-  it.fails.each(lone([4]))('%s: the crossing loops keep their V', (_, rows) => keepsV(rows));
+  // KNOWN DEFECTS, issue 12 item 2 (measured today): the 2/2 to 4/4 crosses lean their loops
+  // along the cable (CrossWarp.bend) and keep V's of 25–26°; the 5/5 and 6/6 crosses, which have
+  // no warp or table of their own yet, still shear: they stretch their course 2.01 and 2.21 wales
+  // at the edge and their crossing loops' legs open 3.7° and 2.6°.
+  it.fails.each(lone([5, 6]))('%s: no hole beside the cross wider than a stitch', (_, rows) => holes(rows));
+  it.fails.each(lone([5, 6]))('%s: the crossing loops keep their V', (_, rows) => keepsV(rows));
 
   // Charts whose wales turn from knit to purl inside ribbed courses (the rib-under-purl and
   // rib-over-purl shapes, searched on these: scripts/search-stitch-shapes.ts): double moss, a basketweave, double seed, and a
