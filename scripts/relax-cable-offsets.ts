@@ -33,9 +33,11 @@
  * - 4/4 under its warp, `4 150 1.08 3 2 0` from zero with the V's left alone (0.01 → 0.88, V 20
  *   → 14°; opening them from the start added loops drawn through the wrong way) then
  *   `4 150 1.08 3 2 0.001` (0.91, V 25°);
+ * - 5/5 under its warp (V 11°), `5 150 1.08 3 2 0` from zero (0.01 → 0.87, V 9°), `5 200 1.08 3 2
+ *   0.001` (V 23 → 26° at 0.84) then `5 200 1.15 3 2 0.001` (0.91, V 26°);
  * - 1/1 `1 200` from zero (0.15 → 0.95; it keeps 4 loops drawn through the wrong way in each
  *   frame, see the test).
- * On 5/5 and 6/6 (0.05 and 0.01: the loops' own legs nearly touch, and 6/6 has 28 loops drawn
+ * On 6/6 under the shared warp (0.01: the loops' own legs nearly touch, and 28 loops are drawn
  * through the wrong way) the first passes already add interlacing errors, so nothing is kept.
  */
 import { readFileSync, writeFileSync } from 'node:fs';

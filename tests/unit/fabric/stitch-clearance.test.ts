@@ -61,16 +61,16 @@ describe('stitch presets: no yarn–yarn interpenetration beyond 10% of the core
     expect(order.errors).toEqual([]);
     expect(order.crossings).toBeGreaterThan(0);
   };
-  it.each(lone([1, 2, 3, 4]))('%s: centerlines ≥ 0.9·D apart', (name, rows) => clears(rows, name));
+  it.each(lone([1, 2, 3, 4, 5]))('%s: centerlines ≥ 0.9·D apart', (name, rows) => clears(rows, name));
   it.each(lone([2, 3, 4, 5]))('%s: every loop drawn through the right way, the front group in front', (_, rows) => interlaces(rows));
 
   // KNOWN DEFECTS, issue 12 item 2, kept measuring (`it.fails` turns red the day one clears, and
-  // then its marker goes): the 5/5 and 6/6 crosses have no relaxed table yet and come to 0.05 and
-  // 0.01·D (the relaxation adds interlacing errors on them before it clears them); in the lone
+  // then its marker goes): the 6/6 cross has no relaxed table yet and comes to 0.01·D (the
+  // relaxation adds interlacing errors on it before it clears it); in the lone
   // 1/1 cross the back loop of the cross course is drawn through the wrong way (its sinker toward
   // the front loop stops short of the right leg of the loop it is drawn through, so it never passes
   // behind it: 4 loops of the 16-course frame); the 6/6 warp draws 28 loops through the wrong way.
-  it.fails.each(lone([5, 6]))('%s: centerlines ≥ 0.9·D apart', (name, rows) => clears(rows, name));
+  it.fails.each(lone([6]))('%s: centerlines ≥ 0.9·D apart', (name, rows) => clears(rows, name));
   it.fails.each(lone([1, 6]))('%s: every loop drawn through the right way, the front group in front', (_, rows) => interlaces(rows));
 
   // The look of a cross at fabric scale, measured: the course through the cross may stretch past
@@ -88,20 +88,20 @@ describe('stitch presets: no yarn–yarn interpenetration beyond 10% of the core
   };
   const honeycomb = ['honeycomb', CHART_PRESETS.honeycomb] as const;
   const cable6 = ['cable-6', CHART_PRESETS['cable-6']] as const;
-  it.each([...lone([1, 2, 3, 4]), honeycomb, cable6])('%s: no hole beside the cross wider than a stitch', (_, rows) => holes(rows));
-  it.each([...lone([1, 2, 3, 4]), honeycomb, cable6])('%s: the crossing loops keep their V', (_, rows) => keepsV(rows));
+  it.each([...lone([1, 2, 3, 4, 5]), honeycomb, cable6])('%s: no hole beside the cross wider than a stitch', (_, rows) => holes(rows));
+  it.each([...lone([1, 2, 3, 4, 5]), honeycomb, cable6])('%s: the crossing loops keep their V', (_, rows) => keepsV(rows));
   it('jersey has no hole and the measures can fail', () => {
     const f = fabric(['k'], defaultWeftLoop(1));
     expect(widestSinkerStep(f, 4).step).toBeCloseTo(1, 6);
     expect(widestSinkerStep(f, 1.9).step).toBeGreaterThan(2);
-    expect(narrowestCrossingV(fabric(crossFrame(5), defaultWeftLoop(1))).degrees).toBeLessThan(22); // (5/5 still shears)
+    expect(narrowestCrossingV(fabric(crossFrame(6), defaultWeftLoop(1))).degrees).toBeLessThan(22); // (6/6 still shears)
   });
-  // KNOWN DEFECTS, issue 12 item 2 (measured today): the 2/2 to 4/4 crosses lean their loops
-  // along the cable (CrossWarp.bend) and keep V's of 25–26°; the 5/5 and 6/6 crosses, which have
-  // no warp or table of their own yet, still shear: they stretch their course 2.01 and 2.21 wales
-  // at the edge and their crossing loops' legs open 3.7° and 2.6°.
-  it.fails.each(lone([5, 6]))('%s: no hole beside the cross wider than a stitch', (_, rows) => holes(rows));
-  it.fails.each(lone([5, 6]))('%s: the crossing loops keep their V', (_, rows) => keepsV(rows));
+  // KNOWN DEFECTS, issue 12 item 2 (measured today): the 2/2 to 5/5 crosses lean their loops
+  // along the cable (CrossWarp.bend) and keep V's of 25–26°; the 6/6 cross, which has no warp or
+  // table of its own yet, still shears: it stretches its course 2.21 wales at the edge and its
+  // crossing loops' legs open 2.6°.
+  it.fails.each(lone([6]))('%s: no hole beside the cross wider than a stitch', (_, rows) => holes(rows));
+  it.fails.each(lone([6]))('%s: the crossing loops keep their V', (_, rows) => keepsV(rows));
 
   // Charts whose wales turn from knit to purl inside ribbed courses (the rib-under-purl and
   // rib-over-purl shapes, searched on these: scripts/search-stitch-shapes.ts): double moss, a basketweave, double seed, and a
