@@ -41,11 +41,11 @@
  * through the wrong way) the first passes already add interlacing errors, so nothing is kept.
  */
 import { readFileSync, writeFileSync } from 'node:fs';
-import { STITCH_LOOP_DEFAULTS, crossTableEntry, crossTableRow } from '../src/fabric/weft-knit/stitch-loops';
+import { STITCH_LOOP_DEFAULTS, crossTableEntry, crossTableRow, type CrossTableRow } from '../src/fabric/weft-knit/stitch-loops';
 import { defaultWeftLoop } from '../src/fabric/weft-knit/weft-loop';
 import { CHART_PRESETS } from '../src/fabric/weft-knit/chart/chart-presets';
 import { basisFunctions, clampedUniformKnots, findSpanIn } from '../src/loops/nurbs';
-import { cableOrderErrors, clearance, crossFrame, fabric, interlaceErrors, narrowestCrossingV, widestSinkerStep, type Fabric } from '../tests/unit/fabric/stitch-geometry';
+import { cableOrderErrors, clearance, crossFrame, fabric, interlaceErrors, legOpening, narrowestCrossingV, widestSinkerStep, type Fabric } from '../tests/unit/fabric/stitch-geometry';
 
 const n = Number(process.argv[2] ?? 3);
 const passes = Number(process.argv[3] ?? 300);
@@ -109,19 +109,23 @@ const STEP_PUSH = 1.95;
  * hole beside the cross): its sinker ends P2 and P8 move toward each other in x.
  */
 function narrowSteps(f: Fabric, maxMove: number): void {
-  const P = f.points;
+  forEachStackLoop(f, (row, a) => {
+    const span = Math.abs(f.points[a + 24] - f.points[a]) / w;
+    if (span <= STEP_PUSH) return;
+    const move = Math.min(maxMove, 0.02 * (span - STEP_PUSH));
+    const sign = row.dir * Math.sign(f.points[a + 24] - f.points[a]);
+    table[crossTableEntry(row, 1)] += sign * move;
+    table[crossTableEntry(row, 7)] -= sign * move;
+  });
+}
+
+/** Every stack loop of the size that has a table row: the row and the index of its P1's x in f.points. */
+function forEachStackLoop(f: Fabric, visit: (row: CrossTableRow, a: number) => void): void {
   for (let cell = 0; cell < f.topo.stitch.length; cell++) {
     if (f.topo.crossHalf[cell] !== n) continue;
     const c = Math.floor(cell / f.wales);
     const row = crossTableRow(f.topo, cell, c);
-    if (row === null) continue;
-    const a = 3 * (c * f.pointsPerCourse + 8 * (cell % f.wales));
-    const span = Math.abs(P[a + 24] - P[a]) / w;
-    if (span <= STEP_PUSH) continue;
-    const move = Math.min(maxMove, 0.02 * (span - STEP_PUSH));
-    const sign = row.dir * Math.sign(P[a + 24] - P[a]);
-    table[crossTableEntry(row, 1)] += sign * move;
-    table[crossTableEntry(row, 7)] -= sign * move;
+    if (row !== null) visit(row, 3 * (c * f.pointsPerCourse + 8 * (cell % f.wales)));
   }
 }
 
@@ -137,21 +141,14 @@ const V_RATE = Number(process.argv[7] ?? 0.004);
  * apart in x, in proportion to what is missing.
  */
 function openVs(f: Fabric, maxMove: number): void {
-  const P = f.points;
-  for (let cell = 0; cell < f.topo.stitch.length; cell++) {
-    if (f.topo.crossHalf[cell] !== n) continue;
-    const c = Math.floor(cell / f.wales);
-    const row = crossTableRow(f.topo, cell, c);
-    if (row === null) continue;
-    const a = 3 * (c * f.pointsPerCourse + 8 * (cell % f.wales));
-    const lx = P[a + 9] - P[a + 3], ly = P[a + 10] - P[a + 4];
-    const rx = P[a + 15] - P[a + 21], ry = P[a + 16] - P[a + 22];
-    const angle = (Math.abs(Math.atan2(lx * ry - ly * rx, lx * rx + ly * ry)) * 180) / Math.PI;
-    if (angle >= V_PUSH || V_RATE === 0) continue;
+  if (V_RATE === 0) return;
+  forEachStackLoop(f, (row, a) => {
+    const angle = legOpening(f.points, a);
+    if (angle >= V_PUSH) return;
     const move = Math.min(maxMove, V_RATE * (V_PUSH - angle));
     table[crossTableEntry(row, 3)] -= row.dir * move;
     table[crossTableEntry(row, 5)] += row.dir * move;
-  }
+  });
 }
 
 /** One pass over a training fabric: the moves its contacts ask of the table entries, added to grad/hits. */

@@ -270,11 +270,15 @@ export function narrowestCrossingV(f: Fabric): { degrees: number; where: string 
   for (let c = 0; c < f.courses; c++)
     for (let k = 0; k < f.wales; k++) {
       if (f.topo.crossCourse[c * f.wales + k] < 0) continue;
-      const a = 3 * (c * f.pointsPerCourse + 8 * k);
-      const lx = P[a + 9] - P[a + 3], ly = P[a + 10] - P[a + 4];
-      const rx = P[a + 15] - P[a + 21], ry = P[a + 16] - P[a + 22];
-      const angle = (Math.abs(Math.atan2(lx * ry - ly * rx, lx * rx + ly * ry)) * 180) / Math.PI;
+      const angle = legOpening(P, 3 * (c * f.pointsPerCourse + 8 * k));
       if (angle < degrees) [degrees, where] = [angle, `course ${c} wale ${k}`];
     }
   return { degrees, where };
+}
+
+/** The opening, in degrees, between the legs P2→P4 and P8→P6 (in xy) of the loop whose P1's x is P[a]. */
+export function legOpening(P: Float64Array, a: number): number {
+  const lx = P[a + 9] - P[a + 3], ly = P[a + 10] - P[a + 4];
+  const rx = P[a + 15] - P[a + 21], ry = P[a + 16] - P[a + 22];
+  return (Math.abs(Math.atan2(lx * ry - ly * rx, lx * rx + ly * ry)) * 180) / Math.PI;
 }
