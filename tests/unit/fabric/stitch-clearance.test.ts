@@ -45,9 +45,9 @@ describe('stitch presets: no yarn–yarn interpenetration beyond 10% of the core
   }
 
   // A lone n/n cross between purl borders every 8 rows (cable-6's frame), right and left, for
-  // every cross size the chart accepts. The corrections of the 1/1 to 4/4 crosses were relaxed on
-  // these frames (and on honeycomb and cable-6) by scripts/relax-cable-offsets.ts, the 2/2 and
-  // 3/3 ones under warps of their own (scripts/search-cable-warp.ts).
+  // every cross size the chart accepts. The corrections of the 1/1 to 5/5 crosses were relaxed on
+  // these frames (and on honeycomb and cable-6) by scripts/relax-cable-offsets.ts, the 2/2 to 5/5
+  // ones under warps of their own (scripts/search-cable-warp.ts).
   const lone = (sizes: number[]): (readonly [string, string[]])[] =>
     sizes.flatMap((n) => (['R', 'L'] as const).map((x) => [`a lone ${n}/${n} ${x === 'R' ? 'right' : 'left'} cross`, crossFrame(n, x)] as const));
   const clears = (rows: readonly string[], name: string): void => {
