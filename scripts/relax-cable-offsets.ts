@@ -43,9 +43,8 @@
 import { readFileSync, writeFileSync } from 'node:fs';
 import { STITCH_LOOP_DEFAULTS, crossTableEntry, crossTableRow, type CrossTableRow } from '../src/fabric/weft-knit/stitch-loops';
 import { defaultWeftLoop } from '../src/fabric/weft-knit/weft-loop';
-import { CHART_PRESETS } from '../src/fabric/weft-knit/chart/chart-presets';
 import { basisFunctions, clampedUniformKnots, findSpanIn } from '../src/loops/nurbs';
-import { cableOrderErrors, clearance, crossFrame, fabric, interlaceErrors, legOpening, narrowestCrossingV, widestSinkerStep, type Fabric } from '../tests/unit/fabric/stitch-geometry';
+import { crossMeasures, crossTrainingCharts, fabric, legOpening, type Fabric } from '../tests/unit/fabric/stitch-geometry';
 
 const n = Number(process.argv[2] ?? 3);
 const passes = Number(process.argv[3] ?? 300);
@@ -61,11 +60,8 @@ const MIN_WEIGHT = 0.3;
 const FILE = 'src/fabric/weft-knit/cable-offsets.json';
 const loop = defaultWeftLoop(1);
 const { width: w, height: h, depth: d } = loop;
-const train: string[][] = [crossFrame(n, 'R'), crossFrame(n, 'L')];
-// (honeycomb counted HONEYCOMB times, twice unless told: its crosses meet, so its contacts weigh more than a lone cross's)
-const HONEYCOMB = Number(process.argv[6] ?? 2);
-if (n === 2) for (let i = 0; i < HONEYCOMB; i++) train.push([...CHART_PRESETS.honeycomb]);
-if (n === 3) train.push([...CHART_PRESETS['cable-6']]);
+// (honeycomb counted twice unless told: its crosses meet, so its contacts weigh more than a lone cross's)
+const train = crossTrainingCharts(n, Number(process.argv[6] ?? 2)).map((chart) => chart.rows);
 
 const stored = JSON.parse(readFileSync(FILE, 'utf8')) as Record<string, number[]>;
 const table = Float64Array.from(stored[n] ?? new Array<number>(6 * 2 * n * 24).fill(0));
@@ -89,12 +85,11 @@ function measure(): Measure {
   let v = 180;
   let step = 0;
   for (const rows of train) {
-    const f = fabric(rows, loop, 8, 8);
-    const c = clearance(f, 2.2, 1.5);
-    if (c.min < min) [min, where] = [c.min, `${rows[3]}: ${c.where}`];
-    errors += interlaceErrors(f).length + cableOrderErrors(f).errors.length;
-    v = Math.min(v, narrowestCrossingV(f).degrees);
-    step = Math.max(step, widestSinkerStep(f, w).step);
+    const m = crossMeasures(fabric(rows, loop, 8, 8), w);
+    if (m.clearance < min) [min, where] = [m.clearance, `${rows[3]}: ${m.where}`];
+    errors += m.errors;
+    v = Math.min(v, m.v);
+    step = Math.max(step, m.step);
   }
   // What is kept: the least clearance, less a penalty for a crossing loop's V under V_KEEP or a sinker step over 2 wales.
   const score = min - 0.1 * Math.max(0, V_KEEP - v) - 5 * Math.max(0, step - 2);
@@ -267,8 +262,10 @@ for (let pass = 0; pass < passes; pass++) {
     const count = hits[Math.floor(e / 3)];
     if (count > 0) table[e] += Math.max(-maxStep, Math.min(maxStep, (STEP * grad[e]) / count));
   }
-  openVs(fabric(train[0], loop, 8, 8), maxStep);
-  for (const rows of train) narrowSteps(fabric(rows, loop, 8, 8), maxStep);
+  // (one build of the fabrics for both: opening a V moves the shoulders, which the sinker steps do not depend on)
+  const moved = train.map((rows) => fabric(rows, loop, 8, 8));
+  openVs(moved[0], maxStep);
+  for (const f of moved) narrowSteps(f, maxStep);
   if (pass % CHECK === CHECK - 1) {
     const m = measure();
     if (m.errors > kept.errors) {

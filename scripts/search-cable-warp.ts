@@ -14,8 +14,7 @@
  */
 import { STITCH_LOOP_DEFAULTS, crossWarp, type CrossWarp } from '../src/fabric/weft-knit/stitch-loops';
 import { defaultWeftLoop } from '../src/fabric/weft-knit/weft-loop';
-import { CHART_PRESETS } from '../src/fabric/weft-knit/chart/chart-presets';
-import { cableOrderErrors, clearance, crossFrame, fabric, interlaceErrors, narrowestCrossingV, widestSinkerStep } from '../tests/unit/fabric/stitch-geometry';
+import { crossMeasures, crossTrainingCharts, fabric } from '../tests/unit/fabric/stitch-geometry';
 
 const n = Number(process.argv[2] ?? 3);
 const iterations = Number(process.argv[3] ?? 200);
@@ -32,20 +31,14 @@ const random = (): number => (seed = (seed * 16807) % 2147483647) / 2147483647;
 (cable.offsets as unknown[])[n] = undefined;
 const sizes = cable.sizes as (CrossWarp | undefined)[];
 const loop = defaultWeftLoop(1);
-const train: [string, string[]][] = [['R', crossFrame(n, 'R')], ['L', crossFrame(n, 'L')]];
-if (n === 2) train.push(['honeycomb', [...CHART_PRESETS.honeycomb]]);
-if (n === 3) train.push(['cable-6', [...CHART_PRESETS['cable-6']]]);
+const train = crossTrainingCharts(n);
 
 function score(warp: CrossWarp): { score: number; line: string } {
   sizes[n] = warp;
   let total = 0;
   let line = '';
-  for (const [name, rows] of train) {
-    const f = fabric(rows, loop);
-    const v = narrowestCrossingV(f).degrees;
-    const step = widestSinkerStep(f, loop.width).step;
-    const errors = interlaceErrors(f).length + cableOrderErrors(f).errors.length;
-    const min = clearance(f, 2.2, 1.5).min;
+  for (const { name, rows } of train) {
+    const { clearance: min, errors, v, step } = crossMeasures(fabric(rows, loop), loop.width);
     total += -10 * errors - 5 * Math.max(0, V_TARGET - v) - 20 * Math.max(0, step - 1.9) + 4 * Math.min(min, 1);
     line += `  ${name}: V ${v.toFixed(1)}° step ${step.toFixed(2)} errors ${errors} clearance ${min.toFixed(3)}`;
   }

@@ -3,6 +3,7 @@
  * scripts/relax-cable-offsets.ts: centerline clearance (segment to segment), the interlacing of
  * every loop with the loop it is drawn through, the cable groups' front/back order, floats.
  */
+import { CHART_PRESETS } from '../../../src/fabric/weft-knit/chart/chart-presets';
 import { parseChartRows } from '../../../src/fabric/weft-knit/chart/stitch-chart';
 import { tiledChart } from '../../../src/fabric/weft-knit/chart/tiled-chart';
 import { knitCenterlines } from '../../../src/fabric/weft-knit/knit-centerlines';
@@ -281,4 +282,32 @@ export function legOpening(P: Float64Array, a: number): number {
   const lx = P[a + 9] - P[a + 3], ly = P[a + 10] - P[a + 4];
   const rx = P[a + 15] - P[a + 21], ry = P[a + 16] - P[a + 22];
   return (Math.abs(Math.atan2(lx * ry - ly * rx, lx * rx + ly * ry)) * 180) / Math.PI;
+}
+
+/**
+ * The charts an n/n cross is tuned on (scripts/search-cable-warp.ts, scripts/relax-cable-offsets.ts):
+ * a lone right and a lone left cross, and the presets using the size (honeycomb `honeycomb` times,
+ * so its contacts can weigh more than a lone cross's; cable-6 once).
+ */
+export function crossTrainingCharts(n: number, honeycomb = 1): { name: string; rows: string[] }[] {
+  const charts = [{ name: 'R', rows: crossFrame(n, 'R') }, { name: 'L', rows: crossFrame(n, 'L') }];
+  if (n === 2) for (let i = 0; i < honeycomb; i++) charts.push({ name: 'honeycomb', rows: [...CHART_PRESETS.honeycomb] });
+  if (n === 3) charts.push({ name: 'cable-6', rows: [...CHART_PRESETS['cable-6']] });
+  return charts;
+}
+
+/**
+ * What a cross is tuned for, on one fabric (the test's measures): the least clearance and where,
+ * the loops drawn through the wrong way plus the group-order errors, the narrowest crossing V
+ * (degrees) and the widest sinker step (wales).
+ */
+export function crossMeasures(f: Fabric, waleSpacing: number): { clearance: number; where: string; errors: number; v: number; step: number } {
+  const c = clearance(f, 2.2, 1.5);
+  return {
+    clearance: c.min,
+    where: c.where,
+    errors: interlaceErrors(f).length + cableOrderErrors(f).errors.length,
+    v: narrowestCrossingV(f).degrees,
+    step: widestSinkerStep(f, waleSpacing).step,
+  };
 }
