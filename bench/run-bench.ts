@@ -1,5 +1,6 @@
 import { buildFabric, releaseFabric } from '../src/image/registered-build';
 import { clearPool, setPoolLimit } from '../src/yarn/typed-array-pool';
+import { installParallelSweep } from '../src/cli/parallel-sweeper';
 import { catmullRomTubeBaseline, nurbsTubeBaseline } from './baselines';
 import { medianMs } from './stats';
 import { printPhotoBench, runPhotoBench } from './photo-bench';
@@ -25,8 +26,10 @@ export interface BenchRow {
   size: string;
   controlPoints: number;
   vertices: number;
-  /** rebuild with recycled storage (the previous fabric retired): the live-slider case. */
+  /** rebuild with recycled storage (the previous fabric retired): the live-slider case, swept on `threads` threads. */
   yarnlabMs: number;
+  /** the same rebuild swept on one thread (YARNLAB_THREADS=1). */
+  yarnlabOneThreadMs: number;
   /** build into fresh memory (pool off): includes first-touch page faults of ~115 MB at 100×100. */
   yarnlabColdMs: number;
   nurbsTubeMs: number;
@@ -43,17 +46,32 @@ export interface BenchRow {
   cpuMeshBytes: number;
 }
 
-export async function runBench(options: { json: boolean; runs?: number }): Promise<BenchRow[]> {
-  const runs = options.runs ?? 5;
+/** Warm-up builds before a warm median: enough for the sweep workers' JIT too (a slider rebuilds many times). */
+const WARMUPS = 5;
+
+/** Median warm rebuild of a spec (the previous fabric retired each time). */
+function warmRebuildMs(spec: ReturnType<typeof plainSpec>, runs: number): number {
+  let built = buildFabric(spec);
+  const ms = medianMs(runs, () => {
+    releaseFabric(built);
+    built = buildFabric(spec);
+  }, WARMUPS);
+  releaseFabric(built);
+  return ms;
+}
+
+/** The jersey rows (`jersey[]` of `bench --json`), and the loop-by-loop builds Table 1 reuses. */
+export function runJerseyBench(runs: number, log?: (line: string) => void): { rows: BenchRow[]; loopByLoop: Map<number, LoopByLoopResult>; threads: number } {
   const rows: BenchRow[] = [];
   const loopByLoop = new Map<number, LoopByLoopResult>();
+  const threads = installParallelSweep()?.threads ?? 1;
   for (const n of SIZES) {
     const spec = plainSpec(n, 'never');
     let built = buildFabric(spec);
     const yarnlabMs = medianMs(runs, () => {
       releaseFabric(built);
       built = buildFabric(spec);
-    });
+    }, WARMUPS);
     loopByLoop.set(n, { ms: yarnlabMs, stats: built.stats });
     releaseFabric(built);
     clearPool();
@@ -69,7 +87,7 @@ export async function runBench(options: { json: boolean; runs?: number }): Promi
     const gpuSweepMs = medianMs(runs, () => {
       releaseFabric(gpu);
       gpu = buildFabric(spec, { sweep: 'gpu' });
-    });
+    }, WARMUPS);
     const gpuSweepBytes = gpu.stats.geometryBytes;
     releaseFabric(gpu);
     const r = spec.yarns[0].coreDiameter / 2;
@@ -85,6 +103,7 @@ export async function runBench(options: { json: boolean; runs?: number }): Promi
       controlPoints: built.stats.controlPoints,
       vertices: built.stats.vertices,
       yarnlabMs: round(yarnlabMs),
+      yarnlabOneThreadMs: NaN,
       yarnlabColdMs: round(yarnlabColdMs),
       nurbsTubeMs: round(nurbsTubeMs),
       catmullRomTubeMs: round(catmullRomTubeMs),
@@ -97,8 +116,18 @@ export async function runBench(options: { json: boolean; runs?: number }): Promi
       gpuSweepBytes,
       cpuMeshBytes,
     });
-    if (!options.json) process.stderr.write(`measured ${n}×${n}\n`);
+    log?.(`measured ${n}×${n}`);
   }
+  // The one-thread rebuilds last (as warm a JIT as the threaded ones had), then back to the threads the CLI sweeps on.
+  installParallelSweep(1);
+  for (const [i, n] of SIZES.entries()) rows[i].yarnlabOneThreadMs = round(warmRebuildMs(plainSpec(n, 'never'), runs));
+  installParallelSweep(threads);
+  return { rows, loopByLoop, threads };
+}
+
+export async function runBench(options: { json: boolean; runs?: number }): Promise<BenchRow[]> {
+  const runs = options.runs ?? 5;
+  const { rows, loopByLoop, threads } = runJerseyBench(runs, options.json ? undefined : (line) => process.stderr.write(line + '\n'));
   const table1 = runTable1(loopByLoop, { runs, log: options.json ? undefined : (line) => process.stderr.write(line + '\n') });
   const photo = runPhotoBench({ runs });
   const warp = runWarpBench({ runs });
@@ -107,9 +136,9 @@ export async function runBench(options: { json: boolean; runs?: number }): Promi
   const bundle = runBundleBench(await ensureBuiltPage((line) => process.stderr.write(line + '\n')));
   if (options.json) {
     const t1 = { ...table1, loopByLoopRuns: runs, markdown: table1Markdown(table1.rows), targets: table1TargetLines(table1.rows), memory: table1MemoryLine(table1.rows) };
-    process.stdout.write(JSON.stringify({ runs, machine: `${process.platform} ${process.arch}, node ${process.version}`, jersey: rows, table1: t1, photo, warp, woven, responsiveness, bundle }, null, 2) + '\n');
+    process.stdout.write(JSON.stringify({ runs, threads, machine: `${process.platform} ${process.arch}, node ${process.version}`, jersey: rows, table1: t1, photo, warp, woven, responsiveness, bundle }, null, 2) + '\n');
   } else {
-    printTable(rows, runs);
+    printTable(rows, runs, threads);
     printTable1(table1, runs);
     printPhotoBench(photo);
     printWarpBench(warp);
@@ -124,16 +153,16 @@ function round(x: number): number {
   return Math.round(x * 10) / 10;
 }
 
-function printTable(rows: BenchRow[], runs: number): void {
-  const header = ['size', 'control pts', 'vertices', 'yarnlab ms', 'cold ms', 'NURBSCurve+Tube ms', 'CatmullRom+Tube ms', '× NURBS', '× CatmullRom', '× NURBS cold', '× CR cold', 'paper ms', 'GPU sweep ms', 'GPU sweep MB', 'CPU mesh MB'];
+function printTable(rows: BenchRow[], runs: number, threads: number): void {
+  const header = ['size', 'control pts', 'vertices', 'yarnlab ms', '1 thread ms', 'cold ms', 'NURBSCurve+Tube ms', 'CatmullRom+Tube ms', '× NURBS', '× CatmullRom', '× NURBS cold', '× CR cold', 'paper ms', 'GPU sweep ms', 'GPU sweep MB', 'CPU mesh MB'];
   const mb = (b: number): string => (b / 1e6).toFixed(1);
   const lines = rows.map((r) =>
-    [r.size, r.controlPoints, r.vertices, r.yarnlabMs, r.yarnlabColdMs, r.nurbsTubeMs, r.catmullRomTubeMs, r.speedupVsNurbsTube, r.speedupVsCatmullRomTube, r.coldSpeedupVsNurbsTube, r.coldSpeedupVsCatmullRomTube, r.paperLoopByLoopMs, r.gpuSweepMs, mb(r.gpuSweepBytes), mb(r.cpuMeshBytes)].map(String),
+    [r.size, r.controlPoints, r.vertices, r.yarnlabMs, r.yarnlabOneThreadMs, r.yarnlabColdMs, r.nurbsTubeMs, r.catmullRomTubeMs, r.speedupVsNurbsTube, r.speedupVsCatmullRomTube, r.coldSpeedupVsNurbsTube, r.coldSpeedupVsCatmullRomTube, r.paperLoopByLoopMs, r.gpuSweepMs, mb(r.gpuSweepBytes), mb(r.cpuMeshBytes)].map(String),
   );
   const widths = header.map((h, i) => Math.max(h.length, ...lines.map((l) => l[i].length)));
   const fmt = (cells: string[]): string => cells.map((c, i) => c.padStart(widths[i])).join('  ');
-  process.stdout.write(`Jersey, loop by loop (tube, 24 samples/loop, 8 radial segments), median of ${runs} runs after a warm-up.\n`);
-  process.stdout.write('yarnlab ms: rebuild with recycled storage (the live-slider case); cold ms: into fresh memory (first-touch page faults included).\n');
+  process.stdout.write(`Jersey, loop by loop (tube, 24 samples/loop, 8 radial segments), median of ${runs} runs after ${WARMUPS} warm-up builds (cold: one).\n`);
+  process.stdout.write(`yarnlab ms: rebuild with recycled storage (the live-slider case), swept on ${threads} thread${threads === 1 ? '' : 's'} (1 thread ms: on one); cold ms: into fresh memory (first-touch page faults included; a topology's indices, written once, are kept).\n`);
   process.stdout.write('GPU sweep ms: the build for the viewer\'s default mesh.sweep "gpu" (strands, frames, packed samples; the vertex shader makes the mesh), warm; MB: what each path uploads.\n');
   process.stdout.write(fmt(header) + '\n' + lines.map(fmt).join('\n') + '\n');
 }

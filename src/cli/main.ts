@@ -19,6 +19,7 @@ import { interlacementDump, wovenCells } from '../fabric/woven/woven-cells';
 import { UsageError, argsError } from './cli-error';
 import { loadSpecFile } from './load-spec';
 import { prepareOutputFile, prepareOutputFolder } from './output-path';
+import { installParallelSweep } from './parallel-sweeper';
 import type { FabricSpec } from '../fabric/spec-types';
 
 const USAGE = `usage:
@@ -106,6 +107,8 @@ async function buildCommand(args: string[]): Promise<number> {
     instancing: { type: 'string' },
   });
   const file = onePositional(positionals, 'spec file (spec.json, draft.wif or pattern.png)');
+  // the workers load while the input is read; a build too small to share, or done before they are up, is swept here
+  installParallelSweep();
   const instancing = values.instancing as string | undefined;
   if (instancing !== undefined && instancing !== 'gpu' && instancing !== 'nodes') {
     throw new UsageError(`--instancing ${quoteUserText(instancing)} is not a choice; use gpu (EXT_mesh_gpu_instancing, the default) or nodes (a node per copy).`);

@@ -4,6 +4,7 @@ import type { AppearanceInfo } from './family';
 import { familyOf } from './families';
 import type { FabricSpec, SweepKind, YarnSpec } from './spec-types';
 import { sweepStrands } from './sweep-strands';
+import { isKeptIndices } from './topology-indices';
 
 export interface BuildOptions {
   /**
@@ -83,7 +84,9 @@ export function buildFabric(spec: FabricSpec, options: BuildOptions): BuiltFabri
  */
 export function releaseFabric(fabric: BuiltFabric): void {
   for (const y of fabric.yarns) {
-    giveBack(y.mesh.positions, y.mesh.normals, y.mesh.uvs, y.mesh.indices);
+    giveBack(y.mesh.positions, y.mesh.normals, y.mesh.uvs);
+    // indices kept for their topology may be in another live fabric too (topology-indices.ts)
+    if (!isKeptIndices(y.mesh.indices)) giveBack(y.mesh.indices);
     if (y.gpu) giveBack(y.gpu.samples);
   }
   giveBack(...fabric.storage);

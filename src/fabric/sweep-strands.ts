@@ -1,14 +1,16 @@
 import { FRAME_STRIDE } from '../loops/frames';
-import { loopFrames, recursiveSpanFrames } from '../loops/loop-frames';
 import { repeatLengthMm } from '../yarn/appearance';
 import { mapCoreBandToCore } from '../yarn/core-band-mapping';
 import type { CrossSection } from '../yarn/cross-section';
 import type { MeshData } from '../yarn/mesh-data';
 import { sectionForModel } from '../yarn/section-for-model';
-import { gpuRowSamples, gpuSampleFloats, gpuSection, packSweepInto, type GpuSweep } from '../yarn/gpu-sweep';
-import { sweepIndexCount, sweepInto } from '../yarn/sweep';
+import { gpuRowSamples, gpuSampleFloats, gpuSection, type GpuSweep } from '../yarn/gpu-sweep';
+import { sweepIndexCount } from '../yarn/sweep';
+import { emptyExtent, sweepStrandJob, type StrandJob, type StrandOutput } from './strand-job';
+import { strandSweeper } from './strand-sweeper';
+import { keepIndices, keptIndices, topologyKey } from './topology-indices';
 import { giveBack, takeFloat32, takeFloat64, takeUint32 } from '../yarn/typed-array-pool';
-import type { Bounds, BuiltYarn, YarnInstances, YarnPiece } from './built-fabric';
+import type { BuiltYarn, YarnInstances, YarnPiece } from './built-fabric';
 import type { AppearanceInfo, FamilyGeometry, Patch } from './family';
 import type { FabricSpec, SweepKind, YarnSpec } from './spec-types';
 import { SPEC_LIMITS } from './spec-limits';
@@ -48,24 +50,16 @@ function instancesOf(list: Patch['instances']): YarnInstances | null {
 /**
  * The shared build of every family: each patch's strands, grouped by yarn, framed loop by loop
  * (loop-frames.ts) and swept with the yarn's section into one pooled mesh per patch and yarn,
- * drawn at the patch's instances. Progress runs from 0.25 (the family's strands) to 1, by
- * strands swept. The scratch arrays go back to the pool when all is swept.
+ * drawn at the patch's instances. The strands are swept by the installed StrandSweeper
+ * (strand-sweeper.ts) if it takes them, else here. The scratch arrays go back to the pool when
+ * all is swept.
  */
 export function sweepStrands(spec: FabricSpec, geometry: FamilyGeometry, appearanceOf: (yarn: YarnSpec) => AppearanceInfo, onProgress?: (fraction: number) => void, sweep: SweepKind = 'cpu'): BuiltYarn[] {
   const sections = spec.yarns.map((yarn) => yarnSection(yarn, spec.mesh.radialSegments, appearanceOf(yarn)));
   let longest = 0;
-  let total = 0;
-  for (const patch of geometry.patches) {
-    total += patch.strands.length;
-    for (const s of patch.strands) longest = Math.max(longest, s.offset + s.count);
-  }
+  for (const patch of geometry.patches) for (const s of patch.strands) longest = Math.max(longest, s.offset + s.count);
   if (sweep === 'cpu') checkCpuMesh(geometry, sections, spec.mesh.sweep);
-  const frames = takeFloat64(longest * FRAME_STRIDE);
-  const yarns: BuiltYarn[] = [];
-  let swept = 0;
-  const report = (force: boolean): void => {
-    if (onProgress && (force || swept % 64 === 0)) onProgress(0.25 + (0.75 * swept) / Math.max(1, total));
-  };
+  const planned: PlannedYarn[] = [];
   for (const patch of geometry.patches) {
     const instances = instancesOf(patch.instances);
     // one mesh per yarn and role (a woven yarn may serve as warp and as weft)
@@ -73,13 +67,31 @@ export function sweepStrands(spec: FabricSpec, geometry: FamilyGeometry, appeara
     for (const role of roles) {
       spec.yarns.forEach((yarn, yi) => {
         const mine = patch.strands.filter((s) => s.yarn === yi && (s.role ?? geometry.role) === role);
-        if (mine.length > 0) yarns.push(sweepYarn(mine, yarn, sections[yi], instances, role, frames, sweep, () => (++swept, report(false))));
+        if (mine.length > 0) planned.push(planYarn(mine, yarn, sections[yi], instances, role, sweep));
       });
     }
-    report(true);
   }
-  giveBack(frames, ...geometry.scratch);
-  return yarns;
+  const outputs = planned.map((p) => p.output);
+  const jobs: StrandJob[] = [];
+  planned.forEach((p, output) => {
+    for (const j of p.jobs) jobs.push({ ...j, output });
+  });
+  const sweeper = strandSweeper();
+  if (!sweeper?.sweep(jobs, outputs)) sweepHere(jobs, outputs, longest, onProgress);
+  onProgress?.(1);
+  giveBack(...geometry.scratch);
+  return planned.map((p) => finishYarn(p));
+}
+
+/** The sweep on this thread, strand after strand; progress from 0.25 (the family's strands) to 1, by strands swept. */
+function sweepHere(jobs: readonly StrandJob[], outputs: readonly StrandOutput[], longest: number, onProgress?: (fraction: number) => void): void {
+  const frames = takeFloat64(longest * FRAME_STRIDE);
+  jobs.forEach((job, i) => {
+    const out = outputs[job.output];
+    sweepStrandJob(job, out, frames, out.extent);
+    if (onProgress && i % 64 === 63) onProgress(0.25 + (0.75 * (i + 1)) / jobs.length);
+  });
+  giveBack(frames);
 }
 
 /** A CPU mesh must fit a tab (SPEC_LIMITS.maxVertices) even where the spec, drawn by the GPU sweep, may make more. */
@@ -94,7 +106,14 @@ function checkCpuMesh(geometry: FamilyGeometry, sections: CrossSection[], drawnB
 /** A mesh with nothing in it: a GPU-swept yarn's (its geometry is in BuiltYarn.gpu). */
 const NO_MESH: MeshData = { positions: new Float32Array(0), normals: new Float32Array(0), uvs: new Float32Array(0), indices: new Uint32Array(0) };
 
-function sweepYarn(strands: Patch['strands'], yarn: YarnSpec, section: CrossSection, instances: YarnInstances | null, role: BuiltYarn['role'], frames: Float64Array, sweep: SweepKind, onStrand: () => void): BuiltYarn {
+/** A yarn's mesh before its strands are swept: its storage, its pieces and where each strand goes. */
+interface PlannedYarn {
+  built: BuiltYarn;
+  output: StrandOutput;
+  jobs: Omit<StrandJob, 'output'>[];
+}
+
+function planYarn(strands: Patch['strands'], yarn: YarnSpec, section: CrossSection, instances: YarnInstances | null, role: BuiltYarn['role'], sweep: SweepKind): PlannedYarn {
   const P = section.pointCount;
   let samples = 0;
   let indices = 0;
@@ -103,28 +122,34 @@ function sweepYarn(strands: Patch['strands'], yarn: YarnSpec, section: CrossSect
     indices += sweepIndexCount(s.count, section);
   }
   // Pooled storage (see typed-array-pool.ts): the sweep writes every element (the GPU samples' row padding is never read).
-  const target: MeshData = sweep === 'gpu' ? NO_MESH : { positions: takeFloat32(samples * P * 3), normals: takeFloat32(samples * P * 3), uvs: takeFloat32(samples * P * 2), indices: takeUint32(indices) };
+  // A CPU mesh's indices depend on its topology alone: kept from a build of the same one, or written with the vertices and kept.
+  const key = sweep === 'gpu' ? '' : topologyKey(section, strands.map((s) => s.count));
+  const known = sweep === 'gpu' ? undefined : keptIndices(key, indices);
+  const target: MeshData = sweep === 'gpu' ? NO_MESH : { positions: takeFloat32(samples * P * 3), normals: takeFloat32(samples * P * 3), uvs: takeFloat32(samples * P * 2), indices: known ?? takeUint32(indices) };
+  if (sweep !== 'gpu' && !known) keepIndices(key, target.indices);
   const gpu: GpuSweep | undefined = sweep === 'gpu' ? { samples: takeFloat32(gpuSampleFloats(samples)), sampleCount: samples, rowSamples: gpuRowSamples(samples), section: gpuSection(section), pointCount: P } : undefined;
   const pieces: YarnPiece[] = [];
-  const extent = Float64Array.of(Infinity, Infinity, Infinity, -Infinity, -Infinity, -Infinity);
+  const jobs: PlannedYarn['jobs'] = [];
   let at = 0;
-  let i = 0;
+  let index = 0;
   for (const s of strands) {
-    if (s.frames.kind === 'recursive') recursiveSpanFrames(s.positions, s.tangents, s.count, frames, s.frames.starts, s.frames.twistPerMm, s.offset);
-    else loopFrames(s.positions, s.tangents, s.count, frames, s.frames.span, s.frames.kind, s.offset);
-    const texture = { repeatLength: s.repeatLength, uStart: s.uStart };
-    if (gpu) packSweepInto(gpu, at, s.positions, frames, s.count, section, texture, s.offset, extent);
-    else sweepInto(target, at * P, i, s.positions, frames, s.count, section, texture, s.offset, extent);
+    jobs.push({ strand: s, at, index });
     const piece: YarnPiece = { course: s.row, firstSample: s.firstSample, sampleCount: s.count, firstVertex: at * P, centerline: s.positions.subarray(s.offset * 3, (s.offset + s.count) * 3) };
     if (s.carry) piece.carry = true;
     pieces.push(piece);
     at += s.count;
-    i += sweepIndexCount(s.count, section);
-    onStrand();
+    index += sweepIndexCount(s.count, section);
   }
+  const built: BuiltYarn = { yarn, role, mesh: target, centerlines: pieces.map((p) => p.centerline), pieces, instances, radius: yarn.coreDiameter / 2 };
+  const output: StrandOutput = { mesh: target, writeIndices: sweep !== 'gpu' && !known, section, extent: emptyExtent() };
+  if (gpu) built.gpu = output.gpu = gpu;
+  return { built, output, jobs };
+}
+
+/** The yarn's bounds, from the extent its strands' sweep took (exactly its Float32 positions': fround is monotonic). */
+function finishYarn(p: PlannedYarn): BuiltYarn {
+  const e = p.output.extent;
   const f = Math.fround;
-  const meshBounds: Bounds = { min: [f(extent[0]), f(extent[1]), f(extent[2])], max: [f(extent[3]), f(extent[4]), f(extent[5])] };
-  const built: BuiltYarn = { yarn, role, mesh: target, centerlines: pieces.map((p) => p.centerline), pieces, instances, radius: yarn.coreDiameter / 2, meshBounds };
-  if (gpu) built.gpu = gpu;
-  return built;
+  p.built.meshBounds = { min: [f(e[0]), f(e[1]), f(e[2])], max: [f(e[3]), f(e[4]), f(e[5])] };
+  return p.built;
 }

@@ -46,6 +46,31 @@ export function sweepInto(
   sampleOffset = 0,
   bounds?: Float64Array,
 ): number {
+  if (sampleCount > 0 && section.pointCount >= 2) {
+    const iEnd = indexOffset + sweepIndexCount(sampleCount, section);
+    if (iEnd > target.indices.length) throw new RangeError(`Sweep target holds ${target.indices.length} indices but ${iEnd} are needed.`);
+  }
+  const u = sweepRingsInto(target, vertexOffset, positions, frames, sampleCount, section, options, sampleOffset, bounds);
+  if (sampleCount > 0) sweepIndicesInto(target.indices, vertexOffset, indexOffset, sampleCount, section.pointCount);
+  return u;
+}
+
+/**
+ * sweepInto's vertices alone (position, normal, uv of every ring point), for a mesh whose
+ * indices are already written: they depend only on the strands' sample counts and the section's
+ * point count (fabric/topology-indices.ts keeps them across rebuilds).
+ */
+export function sweepRingsInto(
+  target: MeshData,
+  vertexOffset: number,
+  positions: Float64Array,
+  frames: Float64Array,
+  sampleCount: number,
+  section: CrossSection,
+  options: SweepOptions,
+  sampleOffset = 0,
+  bounds?: Float64Array,
+): number {
   const repeatLength = options.repeatLength;
   if (!(Number.isFinite(repeatLength) && repeatLength > 0)) {
     throw new RangeError(`Sweep repeatLength must be a positive number of millimetres, got ${String(repeatLength)}.`);
@@ -59,10 +84,6 @@ export function sweepInto(
   const vEnd = vertexOffset + sampleCount * P;
   if (vEnd * 3 > target.positions.length || vEnd * 3 > target.normals.length || vEnd * 2 > target.uvs.length) {
     throw new RangeError(`Sweep target holds ${target.positions.length / 3} vertices but ${vEnd} are needed.`);
-  }
-  const iEnd = indexOffset + sweepIndexCount(sampleCount, section);
-  if (iEnd > target.indices.length) {
-    throw new RangeError(`Sweep target holds ${target.indices.length} indices but ${iEnd} are needed.`);
   }
   if ((sampleOffset + sampleCount) * 3 > positions.length || (sampleOffset + sampleCount) * 9 > frames.length) {
     throw new RangeError(`Sweep centerline has fewer than ${sampleOffset + sampleCount} samples (positions or frames).`);
@@ -139,10 +160,17 @@ export function sweepInto(
     if (maxZ > bounds[5]) bounds[5] = maxZ;
   }
 
-  // Quads (j,k) (j,k+1) (j+1,k) (j+1,k+1) → triangles (a,b,c), (b,d,c). Counter-clockwise in
-  // (section direction, T); since section normals lie left of travel (cross-section.ts rule),
-  // the face normal (section tangent × T) points along the vertex normals.
-  const idx = target.indices;
+  return u;
+}
+
+/**
+ * The triangles of one strand of `sampleCount` rings of P points from vertex `vertexOffset`,
+ * written at `indexOffset` (absolute vertex numbers). Quads (j,k) (j,k+1) (j+1,k) (j+1,k+1) →
+ * triangles (a,b,c), (b,d,c): counter-clockwise in (section direction, T); since section
+ * normals lie left of travel (cross-section.ts rule), the face normal (section tangent × T)
+ * points along the vertex normals.
+ */
+export function sweepIndicesInto(idx: Uint32Array, vertexOffset: number, indexOffset: number, sampleCount: number, P: number): void {
   let w = indexOffset;
   const rowEnd = P - 1;
   for (let j = 0, a0 = vertexOffset; j < sampleCount - 1; j++, a0 += P) {
@@ -157,7 +185,6 @@ export function sweepInto(
       idx[w + 5] = cc;
     }
   }
-  return u;
 }
 
 /** Convenience: allocate and sweep one piece. */

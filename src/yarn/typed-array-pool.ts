@@ -9,21 +9,46 @@
  *
  * Arrays handed out are NOT zeroed: callers must write every element. Buffers are kept in
  * power-of-two size classes; small arrays bypass the pool.
+ *
+ * With shared storage on (setSharedStorage, the CLI's parallel sweep: cli/parallel-sweeper.ts)
+ * every array, small ones too, lies in a SharedArrayBuffer, so worker threads can write a
+ * build's meshes in place. Off (the page: SharedArrayBuffer needs cross-origin isolation, and
+ * the build worker transfers its buffers), plain ArrayBuffers.
  */
 
 const MIN_POOLED_BYTES = 1 << 16;
 let limitBytes = 768 * 1024 * 1024;
 let pooledBytes = 0;
-const free = new Map<number, ArrayBuffer[]>();
-const inPool = new WeakSet<ArrayBuffer>();
+let shared = false;
+const free = new Map<number, ArrayBufferLike[]>();
+const inPool = new WeakSet<ArrayBufferLike>();
 /** buffers this pool handed out, so foreign arrays are never adopted. */
-const ours = new WeakSet<ArrayBuffer>();
+const ours = new WeakSet<ArrayBufferLike>();
+
+/** Hand out SharedArrayBuffer-backed arrays from now on (or plain ones again); the pool is emptied. */
+export function setSharedStorage(on: boolean): void {
+  if (on && typeof SharedArrayBuffer === 'undefined') throw new Error('SharedArrayBuffer is not available here.');
+  if (on !== shared) clearPool();
+  shared = on;
+}
+
+export function sharedStorage(): boolean {
+  return shared;
+}
+
+function isShared(buffer: ArrayBufferLike): boolean {
+  return typeof SharedArrayBuffer !== 'undefined' && buffer instanceof SharedArrayBuffer;
+}
+
+function freshBuffer(bytes: number): ArrayBufferLike {
+  return shared ? new SharedArrayBuffer(bytes) : new ArrayBuffer(bytes);
+}
 
 function sizeClass(bytes: number): number {
   return 2 ** Math.ceil(Math.log2(Math.max(bytes, MIN_POOLED_BYTES)));
 }
 
-function takeBuffer(bytes: number): ArrayBuffer {
+function takeBuffer(bytes: number): ArrayBufferLike {
   const cls = sizeClass(bytes);
   const list = free.get(cls);
   const reused = list?.pop();
@@ -32,23 +57,23 @@ function takeBuffer(bytes: number): ArrayBuffer {
     pooledBytes -= cls;
     return reused;
   }
-  const fresh = new ArrayBuffer(cls);
+  const fresh = freshBuffer(cls);
   ours.add(fresh);
   return fresh;
 }
 
 export function takeFloat32(length: number): Float32Array {
-  if (length * 4 < MIN_POOLED_BYTES) return new Float32Array(length);
+  if (length * 4 < MIN_POOLED_BYTES) return shared ? new Float32Array(freshBuffer(length * 4)) : new Float32Array(length);
   return new Float32Array(takeBuffer(length * 4), 0, length);
 }
 
 export function takeFloat64(length: number): Float64Array {
-  if (length * 8 < MIN_POOLED_BYTES) return new Float64Array(length);
+  if (length * 8 < MIN_POOLED_BYTES) return shared ? new Float64Array(freshBuffer(length * 8)) : new Float64Array(length);
   return new Float64Array(takeBuffer(length * 8), 0, length);
 }
 
 export function takeUint32(length: number): Uint32Array {
-  if (length * 4 < MIN_POOLED_BYTES) return new Uint32Array(length);
+  if (length * 4 < MIN_POOLED_BYTES) return shared ? new Uint32Array(freshBuffer(length * 4)) : new Uint32Array(length);
   return new Uint32Array(takeBuffer(length * 4), 0, length);
 }
 
@@ -59,7 +84,7 @@ export function takeUint32(length: number): Uint32Array {
 export function giveBack(...arrays: ArrayBufferView[]): void {
   for (const a of arrays) {
     const buffer = a.buffer;
-    if (!(buffer instanceof ArrayBuffer) || !ours.has(buffer) || inPool.has(buffer)) continue;
+    if (!ours.has(buffer) || inPool.has(buffer) || isShared(buffer) !== shared) continue;
     const cls = buffer.byteLength;
     if (pooledBytes + cls > limitBytes) continue; // let the GC have it
     let list = free.get(cls);

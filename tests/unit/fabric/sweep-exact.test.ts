@@ -11,13 +11,15 @@
 import { createHash } from 'node:crypto';
 import { readFileSync, writeFileSync } from 'node:fs';
 import { join } from 'node:path';
-import { describe, expect, it } from 'vitest';
+import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { MODEL_YARNS as yarns } from '../yarn/model-yarns';
 import { buildFabric, releaseFabric } from '../../../src/image/registered-build';
 import { parseSpec } from '../../../src/fabric/spec';
 import { WARP_KNIT_PRESETS } from '../../../src/fabric/warp-knit/presets';
 import { REGISTERED_APPEARANCES } from '../../../src/image/appearance-registry';
 import type { BuiltFabric } from '../../../src/fabric/built-fabric';
+import { GPU_SAMPLE_FLOATS } from '../../../src/yarn/gpu-sweep';
+import { installParallelSweep, type ParallelSweeper } from '../../../src/cli/parallel-sweeper';
 
 const mesh = { samplesPerLoop: 16, radialSegments: 6 };
 const knit = (extra: Record<string, unknown>): Record<string, unknown> => ({ version: 1, kind: 'weft-knit', wales: 14, courses: 12, yarns: [yarns[0]], mesh, ...extra });
@@ -40,7 +42,8 @@ const CASES: Array<[string, Record<string, unknown>]> = [
 function hashOf(f: BuiltFabric): string {
   const h = createHash('sha256');
   for (const y of f.yarns) {
-    for (const a of [y.mesh.positions, y.mesh.normals, y.mesh.uvs, y.mesh.indices]) h.update(new Uint8Array(a.buffer, a.byteOffset, a.byteLength));
+    // a GPU sweep's samples without the row padding, which nothing writes or reads
+    for (const a of [y.mesh.positions, y.mesh.normals, y.mesh.uvs, y.mesh.indices, ...(y.gpu ? [y.gpu.samples.subarray(0, y.gpu.sampleCount * GPU_SAMPLE_FLOATS)] : [])]) h.update(new Uint8Array(a.buffer, a.byteOffset, a.byteLength));
     h.update(JSON.stringify(y.pieces.map((p) => [p.course, p.firstSample, p.sampleCount, p.firstVertex])));
   }
   h.update(JSON.stringify(f.bounds));
@@ -74,5 +77,42 @@ describe('the sweep keeps every vertex to the last bit', () => {
     new Uint32Array(p.buffer, p.byteOffset, p.length)[p.length >> 1]++; // the next float
     expect(hashOf(f)).not.toBe(before);
     releaseFabric(f);
+  });
+});
+
+describe('on worker threads (cli/parallel-sweeper.ts), the sweep is the same to the last bit', () => {
+  let sweeper: ParallelSweeper;
+  beforeAll(async () => {
+    // the workers sweep every strand (the main thread only waits), whatever the fabric's size
+    sweeper = installParallelSweep(3, { mainSweeps: false, minSamples: 0 })!;
+    await sweeper.ready();
+  });
+  afterAll(() => {
+    installParallelSweep(1);
+  });
+
+  it.each(CASES)('%s', (name, doc) => {
+    const spec = parseSpec(doc, REGISTERED_APPEARANCES);
+    const before = { ...sweeper.swept };
+    const f = buildFabric(spec);
+    const strands = f.yarns.reduce((n, y) => n + y.pieces.length, 0);
+    expect(f.yarns[0].mesh.positions.buffer).toBeInstanceOf(SharedArrayBuffer);
+    expect(hashOf(f), `${name}: the workers' bytes differ from the one-thread build's`).toBe(stored[name]);
+    releaseFabric(f);
+    expect(sweeper.swept.strands - before.strands).toBe(strands);
+    expect(sweeper.swept.byWorkers - before.byWorkers).toBe(strands);
+  });
+
+  it.each(CASES.filter((_, i) => i % 3 === 1))('the GPU sweep\'s samples of %s', (_name, doc) => {
+    const spec = parseSpec(doc, REGISTERED_APPEARANCES);
+    const threaded = buildFabric(spec, { sweep: 'gpu' });
+    const a = hashOf(threaded);
+    releaseFabric(threaded);
+    installParallelSweep(1);
+    const here = buildFabric(spec, { sweep: 'gpu' });
+    const b = hashOf(here);
+    releaseFabric(here);
+    sweeper = installParallelSweep(3, { mainSweeps: false, minSamples: 0 })!;
+    expect(a).toBe(b);
   });
 });

@@ -1,7 +1,7 @@
 import { describe, expect, it } from 'vitest';
 import { buildFabric, releaseFabric } from '../../../src/image/registered-build';
 import { parseSpec } from '../../../src/fabric/spec';
-import { clearPool, giveBack, pooledByteCount, takeFloat32, takeUint32 } from '../../../src/yarn/typed-array-pool';
+import { clearPool, giveBack, pooledByteCount, setSharedStorage, takeFloat32, takeFloat64, takeUint32 } from '../../../src/yarn/typed-array-pool';
 import { REGISTERED_APPEARANCES } from '../../../src/image/appearance-registry';
 
 describe('typed-array pool', () => {
@@ -45,5 +45,25 @@ describe('typed-array pool', () => {
       expect(Array.from(y.mesh.indices)).toEqual(Array.from(f.mesh.indices));
       expect(y.centerlines.map((c) => Array.from(c))).toEqual(f.centerlines.map((c) => Array.from(c)));
     });
+  });
+
+  it('hands out shared memory while shared storage is on, small arrays too, and pools only the kind in use', () => {
+    const plain = takeFloat32(100_000);
+    setSharedStorage(true);
+    try {
+      const big = takeFloat64(100_000);
+      const small = takeUint32(10);
+      expect(big.buffer).toBeInstanceOf(SharedArrayBuffer);
+      expect(small.buffer).toBeInstanceOf(SharedArrayBuffer);
+      giveBack(plain); // taken before: a plain buffer must not come out of a shared pool
+      expect(pooledByteCount()).toBe(0);
+      giveBack(big);
+      expect(pooledByteCount()).toBeGreaterThan(0);
+      expect(takeFloat64(90_000).buffer).toBe(big.buffer);
+    } finally {
+      setSharedStorage(false);
+    }
+    expect(pooledByteCount()).toBe(0);
+    expect(takeFloat32(10).buffer).toBeInstanceOf(ArrayBuffer);
   });
 });
