@@ -1,4 +1,4 @@
-import { createUniformLoopSampler } from '../../loops/uniform-loop-sampler';
+import { createUniformLoopSampler, type UniformLoopSampler } from '../../loops/uniform-loop-sampler';
 import { courseControlPointCount, type WeftLoopParams } from './weft-loop';
 import { takeFloat64 } from '../../yarn/typed-array-pool';
 import { chartOf } from './chart/chart-spec';
@@ -50,19 +50,28 @@ function castOnFirstCourse(points: Float64Array, wales: number, loop: WeftLoopPa
   }
 }
 
+/** One sampler per sample count, kept: its basis tables are read-only, and a kept closure stays optimized across builds. */
+const samplers = new Map<number, UniformLoopSampler>();
+
+function samplerFor(samplesPerLoop: number): UniformLoopSampler {
+  let s = samplers.get(samplesPerLoop);
+  if (!s) samplers.set(samplesPerLoop, (s = createUniformLoopSampler({ samplesPerLoop })));
+  return s;
+}
+
 export function knitCenterlines(chart: ChartSpecValue, wales: number, courses: number, loop: WeftLoopParams, samplesPerLoop: number, castOn = false): KnitCenterlines {
   const topology = knitTopology(tiledChart(chartOf(chart), wales, courses, chart.cutCables ?? 'plain'));
-  const sampler = createUniformLoopSampler({ samplesPerLoop });
+  const sampler = samplerFor(samplesPerLoop);
   const pointsPerCourse = courseControlPointCount(wales);
   const samplesPerCourse = sampler.sampleCount(wales);
   // Pooled storage (see typed-array-pool.ts): every element is written below.
   const controlPoints = takeFloat64(pointsPerCourse * courses * 3);
   const positions = takeFloat64(samplesPerCourse * courses * 3);
   const tangents = takeFloat64(samplesPerCourse * courses * 3);
-  for (let c = 0; c < courses; c++) {
-    writeStitchCourse(controlPoints, c * pointsPerCourse, topology, c, loop);
-    if (c === 0 && castOn) castOnFirstCourse(controlPoints, wales, loop);
-    sampler.sample(controlPoints, null, wales, positions, tangents, c * pointsPerCourse, c * samplesPerCourse);
-  }
+  // Every course's control points, then every course sampled: two tight loops run about twice as
+  // fast as one that alternates (measured, 100 × 100), and a course's samples read its points alone.
+  for (let c = 0; c < courses; c++) writeStitchCourse(controlPoints, c * pointsPerCourse, topology, c, loop);
+  if (castOn) castOnFirstCourse(controlPoints, wales, loop);
+  for (let c = 0; c < courses; c++) sampler.sample(controlPoints, null, wales, positions, tangents, c * pointsPerCourse, c * samplesPerCourse);
   return { topology, controlPoints, positions, tangents, samplesPerCourse, pointsPerCourse };
 }
