@@ -65,6 +65,8 @@ export function runJerseyBench(runs: number, log?: (line: string) => void): { ro
   const rows: BenchRow[] = [];
   const loopByLoop = new Map<number, LoopByLoopResult>();
   const threads = installParallelSweep()?.threads ?? 1;
+  // The process's first builds run unoptimized code: a few whole builds first, so the smallest size is not measured on them.
+  for (let i = 0; i < WARMUPS; i++) releaseFabric(buildFabric(plainSpec(SIZES[SIZES.length - 1], 'never')));
   for (const n of SIZES) {
     const spec = plainSpec(n, 'never');
     let built = buildFabric(spec);
