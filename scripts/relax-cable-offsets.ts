@@ -21,7 +21,7 @@
  * Training fabrics: a lone n/n right cross and a lone n/n left cross between purl borders
  * (cable-6's frame), and the presets using that size (honeycomb 2/2, cable-6 3/3).
  *
- *   npx tsx scripts/relax-cable-offsets.ts <n> [passes] [target] [step] [honeycomb weight] [V rate]
+ *   [FREEZE=entry,…] [CHECK=passes] npx tsx scripts/relax-cable-offsets.ts <n> [passes] [target] [step] [honeycomb weight] [V rate]
  *
  * It continues from the stored table (a zero table for a size without one); a size with its own
  * warp (CROSS_WARPS, found by scripts/search-cable-warp.ts) is relaxed from a zero table under
@@ -35,8 +35,12 @@
  *   `4 150 1.08 3 2 0.001` (0.91, V 25°);
  * - 5/5 under its warp (V 11°), `5 150 1.08 3 2 0` from zero (0.01 → 0.87, V 9°), `5 200 1.08 3 2
  *   0.001` (V 23 → 26° at 0.84) then `5 200 1.15 3 2 0.001` (0.91, V 26°);
- * - 1/1 `1 200` from zero (0.15 → 0.95; it keeps 4 loops drawn through the wrong way in each
- *   frame, see the test).
+ * - 1/1 `1 200` from zero (0.15 → 0.95, but 4 loops drawn through the wrong way in each frame:
+ *   the sinker between the cross course's two crossing loops stopped short of the right leg of the
+ *   loop the back one is drawn through); then that sinker moved by hand to the front loop's neck
+ *   and behind, entries 189 (the back crossing loop's P8) and 147 (the front one's P2) + (0.4, 0,
+ *   −0.5), 186 and 150 (their P7, P3) + 0.2 in x (0 errors, 0.20), and `FREEZE=189,147 CHECK=2 …
+ *   1 60` (0.93, V 26°, no errors).
  * On 6/6 under the shared warp (0.01: the loops' own legs nearly touch, and 28 loops are drawn
  * through the wrong way) the first passes already add interlacing errors, so nothing is kept.
  */
@@ -66,6 +70,9 @@ const train = crossTrainingCharts(n, Number(process.argv[6] ?? 2)).map((chart) =
 const stored = JSON.parse(readFileSync(FILE, 'utf8')) as Record<string, number[]>;
 const table = Float64Array.from(stored[n] ?? new Array<number>(6 * 2 * n * 24).fill(0));
 (STITCH_LOOP_DEFAULTS.cable.offsets as (ArrayLike<number> | undefined)[])[n] = table;
+
+/** FREEZE=i,j,…: table entries (a point's x index; its y and z too) the contacts do not move (a shape fixed by hand, e.g. 1/1's cross-course sinker). */
+const frozen = new Set((process.env.FREEZE ?? '').split(',').filter((v) => v !== '').map(Number));
 
 const knots = clampedUniformKnots(9, 3);
 const basis = new Float64Array(4);
@@ -249,7 +256,7 @@ function save(): void {
 const before = measure();
 console.error(`${n}/${n} start: clearance ${before.min.toFixed(3)} × D at ${before.where}, ${before.errors} interlacing errors`);
 // Checked every CHECK passes: a stretch that adds interlacing errors is undone and the step halved.
-const CHECK = 10;
+const CHECK = Number(process.env.CHECK ?? 10);
 let kept = { ...before, table: Float64Array.from(table) };
 let maxStep = MAX_STEP;
 const grad = new Float64Array(table.length);
@@ -259,6 +266,7 @@ for (let pass = 0; pass < passes; pass++) {
   hits.fill(0);
   for (const rows of train) collect(fabric(rows, loop, 8, 8), grad, hits);
   for (let e = 0; e < table.length; e++) {
+    if (frozen.has(e - (e % 3))) continue;
     const count = hits[Math.floor(e / 3)];
     if (count > 0) table[e] += Math.max(-maxStep, Math.min(maxStep, (STEP * grad[e]) / count));
   }

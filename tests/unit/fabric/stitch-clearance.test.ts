@@ -62,16 +62,18 @@ describe('stitch presets: no yarn–yarn interpenetration beyond 10% of the core
     expect(order.crossings).toBeGreaterThan(0);
   };
   it.each(lone([1, 2, 3, 4, 5]))('%s: centerlines ≥ 0.9·D apart', (name, rows) => clears(rows, name));
-  it.each(lone([2, 3, 4, 5]))('%s: every loop drawn through the right way, the front group in front', (_, rows) => interlaces(rows));
+  // (1/1: the sinker between the cross course's two crossing loops was moved by hand to the front
+  // loop's neck and behind the right leg of the loop the back one is drawn through, and held there
+  // while the rest relaxed; before, it stopped short of that leg and 4 loops were drawn through
+  // the wrong way.)
+  it.each(lone([1, 2, 3, 4, 5]))('%s: every loop drawn through the right way, the front group in front', (_, rows) => interlaces(rows));
 
   // KNOWN DEFECTS, issue 12 item 2, kept measuring (`it.fails` turns red the day one clears, and
   // then its marker goes): the 6/6 cross has no relaxed table yet and comes to 0.01·D (the
-  // relaxation adds interlacing errors on it before it clears it); in the lone
-  // 1/1 cross the back loop of the cross course is drawn through the wrong way (its sinker toward
-  // the front loop stops short of the right leg of the loop it is drawn through, so it never passes
-  // behind it: 4 loops of the 16-course frame); the 6/6 warp draws 28 loops through the wrong way.
+  // relaxation adds interlacing errors on it before it clears it); the 6/6 warp draws 28 loops
+  // through the wrong way.
   it.fails.each(lone([6]))('%s: centerlines ≥ 0.9·D apart', (name, rows) => clears(rows, name));
-  it.fails.each(lone([1, 6]))('%s: every loop drawn through the right way, the front group in front', (_, rows) => interlaces(rows));
+  it.fails.each(lone([6]))('%s: every loop drawn through the right way, the front group in front', (_, rows) => interlaces(rows));
 
   // The look of a cross at fabric scale, measured: the course through the cross may stretch past
   // the cable's edge by at most a stitch (a sinker step of 2 wales: a hole one stitch wide, as
