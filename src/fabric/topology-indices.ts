@@ -10,7 +10,11 @@ import { sharedStorage } from '../yarn/typed-array-pool';
  * (the page's build worker posts its meshes) is detached and simply written again next time.
  */
 const KEPT_TOPOLOGIES = 8;
-const kept = new Map<string, Uint32Array>();
+/** …and at most this many bytes of them (a 100 × 100 jersey's are 46 MB, a 300 × 300 one's 415 MB: not kept). */
+const KEPT_BYTES = 256 * 1024 * 1024;
+let keptBytes = 0;
+/** each kept array with its size when kept (a transfer detaches it to 0 bytes) */
+const kept = new Map<string, { a: Uint32Array; bytes: number }>();
 const keptArrays = new WeakSet<Uint32Array>();
 
 /** The key of a mesh's topology: its section's point count and its strands' sample counts, in order. */
@@ -20,30 +24,34 @@ export function topologyKey(section: CrossSection, counts: readonly number[]): s
 
 /** The kept indices of this topology, if any are kept and still attached. */
 export function keptIndices(key: string, length: number): Uint32Array | undefined {
-  const a = kept.get(key);
-  if (a === undefined) return undefined;
-  if (a.length !== length || isShared(a) !== sharedStorage()) {
+  const k = kept.get(key);
+  if (k === undefined) return undefined;
+  if (k.a.length !== length || isShared(k.a) !== sharedStorage()) {
     // detached by a transfer (length 0), or kept before the pool turned to (or from) shared memory: write them afresh
-    kept.delete(key);
-    keptArrays.delete(a);
+    drop(key);
     return undefined;
   }
   // most recently used last, so the oldest is the first evicted
   kept.delete(key);
-  kept.set(key, a);
-  return a;
+  kept.set(key, k);
+  return k.a;
 }
 
-/** Keep freshly written indices of this topology (evicting the least recently used beyond KEPT_TOPOLOGIES). */
+/** Keep freshly written indices of this topology (evicting the least recently used beyond KEPT_TOPOLOGIES or KEPT_BYTES). */
 export function keepIndices(key: string, indices: Uint32Array): void {
-  kept.set(key, indices);
+  if (indices.byteLength > KEPT_BYTES || kept.has(key)) return;
+  kept.set(key, { a: indices, bytes: indices.byteLength });
   keptArrays.add(indices);
-  while (kept.size > KEPT_TOPOLOGIES) {
-    const [oldKey, oldArray] = kept.entries().next().value!;
-    kept.delete(oldKey);
-    // it may still be in a live fabric: from now on releasing that fabric gives it back
-    keptArrays.delete(oldArray);
-  }
+  keptBytes += indices.byteLength;
+  while (kept.size > KEPT_TOPOLOGIES || keptBytes > KEPT_BYTES) drop(kept.keys().next().value!);
+}
+
+/** Forget a kept array: it may still be in a live fabric, and from now on releasing that fabric gives it back to the pool. */
+function drop(key: string): void {
+  const k = kept.get(key)!;
+  kept.delete(key);
+  keptArrays.delete(k.a);
+  keptBytes -= k.bytes;
 }
 
 const isShared = (a: Uint32Array): boolean => typeof SharedArrayBuffer !== 'undefined' && a.buffer instanceof SharedArrayBuffer;
@@ -54,6 +62,5 @@ export function isKeptIndices(a: Uint32Array): boolean {
 
 /** Forget every kept topology (the bench's first-build measure; tests). */
 export function forgetTopologies(): void {
-  for (const a of kept.values()) keptArrays.delete(a);
-  kept.clear();
+  for (const key of [...kept.keys()]) drop(key);
 }

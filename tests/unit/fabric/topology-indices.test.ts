@@ -67,4 +67,16 @@ describe('kept topology indices', () => {
     expect(Array.from(b.yarns[0].mesh.indices)).toEqual(expected);
     releaseFabric(b);
   });
+
+  it('keeps the last 8 topologies at most, and forgets the oldest', () => {
+    forgetTopologies();
+    const first = buildFabric(spec({ wales: 10 }));
+    const kept = first.yarns[0].mesh.indices;
+    releaseFabric(first);
+    for (let w = 11; w <= 18; w++) releaseFabric(buildFabric(spec({ wales: w })));
+    expect(isKeptIndices(kept)).toBe(false);
+    const again = buildFabric(spec({ wales: 10 }));
+    expect(again.yarns[0].mesh.indices).not.toBe(kept);
+    releaseFabric(again);
+  });
 });
