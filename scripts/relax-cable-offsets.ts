@@ -41,8 +41,14 @@
  *   and behind, entries 189 (the back crossing loop's P8) and 147 (the front one's P2) + (0.4, 0,
  *   −0.5), 186 and 150 (their P7, P3) + 0.2 in x (0 errors, 0.20), and `FREEZE=189,147 CHECK=2 …
  *   1 60` (0.93, V 26°, no errors).
- * On 6/6 under the shared warp (0.01: the loops' own legs nearly touch, and 28 loops are drawn
- * through the wrong way) the first passes already add interlacing errors, so nothing is kept.
+ * - 6/6 under its warp (from `npx tsx scripts/search-cable-warp.ts 6 400 <5/5's warp> 11 20`: V
+ *   7.7°, no errors), `CHECK=2 … 6 150 1.08 3 2 0` then `… 6 300 1.08 3 2 0` from zero (0.00 →
+ *   0.79, the V's left alone), `V_KEEP=0 CHECK=2 … 6 300 1.15 3 2 0` (0.92, V 4°: clearance kept
+ *   whatever the V), then `CHECK=2 … 6 200 1.15 3 2 0.002` (0.92, V 26°, sinker step 1.95). Under
+ *   the shared warp (0.01, 28 loops drawn through the wrong way) the first passes already added
+ *   interlacing errors, so nothing was kept there.
+ * CHECK (passes between interlacing checks, 10) and V_KEEP (the V under which what is kept pays a
+ * penalty, 23°) may be set in the environment.
  */
 import { readFileSync, writeFileSync } from 'node:fs';
 import { STITCH_LOOP_DEFAULTS, crossTableEntry, crossTableRow, type CrossTableRow } from '../src/fabric/weft-knit/stitch-loops';
@@ -132,7 +138,7 @@ function forEachStackLoop(f: Fabric, visit: (row: CrossTableRow, a: number) => v
 }
 
 /** A crossing loop's legs must open at least this much (degrees, the test's 22° and a margin); V_PUSH: those under it are opened each pass. */
-const V_KEEP = 23;
+const V_KEEP = Number(process.env.V_KEEP ?? 23);
 const V_PUSH = 26;
 /** how fast an under-open V is opened (loop widths a pass per degree missing; 0: not at all). */
 const V_RATE = Number(process.argv[7] ?? 0.004);

@@ -170,15 +170,17 @@ const CROSS_OFFSETS: ReadonlyArray<Float64Array | undefined> = Array.from({ leng
 /**
  * The sizes with a warp of their own, searched with scripts/search-cable-warp.ts (on lone left and
  * right crosses and the presets using the size: legs that open ≥ 25°, or 23° for 4/4 and 5/5, and
- * no loop drawn through the wrong way) from the shared warp (2/2) or from 3/3's (4/4, 5/5), then
- * relaxed (which opens the V's the warp leaves narrower). The others (1/1, whose loops travel one
- * wale and keep their V; 6/6, not done yet) take the shared warp, a shear.
+ * no loop drawn through the wrong way) from the shared warp (2/2), from 3/3's (4/4, 5/5) or from
+ * 5/5's (6/6: no warp keeps its V, the best found opens 7.7° with no error), then relaxed (which
+ * opens the V's the warp leaves narrower: 6/6's to 26°). 1/1, whose loops travel one wale and keep
+ * their V, takes the shared warp.
  */
 const CROSS_WARPS: (CrossWarp | undefined)[] = [];
 CROSS_WARPS[2] = { center: 0.032, spread: 1.4757, lift: 2.5588, drop: 0.5963, liftSpread: 0.3613, stagger: 0.0003, bend: 0.0764, loopShare: 1 };
 CROSS_WARPS[3] = { center: -0.4172, spread: 2.188, lift: 2.9376, drop: 0.982, liftSpread: 0.3611, stagger: 0.0522, bend: 0.338, loopShare: 0.4997 };
 CROSS_WARPS[4] = { center: -0.4811, spread: 2.0945, lift: 3.5487, drop: 0.8431, liftSpread: 0.5548, stagger: 0.039, bend: 0.2694, loopShare: 1 };
 CROSS_WARPS[5] = { center: -0.5031, spread: 1.812, lift: 3.6177, drop: 0.8144, liftSpread: 0.4837, stagger: 0.0555, bend: 0.1035, loopShare: 1 };
+CROSS_WARPS[6] = { center: -0.4908, spread: 1.7286, lift: 4.1042, drop: 0.6737, liftSpread: 0.3663, stagger: -0.0118, bend: 0.0655, loopShare: 1 };
 
 export const STITCH_LOOP_DEFAULTS: StitchLoopOptions = {
   cable: {

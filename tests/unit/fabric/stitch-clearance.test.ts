@@ -2,6 +2,7 @@ import { describe, expect, it } from 'vitest';
 import { CHART_PRESETS, CHART_PRESET_NAMES, type ChartPreset } from '../../../src/fabric/weft-knit/chart/chart-presets';
 import { clampedUniformKnots, evaluateNurbsDerivative, type NurbsCurve } from '../../../src/loops/nurbs';
 import { defaultWeftLoop } from '../../../src/fabric/weft-knit/weft-loop';
+import { STITCH_LOOP_DEFAULTS } from '../../../src/fabric/weft-knit/stitch-loops';
 import { STITCH, cableOrderErrors, clearance, crossFrame, crossings, fabric, floatErrors, interlaceErrors, loopSamples, narrowestCrossingV, widestSinkerStep, type Fabric } from './stitch-geometry';
 
 /**
@@ -45,8 +46,8 @@ describe('stitch presets: no yarn–yarn interpenetration beyond 10% of the core
   }
 
   // A lone n/n cross between purl borders every 8 rows (cable-6's frame), right and left, for
-  // every cross size the chart accepts. The corrections of the 1/1 to 5/5 crosses were relaxed on
-  // these frames (and on honeycomb and cable-6) by scripts/relax-cable-offsets.ts, the 2/2 to 5/5
+  // every cross size the chart accepts. The corrections of the 1/1 to 6/6 crosses were relaxed on
+  // these frames (and on honeycomb and cable-6) by scripts/relax-cable-offsets.ts, the 2/2 to 6/6
   // ones under warps of their own (scripts/search-cable-warp.ts).
   const lone = (sizes: number[]): (readonly [string, string[]])[] =>
     sizes.flatMap((n) => (['R', 'L'] as const).map((x) => [`a lone ${n}/${n} ${x === 'R' ? 'right' : 'left'} cross`, crossFrame(n, x)] as const));
@@ -61,19 +62,13 @@ describe('stitch presets: no yarn–yarn interpenetration beyond 10% of the core
     expect(order.errors).toEqual([]);
     expect(order.crossings).toBeGreaterThan(0);
   };
-  it.each(lone([1, 2, 3, 4, 5]))('%s: centerlines ≥ 0.9·D apart', (name, rows) => clears(rows, name));
+  const SIZES = [1, 2, 3, 4, 5, 6];
+  it.each(lone(SIZES))('%s: centerlines ≥ 0.9·D apart', (name, rows) => clears(rows, name));
   // (1/1: the sinker between the cross course's two crossing loops was moved by hand to the front
   // loop's neck and behind the right leg of the loop the back one is drawn through, and held there
   // while the rest relaxed; before, it stopped short of that leg and 4 loops were drawn through
   // the wrong way.)
-  it.each(lone([1, 2, 3, 4, 5]))('%s: every loop drawn through the right way, the front group in front', (_, rows) => interlaces(rows));
-
-  // KNOWN DEFECTS, issue 12 item 2, kept measuring (`it.fails` turns red the day one clears, and
-  // then its marker goes): the 6/6 cross has no relaxed table yet and comes to 0.01·D (the
-  // relaxation adds interlacing errors on it before it clears it); the 6/6 warp draws 28 loops
-  // through the wrong way.
-  it.fails.each(lone([6]))('%s: centerlines ≥ 0.9·D apart', (name, rows) => clears(rows, name));
-  it.fails.each(lone([6]))('%s: every loop drawn through the right way, the front group in front', (_, rows) => interlaces(rows));
+  it.each(lone(SIZES))('%s: every loop drawn through the right way, the front group in front', (_, rows) => interlaces(rows));
 
   // The look of a cross at fabric scale, measured: the course through the cross may stretch past
   // the cable's edge by at most a stitch (a sinker step of 2 wales: a hole one stitch wide, as
@@ -90,20 +85,28 @@ describe('stitch presets: no yarn–yarn interpenetration beyond 10% of the core
   };
   const honeycomb = ['honeycomb', CHART_PRESETS.honeycomb] as const;
   const cable6 = ['cable-6', CHART_PRESETS['cable-6']] as const;
-  it.each([...lone([1, 2, 3, 4, 5]), honeycomb, cable6])('%s: no hole beside the cross wider than a stitch', (_, rows) => holes(rows));
-  it.each([...lone([1, 2, 3, 4, 5]), honeycomb, cable6])('%s: the crossing loops keep their V', (_, rows) => keepsV(rows));
-  it('jersey has no hole and the measures can fail', () => {
+  it.each([...lone(SIZES), honeycomb, cable6])('%s: no hole beside the cross wider than a stitch', (_, rows) => holes(rows));
+  it.each([...lone(SIZES), honeycomb, cable6])('%s: the crossing loops keep their V', (_, rows) => keepsV(rows));
+  it('jersey has no hole, and the measures see a sheared cross', () => {
     const f = fabric(['k'], defaultWeftLoop(1));
     expect(widestSinkerStep(f, 4).step).toBeCloseTo(1, 6);
     expect(widestSinkerStep(f, 1.9).step).toBeGreaterThan(2);
-    expect(narrowestCrossingV(fabric(crossFrame(6), defaultWeftLoop(1))).degrees).toBeLessThan(22); // (6/6 still shears)
+    // 6/6 without its warp and table (the shared warp shears a long cross): flat strands, a hole, loops crowding and drawn through the wrong way
+    const cable = STITCH_LOOP_DEFAULTS.cable;
+    const [warp, table] = [cable.sizes[6], cable.offsets[6]];
+    (cable.sizes as unknown[])[6] = undefined;
+    (cable.offsets as unknown[])[6] = undefined;
+    try {
+      const sheared = fabric(crossFrame(6), defaultWeftLoop(1));
+      expect(narrowestCrossingV(sheared).degrees).toBeLessThan(22);
+      expect(widestSinkerStep(sheared, 4).step).toBeGreaterThan(2);
+      expect(clearance(sheared, 2.2, 1.5).min).toBeLessThan(0.9);
+      expect(interlaceErrors(sheared).length).toBeGreaterThan(0);
+    } finally {
+      (cable.sizes as unknown[])[6] = warp;
+      (cable.offsets as unknown[])[6] = table;
+    }
   });
-  // KNOWN DEFECTS, issue 12 item 2 (measured today): the 2/2 to 5/5 crosses lean their loops
-  // along the cable (CrossWarp.bend) and keep V's of 25–26°; the 6/6 cross, which has no warp or
-  // table of its own yet, still shears: it stretches its course 2.21 wales at the edge and its
-  // crossing loops' legs open 2.6°.
-  it.fails.each(lone([6]))('%s: no hole beside the cross wider than a stitch', (_, rows) => holes(rows));
-  it.fails.each(lone([6]))('%s: the crossing loops keep their V', (_, rows) => keepsV(rows));
 
   // Charts whose wales turn from knit to purl inside ribbed courses (the rib-under-purl and
   // rib-over-purl shapes, searched on these: scripts/search-stitch-shapes.ts): double moss, a basketweave, double seed, and a
