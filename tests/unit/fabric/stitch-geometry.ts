@@ -196,7 +196,11 @@ export function interlaceErrors(f: Fabric): string[] {
   return errors;
 }
 
-/** Cable groups: wherever a front-group loop and a back-group loop cross in xy, the front one is in front. */
+/**
+ * Cable groups: wherever a front-group loop and a back-group loop of crosses in one course cross
+ * in xy, the front one is in front. (Crosses of different courses, a few rows apart in one cable,
+ * have no order between their groups: the next cross's back group may lie over this one's front.)
+ */
 export function cableOrderErrors(f: Fabric): { errors: string[]; crossings: number } {
   const { topo, wales } = f;
   const errors: string[] = [];
@@ -210,7 +214,7 @@ export function cableOrderErrors(f: Fabric): { errors: string[]; crossings: numb
   for (let a = 0; a < topo.stitch.length; a++) {
     if (topo.crossLayer[a] <= 0) continue;
     for (let b = 0; b < topo.stitch.length; b++) {
-      if (topo.crossLayer[b] >= 0) continue;
+      if (topo.crossLayer[b] >= 0 || topo.crossCourse[b] !== topo.crossCourse[a]) continue;
       const ca = Math.floor(a / wales), cb = Math.floor(b / wales);
       if (Math.abs(ca - cb) > 1 || Math.abs((a % wales) - (b % wales)) > 8) continue;
       for (const q of crossings(loopSamples(f, ca, a % wales), loopSamples(f, cb, b % wales))) {
