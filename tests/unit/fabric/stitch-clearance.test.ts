@@ -81,10 +81,11 @@ describe('stitch presets: no yarn–yarn interpenetration beyond 10% of the core
   it.each([cable(1, 6), cable(2, 6), cable(4, 6), ...SIZES.filter((n) => n !== 2).map((n) => cable(n, 7))])('%s: centerlines ≥ 0.9·D apart', (name, rows) => clears(rows, name));
   // KNOWN DEFECTS, issue 12 item 2, kept measuring (`it.fails` turns red the day one clears):
   // crosses closer than that are not tuned, the tables being relaxed on lone crosses: where two
-  // stacks meet their loops crowd (measured: 2/2 every 4 rows 0.74·D, every 7 rows 0.86·D;
-  // 3/3, 5/5, 6/6 every 6 rows 0.86, 0.80, 0.55·D; every 4 rows 3/3 to 6/6 also draw 2 to 14
-  // loops through the wrong way).
-  it.fails.each([cable(2, 4), cable(2, 7), cable(3, 6), cable(5, 6), cable(6, 6)])('%s: centerlines ≥ 0.9·D apart', (name, rows) => clears(rows, name));
+  // stacks meet their loops crowd (measured: every 4 rows 1/1 0.81·D, 2/2 0.74·D, 3/3 to 6/6
+  // 0.01–0.03·D, and those draw 2 to 14 loops through the wrong way; 2/2 every 7 rows 0.86·D;
+  // 3/3, 5/5, 6/6 every 6 rows 0.86, 0.80, 0.55·D).
+  it.fails.each([...SIZES.map((n) => cable(n, 4)), cable(2, 7), cable(3, 6), cable(5, 6), cable(6, 6)])('%s: centerlines ≥ 0.9·D apart', (name, rows) => clears(rows, name));
+  it.fails.each([3, 4, 5, 6].map((n) => cable(n, 4)))('%s: every loop drawn through the right way, the front group in front', (_, rows) => interlaces(rows));
 
   // The look of a cross at fabric scale, measured: the course through the cross may stretch past
   // the cable's edge by at most a stitch (a sinker step of 2 wales: a hole one stitch wide, as
