@@ -30,7 +30,7 @@ export interface BenchRow {
   yarnlabMs: number;
   /** the same rebuild swept on one thread (YARNLAB_THREADS=1). */
   yarnlabOneThreadMs: number;
-  /** build into fresh memory (pool off): includes first-touch page faults of ~115 MB at 100×100. */
+  /** build into fresh memory (pool off): first-touch page faults of the ~70 MB of vertices and centerlines at 100×100 (the topology's indices are kept). */
   yarnlabColdMs: number;
   nurbsTubeMs: number;
   catmullRomTubeMs: number;
