@@ -23,8 +23,17 @@ export class ProjectControls {
   readonly autosave = new Autosave();
   private readonly undoButton: HTMLButtonElement;
   private readonly redoButton: HTMLButtonElement;
-  /** a panel control let go (a `change` event) since the last design shown: the next live edit is a new step. */
-  private committed = true;
+  /**
+   * Edits end where a panel control is let go (its `change` event): `generation` counts them, and
+   * an input belongs to the edit it happened in. A live design is a frame of the edit of the
+   * latest input; it merges with the design shown before it only if that was a frame of the same
+   * edit. (Tied to the inputs, not to when a build finishes: a build started before a `change`
+   * and shown after it is still its edit's frame, and the next edit is still a new step.)
+   */
+  private generation = 0;
+  private inputGeneration = 0;
+  /** the edit of the live design shown last; −1 after a design not from a panel edit. */
+  private shownGeneration = -1;
 
   constructor(
     private readonly controller: FabricController,
@@ -34,7 +43,14 @@ export class ProjectControls {
     /** shows a sentence under the row (null clears it). */
     private readonly say: (message: string | null) => void,
   ) {
-    controls.addEventListener('change', () => (this.committed = true), true);
+    controls.addEventListener('input', () => (this.inputGeneration = this.generation), true);
+    controls.addEventListener(
+      'change',
+      () => {
+        this.inputGeneration = this.generation++;
+      },
+      true,
+    );
     this.undoButton = row.querySelector('#undo') as HTMLButtonElement;
     this.redoButton = row.querySelector('#redo') as HTMLButtonElement;
     this.undoButton.addEventListener('click', () => this.step(-1));
@@ -65,8 +81,9 @@ export class ProjectControls {
    * panel control while it is being used; its frames until the control lets go make one step.
    */
   shown(spec: FabricSpec, live = false): void {
-    this.history.record(spec, live && !this.committed);
-    if (live) this.committed = false;
+    const edit = this.inputGeneration;
+    this.history.record(spec, live && edit === this.shownGeneration);
+    this.shownGeneration = live ? edit : -1;
     this.autosave.schedule(spec, () => photoAppearancesOf(spec));
     this.sync();
   }

@@ -89,6 +89,23 @@ test('undo and redo step through design edits; a drag of a slider is one step, h
   await page.keyboard.press('Control+z');
   await expect.poll(() => wales(page)).toBe(10);
   expect(await page.locator('#wales').inputValue()).toBe('10'); // the panel follows
+  // An edit let go before its build is shown (input and change in one task), then a drag whose
+  // frames are shown while it is held: two steps (the drag once merged into the edit before it).
+  const slide = (value: number, letGo: boolean) =>
+    page.evaluate(({ value, letGo }) => {
+      const slider = document.getElementById('wales') as HTMLInputElement;
+      slider.value = String(value);
+      slider.dispatchEvent(new Event('input', { bubbles: true }));
+      if (letGo) slider.dispatchEvent(new Event('change', { bubbles: true }));
+    }, { value, letGo });
+  await slide(12, true);
+  await expect.poll(() => wales(page)).toBe(12);
+  await slide(13, false);
+  await expect.poll(() => wales(page)).toBe(13);
+  await slide(14, true);
+  await expect.poll(() => wales(page)).toBe(14);
+  await page.click('#undo');
+  await expect.poll(() => wales(page)).toBe(12);
 });
 
 test('a saved project opens exactly as it was; a damaged or newer project file is one sentence and nothing is lost', async ({ page }) => {
