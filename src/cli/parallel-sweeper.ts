@@ -2,7 +2,7 @@ import { availableParallelism } from 'node:os';
 import { Worker } from 'node:worker_threads';
 import { emptyExtent, framesFor, mergeExtent, sweepStrandJob, type StrandJob, type StrandOutput } from '../fabric/strand-job';
 import { setStrandSweeper, type StrandSweeper } from '../fabric/strand-sweeper';
-import { setSharedStorage } from '../yarn/typed-array-pool';
+import { isShared, setSharedStorage } from '../yarn/typed-array-pool';
 import { ACTIVE, BY_WORKERS, CONTROL_INTS, FAILED, NEXT, type SweepMessage } from './sweep-protocol';
 
 /**
@@ -114,8 +114,6 @@ function samplesOf(jobs: readonly StrandJob[]): number {
   for (const j of jobs) n += j.strand.count;
   return n;
 }
-
-const isShared = (a: ArrayBufferView): boolean => a.buffer instanceof SharedArrayBuffer;
 
 /** Every array the workers read or write lies in shared memory (a plain one would be copied into the message, or written where no one sees it). */
 function allShared(jobs: readonly StrandJob[], outputs: readonly StrandOutput[]): boolean {

@@ -1,5 +1,5 @@
 import type { CrossSection } from '../yarn/cross-section';
-import { sharedStorage } from '../yarn/typed-array-pool';
+import { isShared, sharedStorage } from '../yarn/typed-array-pool';
 
 /**
  * A CPU mesh's triangle indices, written once per topology and reused (issue 14 item 1): they
@@ -53,8 +53,6 @@ function drop(key: string): void {
   keptArrays.delete(k.a);
   keptBytes -= k.bytes;
 }
-
-const isShared = (a: Uint32Array): boolean => typeof SharedArrayBuffer !== 'undefined' && a.buffer instanceof SharedArrayBuffer;
 
 export function isKeptIndices(a: Uint32Array): boolean {
   return keptArrays.has(a);

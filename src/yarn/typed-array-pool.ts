@@ -36,7 +36,9 @@ export function sharedStorage(): boolean {
   return shared;
 }
 
-function isShared(buffer: ArrayBufferLike): boolean {
+/** Whether an array (or a buffer) lies in shared memory (false where SharedArrayBuffer does not exist). */
+export function isShared(a: ArrayBufferView | ArrayBufferLike): boolean {
+  const buffer = ArrayBuffer.isView(a) ? a.buffer : a;
   return typeof SharedArrayBuffer !== 'undefined' && buffer instanceof SharedArrayBuffer;
 }
 
