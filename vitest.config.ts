@@ -1,3 +1,4 @@
+import { availableParallelism } from 'node:os';
 import { defineConfig } from 'vitest/config';
 
 export default defineConfig({
@@ -5,5 +6,8 @@ export default defineConfig({
     environment: 'node',
     include: ['tests/unit/**/*.test.ts'],
     testTimeout: 60_000,
+    // vitest's default leaves one core idle: on the two-core CI machine that is one worker for the
+    // whole suite; two keep both busy (the suite is mostly computation, not waiting)
+    maxWorkers: Math.max(2, availableParallelism() - 1),
   },
 });

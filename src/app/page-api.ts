@@ -74,6 +74,8 @@ export interface RenderInfo {
   geometryBytes: number;
   /** material types of the compiled programs that read per-instance matrices (MeshDepthMaterial: the shadow pass). */
   instancedPrograms: string[];
+  /** texels a side of the VSM shadow map the last frame drew (0 without VSM): it follows the fabric's scale on screen. */
+  shadowMapSize: number;
 }
 
 declare global {
@@ -101,6 +103,7 @@ export function installPageApi(controller: FabricController, viewer: FabricViewe
         instances: geometry.instances,
         geometryBytes: geometry.bytes,
         instancedPrograms: viewer.instancedPrograms(),
+        shadowMapSize: viewer.shadowMapSize,
       };
     },
     loadPhoto: (photo, name, options) => photos.loadPhoto(photo, name, options),

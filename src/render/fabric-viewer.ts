@@ -13,7 +13,9 @@ import { FabricStandIn } from './fabric-stand-in';
 import { drawnTriangles } from './swept-geometry';
 import { FabricScene } from './fabric-scene';
 import type { AppearanceResolver, FabricGeometryInfo, YarnLook } from './fabric-scene';
-import { applyLighting, createLightRig, shadowMapTypeFor } from './lights';
+import { applyLighting, createLightRig, shadowMapSizeFor, shadowMapTypeFor } from './lights';
+import type { BackdropPlane } from './backdrop';
+import type { ViewFrame } from './views';
 import type { LightRig } from './lights';
 import { RENDERER_DEFAULTS, createControls, createRenderer } from './renderer';
 import { applyView, depthRange, fitView, framingBounds } from './views';
@@ -26,6 +28,7 @@ function lookOf(render: RenderSpec): YarnLook {
 /** The most triangles a frame's main pass draws of a fabric before a stand-in takes over (issue 13 item 8). */
 export const LOD_TRIANGLES = 2_000_000;
 
+const bufferSize = new Vector2();
 const cullFrustum = new Frustum();
 const cullMatrix = new Matrix4();
 
@@ -53,6 +56,8 @@ export class FabricViewer {
   private readonly backdrop = new Backdrop();
   private frameRequested = 0;
   private renderSpec: RenderSpec | null = null;
+  /** what the lights were last fitted to (applyLighting), kept to fit the shadow map again when the view's scale changes. */
+  private lit: { render: RenderSpec; bounds: BuiltFabric['bounds']; frame: ViewFrame; receiver: BackdropPlane | null } | null = null;
   private readonly resizeObserver: ResizeObserver | null = null;
   /** the user turned, panned or zoomed the camera since the view was last fitted: a resize keeps their camera. */
   private moved = false;
@@ -69,6 +74,8 @@ export class FabricViewer {
   frames = 0;
   /** draw calls of the last frame: shadow pass, VSM blur passes and the scene. */
   drawCalls = 0;
+  /** texels a side of the VSM shadow map the last frame drew (0: none). */
+  shadowMapSize = 0;
   /** triangles of the fabric the last frame's main pass drew (every instance; the shadow pass and the backdrop not counted). */
   triangles = 0;
   /** Each mesh's onAfterRender (called as a method of the mesh drawn, in the main pass only). */
@@ -214,7 +221,8 @@ export class FabricViewer {
     this.setMoved(false);
     const vsm = render.lighting === 'vsm';
     const receiver = this.backdrop.place(fabric.bounds, render.view, vsm);
-    applyLighting(this.rig, render.lighting, fabric.bounds, fitted.frame, receiver);
+    this.lit = { render, bounds: fabric.bounds, frame: fitted.frame, receiver };
+    this.applyLit();
     const type = shadowMapTypeFor(render.lighting);
     if (this.renderer.shadowMap.type !== type) {
       this.renderer.shadowMap.type = type;
@@ -241,13 +249,38 @@ export class FabricViewer {
     // every mesh of the fabric counts what it draws in the main pass (onAfterRender: the shadow pass calls
     // onAfterShadow instead), so `triangles` is the main pass's, fuzz pass included
     this.triangles = 0;
+    this.followShadowResolution();
     this.cull();
     this.fabricScene.group.traverse((o) => {
       if ((o as Mesh).isMesh && o.onAfterRender !== this.countTriangles) o.onAfterRender = this.countTriangles;
     });
     this.renderer.render(this.scene, this.camera);
+    this.shadowMapSize = this.renderer.shadowMap.enabled && this.rig.key.castShadow ? this.rig.key.shadow.mapSize.x : 0;
     this.drawCalls = this.renderer.info.render.calls;
     this.frames++;
+  }
+
+  private applyLit(): void {
+    const lit = this.lit;
+    if (lit) applyLighting(this.rig, lit.render.lighting, lit.bounds, lit.frame, lit.receiver, this.pixelsPerMm());
+  }
+
+  /**
+   * The shadow map's resolution follows the fabric's scale on screen (lights.ts shadowMapSizeFor):
+   * a zoom, a resize or a larger screenshot that needs another size fits the map again first.
+   */
+  private followShadowResolution(): void {
+    if (!this.lit || !this.rig.key.castShadow) return;
+    if (shadowMapSizeFor(this.rig.shadowExtentMm, this.pixelsPerMm()) !== this.rig.key.shadow.mapSize.x) this.applyLit();
+  }
+
+  /** Drawing-buffer pixels a mm at the camera's target covers (the whole shot's, while a larger screenshot is drawn in tiles). */
+  private pixelsPerMm(): number {
+    const view = this.camera.view;
+    const height = view?.enabled ? view.fullHeight : this.renderer.getDrawingBufferSize(bufferSize).y;
+    const dist = this.camera.position.distanceTo(this.controls.target);
+    const visible = (2 * dist * Math.tan((this.camera.fov * Math.PI) / 360)) / this.camera.zoom;
+    return height / Math.max(visible, 1e-6);
   }
 
   /**

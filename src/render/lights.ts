@@ -23,6 +23,12 @@ export interface LightingOptions {
   keyDirection: [number, number, number];
   /** shadow-map resolution is chosen for this many texels per mm of fabric… */
   shadowTexelsPerMm: number;
+  /**
+   * …but at most this many per pixel the fabric covers on screen at the current view (2: the
+   * Nyquist rate): shadow detail finer than a pixel is never seen, and a software renderer (the
+   * CLI, an embed on a machine without a GPU) pays for every texel of the map and of its blur…
+   */
+  shadowTexelsPerPixel: number;
   /** …within these bounds (a single loop needs few texels; software GL pays for every one). */
   shadowMapMin: number;
   shadowMapMax: number;
@@ -41,6 +47,7 @@ export const LIGHTING_DEFAULTS: LightingOptions = {
   keyIntensity: 2.6,
   keyDirection: [-0.55, 0.75, 1],
   shadowTexelsPerMm: 32,
+  shadowTexelsPerPixel: 2,
   shadowMapMin: 512,
   shadowMapMax: 2048,
   shadowPenumbraMm: 0.12,
@@ -53,6 +60,8 @@ export interface LightRig {
   group: Group;
   ambient: AmbientLight;
   key: DirectionalLight;
+  /** the fabric's extent across the key light's shadow camera, mm (0 while it casts no shadow). */
+  shadowExtentMm: number;
 }
 
 export function createLightRig(): LightRig {
@@ -62,20 +71,25 @@ export function createLightRig(): LightRig {
   const key = new DirectionalLight(0xffffff, 1);
   key.name = 'key';
   group.add(ambient, key, key.target);
-  return { group, ambient, key };
+  return { group, ambient, key, shadowExtentMm: 0 };
 }
 
 export function shadowMapTypeFor(preset: LightingPreset): ShadowMapType {
   return preset === 'vsm' ? VSMShadowMap : PCFShadowMap;
 }
 
-/** Sets intensities, key position and the shadow camera for one preset, bounds and view. */
+/**
+ * Sets intensities, key position and the shadow camera for one preset, bounds and view;
+ * `pixelsPerMm`: how many drawing-buffer pixels a mm of fabric covers at the current view
+ * (the shadow map's resolution follows it, shadowMapSizeFor).
+ */
 export function applyLighting(
   rig: LightRig,
   preset: LightingPreset,
   bounds: Bounds,
   view: ViewFrame,
   receiver: BackdropPlane | null = null,
+  pixelsPerMm = Infinity,
   options: LightingOptions = LIGHTING_DEFAULTS,
 ): void {
   const { ambient, key } = rig;
@@ -99,11 +113,11 @@ export function applyLighting(
   key.target.position.copy(center);
   key.updateMatrixWorld();
   key.target.updateMatrixWorld();
-  if (key.castShadow) fitShadowCamera(key, min, max, receiver, options);
+  rig.shadowExtentMm = key.castShadow ? fitShadowCamera(key, min, max, receiver, pixelsPerMm, options) : 0;
 }
 
-/** Orthographic shadow frustum around the eight corners of the bounds, in light space. */
-function fitShadowCamera(key: DirectionalLight, min: Vector3, max: Vector3, receiver: BackdropPlane | null, o: LightingOptions): void {
+/** Orthographic shadow frustum around the eight corners of the bounds, in light space; returns the bounds' extent across it. */
+function fitShadowCamera(key: DirectionalLight, min: Vector3, max: Vector3, receiver: BackdropPlane | null, pixelsPerMm: number, o: LightingOptions): number {
   const shadow = key.shadow;
   const cam = shadow.camera;
   cam.position.copy(key.position);
@@ -119,7 +133,7 @@ function fitShadowCamera(key: DirectionalLight, min: Vector3, max: Vector3, rece
     z0 = Math.min(z0, p.z); z1 = Math.max(z1, p.z);
   }
   const extent = Math.max(x1 - x0, y1 - y0);
-  const size = shadowMapSizeFor(extent, o);
+  const size = shadowMapSizeFor(extent, pixelsPerMm, o);
   const radius = Math.min(Math.max(o.shadowPenumbraMm * (size / extent), 1.5), o.shadowBlurSamples * 0.75);
   // a margin of a few blur radii so the softened edge of the map never reaches the fabric.
   const margin = extent * ((2 * radius) / size) + 0.02 * extent + 0.05;
@@ -148,11 +162,15 @@ function fitShadowCamera(key: DirectionalLight, min: Vector3, max: Vector3, rece
   shadow.bias = o.shadowBias;
   shadow.normalBias = o.shadowNormalBias;
   shadow.needsUpdate = true;
+  return extent;
 }
 
-/** Power-of-two map size giving about `shadowTexelsPerMm` over `extentMm`, clamped. */
-export function shadowMapSizeFor(extentMm: number, o: LightingOptions = LIGHTING_DEFAULTS): number {
-  const want = Math.max(extentMm, 1e-3) * o.shadowTexelsPerMm;
+/**
+ * Power-of-two map size giving about `shadowTexelsPerMm` over `extentMm`, or fewer where the
+ * fabric covers fewer than `1 / shadowTexelsPerPixel` of that in pixels on screen, clamped.
+ */
+export function shadowMapSizeFor(extentMm: number, pixelsPerMm = Infinity, o: LightingOptions = LIGHTING_DEFAULTS): number {
+  const want = Math.max(extentMm, 1e-3) * Math.min(o.shadowTexelsPerMm, o.shadowTexelsPerPixel * pixelsPerMm);
   const pow2 = 2 ** Math.ceil(Math.log2(want));
   return Math.min(Math.max(pow2, o.shadowMapMin), o.shadowMapMax);
 }

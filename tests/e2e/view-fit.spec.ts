@@ -67,3 +67,26 @@ for (const [path, wide, narrow, reset] of [['embed.html', [640, 360], [300, 360]
     expect(diffImages(await canvasShot(page), expected).fraction, 'double click = fitted').toBeLessThan(0.01);
   });
 }
+
+test('the VSM shadow map follows the fabric\'s scale on screen: a small canvas draws a small map, a zoom or a larger canvas a finer one', async ({ page }) => {
+  const spec = { ...SMALL_TUBE, wales: 30, courses: 24, render: { view: 'front', lighting: 'vsm' } };
+  const size = () => page.evaluate(() => window.yarnlab!.renderInfo().shadowMapSize);
+  await page.setViewportSize({ width: 480, height: 360 });
+  await openPage(page, `embed.html?spec=${encodeURIComponent(JSON.stringify(spec))}`);
+  await waitForState(page, 'ready');
+  // a 30 × 24 fabric over 360 pixels: about 3 pixels a mm, so 6 texels a mm of its ~120 mm, not 32
+  const small = await size();
+  expect(small).toBeGreaterThanOrEqual(512);
+  expect(small).toBeLessThanOrEqual(1024);
+  const box = (await page.locator('#viewport').boundingBox())!;
+  await page.mouse.move(box.x + box.width / 2, box.y + box.height / 2);
+  for (let i = 0; i < 8; i++) await page.mouse.wheel(0, -400);
+  await expect.poll(size).toBeGreaterThan(small);
+  await page.locator('#viewport').dblclick();
+  await expect.poll(size).toBe(small);
+  await page.setViewportSize({ width: 1280, height: 960 });
+  await expect.poll(size).toBeGreaterThan(small);
+  // lighting without VSM draws no map
+  await page.evaluate((s) => window.yarnlab!.load(s), { ...spec, render: { view: 'front', lighting: 'directional' } });
+  expect(await size()).toBe(0);
+});
