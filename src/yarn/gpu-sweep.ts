@@ -82,6 +82,7 @@ export function packSweepInto(
   if ((at + sampleCount) * GPU_SAMPLE_FLOATS > target.samples.length) throw new RangeError(`GPU sweep target holds ${target.samples.length / GPU_SAMPLE_FLOATS} samples but ${at + sampleCount} are needed.`);
   const P = section.pointCount;
   const sp = section.points;
+  const reach = sectionReach(section);
   const out = target.samples;
   let minX = bounds[0], minY = bounds[1], minZ = bounds[2];
   let maxX = bounds[3], maxY = bounds[4], maxZ = bounds[5];
@@ -123,23 +124,46 @@ export function packSweepInto(
     out[o + 9] = by;
     out[o + 10] = bz;
     out[o + 11] = 0;
-    for (let k = 0, k2 = 0; k < P; k++, k2 += 2) {
-      const s = sp[k2];
-      const t = sp[k2 + 1];
-      const x = cx + s * bx + t * nx;
-      const y = cy + s * by + t * ny;
-      const z = cz + s * bz + t * nz;
-      if (x < minX) minX = x;
-      if (x > maxX) maxX = x;
-      if (y < minY) minY = y;
-      if (y > maxY) maxY = y;
-      if (z < minZ) minZ = z;
-      if (z > maxZ) maxZ = z;
+    // An axis of the extent is looked at only where a ring point could reach past it: no point
+    // lies farther than `reach` from the center (|s·B + t·N| ≤ |(s, t)|, B and N orthonormal), so
+    // the bounds are those of every ring point, as sweepInto's, but most samples of a fabric
+    // inside them cost three comparisons instead of a ring.
+    if (cx - reach <= minX || cx + reach >= maxX) {
+      for (let k2 = 0; k2 < 2 * P; k2 += 2) {
+        const x = cx + sp[k2] * bx + sp[k2 + 1] * nx;
+        if (x < minX) minX = x;
+        if (x > maxX) maxX = x;
+      }
+    }
+    if (cy - reach <= minY || cy + reach >= maxY) {
+      for (let k2 = 0; k2 < 2 * P; k2 += 2) {
+        const y = cy + sp[k2] * by + sp[k2 + 1] * ny;
+        if (y < minY) minY = y;
+        if (y > maxY) maxY = y;
+      }
+    }
+    if (cz - reach <= minZ || cz + reach >= maxZ) {
+      for (let k2 = 0; k2 < 2 * P; k2 += 2) {
+        const z = cz + sp[k2] * bz + sp[k2 + 1] * nz;
+        if (z < minZ) minZ = z;
+        if (z > maxZ) maxZ = z;
+      }
     }
   }
   bounds[0] = minX; bounds[1] = minY; bounds[2] = minZ;
   bounds[3] = maxX; bounds[4] = maxY; bounds[5] = maxZ;
   return u;
+}
+
+/**
+ * How far from the center a ring point of `section` can lie, with a margin for rounding: a
+ * relative 1e-9 (frames are unit to about 1e-15) and 1e-9 mm (far above the rounding of any
+ * coordinate under 10⁵ mm).
+ */
+function sectionReach(section: CrossSection): number {
+  let r2 = 0;
+  for (let k2 = 0; k2 < 2 * section.pointCount; k2 += 2) r2 = Math.max(r2, section.points[k2] ** 2 + section.points[k2 + 1] ** 2);
+  return Math.sqrt(r2) * (1 + 1e-9) + 1e-9;
 }
 
 /**
