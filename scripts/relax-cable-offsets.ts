@@ -19,15 +19,19 @@
  * and the errors, and writes the best table it kept.
  *
  * Training fabrics: a lone n/n right cross and a lone n/n left cross between purl borders
- * (cable-6's frame), and the presets using that size (honeycomb 2/2, cable-6 3/3).
+ * (cable-6's frame), the presets using that size (honeycomb 2/2, cable-6 3/3) and, with
+ * ROPES=every,…, the size's cable crossed right every so many rows (stitch-geometry.ts cableEvery).
  *
- *   [FREEZE=entry,…] [CHECK=passes] npx tsx scripts/relax-cable-offsets.ts <n> [passes] [target] [step] [honeycomb weight] [V rate]
+ *   [FREEZE=entry,…] [CHECK=passes] [ROPES=rows,…] npx tsx scripts/relax-cable-offsets.ts <n> [passes] [target] [step] [honeycomb weight] [V rate]
  *
  * It continues from the stored table (a zero table for a size without one); a size with its own
  * warp (CROSS_WARPS, found by scripts/search-cable-warp.ts) is relaxed from a zero table under
  * that warp. The stored tables came from (the numbers are the least clearance, × D):
  * - 2/2 under its warp, `2 300 1.08 3 3` then `2 200 1.08 3 3` from zero (lone 0.23 → 0.95,
- *   honeycomb 0.14 → 0.91; V's 25 → 26°, honeycomb's widest sinker step 2.03 → 1.94);
+ *   honeycomb 0.14 → 0.91; V's 25 → 26°, honeycomb's widest sinker step 2.03 → 1.94); then on
+ *   ropes `ROPES=4 … 2 20 1.08 3 3`, `ROPES=4,7 … 2 40 1.08 3 3`, and with the stack rule of 1/1's
+ *   `CHECK=2 ROPES=3,4,7 … 2 60 1.08 3 3` and `CHECK=2 ROPES=3,4,5,6,7 … 2 40 1.08 3 3` (crossed
+ *   every 4 rows 0.74 → 0.96, every 3 to 8 ≥ 0.94; honeycomb 0.91, lone ≥ 0.91);
  * - 3/3 under its warp, `3 40` then `3 200` from zero before this script opened V's (0.14 →
  *   0.93, but V 26 → 18°), then `3 150` (0.93, V 26°);
  * - 4/4 under its warp, `4 150 1.08 3 2 0` from zero with the V's left alone (0.01 → 0.88, V 20
@@ -40,21 +44,25 @@
  *   loop the back one is drawn through); then that sinker moved by hand to the front loop's neck
  *   and behind, entries 189 (the back crossing loop's P8) and 147 (the front one's P2) + (0.4, 0,
  *   −0.5), 186 and 150 (their P7, P3) + 0.2 in x (0 errors, 0.20), and `FREEZE=189,147 CHECK=2 …
- *   1 60` (0.93, V 26°, no errors).
+ *   1 60` (0.93, V 26°, no errors). Then on ropes: `FREEZE=189,147 CHECK=2 ROPES=4 … 1 30`, and
+ *   after a crossing or crossed loop kept its own cross where stacks meet (knit-topology.ts)
+ *   `FREEZE=189,147 CHECK=2 ROPES=2,3,4 … 1 60` and `FREEZE=189,147 CHECK=2 ROPES=2,3,4,7 … 1 60`
+ *   (crossed every 2 rows 0.19 → 0.94, every 4 0.81 → 0.96, lone 0.93; V 26°, no errors).
  * - 6/6 under its warp (from `npx tsx scripts/search-cable-warp.ts 6 400 <5/5's warp> 11 20`: V
  *   7.7°, no errors), `CHECK=2 … 6 150 1.08 3 2 0` then `… 6 300 1.08 3 2 0` from zero (0.00 →
  *   0.79, the V's left alone), `V_KEEP=0 CHECK=2 … 6 300 1.15 3 2 0` (0.92, V 4°: clearance kept
  *   whatever the V), then `CHECK=2 … 6 200 1.15 3 2 0.002` (0.92, V 26°, sinker step 1.95). Under
  *   the shared warp (0.01, 28 loops drawn through the wrong way) the first passes already added
  *   interlacing errors, so nothing was kept there.
- * CHECK (passes between interlacing checks, 10) and V_KEEP (the V under which what is kept pays a
- * penalty, 23°) may be set in the environment.
+ * CHECK (passes between interlacing checks, 10), V_KEEP (the V under which what is kept pays a
+ * penalty, 23°) and ROPES (above) may be set in the environment. (3/3 relaxed on ropes every 6
+ * and 7 rows reached 0.92·D there, but cable-6's cross then left larger holes beside it: not kept.)
  */
 import { readFileSync, writeFileSync } from 'node:fs';
 import { STITCH_LOOP_DEFAULTS, crossTableEntry, crossTableRow, type CrossTableRow } from '../src/fabric/weft-knit/stitch-loops';
 import { defaultWeftLoop } from '../src/fabric/weft-knit/weft-loop';
 import { basisFunctions, clampedUniformKnots, findSpanIn } from '../src/loops/nurbs';
-import { crossMeasures, crossTrainingCharts, fabric, legOpening, type Fabric } from '../tests/unit/fabric/stitch-geometry';
+import { cableEvery, crossMeasures, crossTrainingCharts, fabric, legOpening, type Fabric } from '../tests/unit/fabric/stitch-geometry';
 
 const n = Number(process.argv[2] ?? 3);
 const passes = Number(process.argv[3] ?? 300);
@@ -72,6 +80,8 @@ const loop = defaultWeftLoop(1);
 const { width: w, height: h, depth: d } = loop;
 // (honeycomb counted twice unless told: its crosses meet, so its contacts weigh more than a lone cross's)
 const train = crossTrainingCharts(n, Number(process.argv[6] ?? 2)).map((chart) => chart.rows);
+// ROPES=4,6: a cable of the size crossed again every 4 (and 6) rows, right, trained on too
+for (const every of (process.env.ROPES ?? '').split(',').filter((v) => v !== '').map(Number)) train.push(cableEvery(n, every));
 
 const stored = JSON.parse(readFileSync(FILE, 'utf8')) as Record<string, number[]>;
 const table = Float64Array.from(stored[n] ?? new Array<number>(6 * 2 * n * 24).fill(0));

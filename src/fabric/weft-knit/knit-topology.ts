@@ -158,12 +158,16 @@ export function knitTopology(src: StitchSource): KnitTopology {
     held = next;
   }
   // Cable stacks: from each cross, down through the loops under the crossed one and up through
-  // the loops over the crossing one.
+  // the loops over the crossing one. Where the stacks of crosses a few rows apart meet, a later
+  // cross takes the loop, except a crossing or crossed loop of another cross (its own course or
+  // the one under it): those keep their cross, or a cable crossed every 2 or 3 rows would lose its
+  // crosses to the stacks of the next.
+  const own = new Uint8Array(n);
   for (let i = 0; i < crosses.length; i += 6) {
     const [xNew, xOld, travel, group, col, size] = crosses.slice(i, i + 6);
     const course = Math.floor(xNew / wales);
-    for (let j = 0, cell = xOld; j < CROSS_REACH && cell >= 0; j++, cell = topo.below[cell]) markStack(topo, cell, course, travel, group, col, size);
-    for (let j = 0, cell = xNew; j < CROSS_REACH && cell >= 0; j++, cell = topo.drawnBy[cell]) markStack(topo, cell, course, travel, group, col, size);
+    for (let j = 0, cell = xOld; j < CROSS_REACH && cell >= 0; j++, cell = topo.below[cell]) markStack(topo, own, cell, course, travel, group, col, size, j === 0);
+    for (let j = 0, cell = xNew; j < CROSS_REACH && cell >= 0; j++, cell = topo.drawnBy[cell]) markStack(topo, own, cell, course, travel, group, col, size, j === 0);
   }
   // Loops still on the needles at the top edge: free heads, shaped as if the fabric went on the
   // way it came (the stitch below stands in for the missing one above), so the edge course looks
@@ -186,7 +190,10 @@ export function knitTopology(src: StitchSource): KnitTopology {
   return topo;
 }
 
-function markStack(topo: KnitTopology, cell: number, course: number, travel: number, group: number, col: number, size: number): void {
+/** Marks `cell` in the stack of the cross at `course`, unless it is already a crossing or crossed loop (`own`) and this is not its own cross's. */
+function markStack(topo: KnitTopology, own: Uint8Array, cell: number, course: number, travel: number, group: number, col: number, size: number, crossing: boolean): void {
+  if (own[cell] && !crossing) return;
+  if (crossing) own[cell] = 1;
   topo.crossCourse[cell] = course;
   topo.crossTravel[cell] = travel;
   topo.crossLayer[cell] = group;

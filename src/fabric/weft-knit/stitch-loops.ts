@@ -71,8 +71,9 @@ export interface CrossWarp {
 /**
  * The warps of the cross sizes, and what each leaves. What the warp leaves too close where the
  * groups part and the leaning loops crowd is corrected by per-loop `offsets`, one table per cross
- * size (cable-offsets.json), found by contact relaxation of lone left and right crosses and of
- * the presets using the size (scripts/relax-cable-offsets.ts): close centerline samples pushed
+ * size (cable-offsets.json), found by contact relaxation of lone left and right crosses, of
+ * the presets using the size and, for 1/1 and 2/2, of cables crossed every few rows
+ * (scripts/relax-cable-offsets.ts): close centerline samples pushed
  * apart to a little over one core diameter, the pushes pooled per table entry, a crossing loop's
  * V kept open, a stretch that adds interlacing errors undone.
  */
@@ -160,7 +161,7 @@ const SEED: StitchShape = { points: symmetricShape([0.361, -0.046, -0.92], [0.49
 
 /**
  * Relaxed corrections of the n/n crosses (index n), from scripts/relax-cable-offsets.ts (contact
- * relaxation of lone left and right crosses and the presets using the size; see CableShape.offsets).
+ * relaxation of lone left and right crosses, the presets using the size and ropes; see CableShape.offsets).
  */
 const CROSS_OFFSETS: ReadonlyArray<Float64Array | undefined> = Array.from({ length: 7 }, (_, n) => {
   const table = (cableOffsets as Record<string, number[] | undefined>)[n];

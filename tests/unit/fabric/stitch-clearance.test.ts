@@ -3,7 +3,7 @@ import { CHART_PRESETS, CHART_PRESET_NAMES, type ChartPreset } from '../../../sr
 import { clampedUniformKnots, evaluateNurbsDerivative, type NurbsCurve } from '../../../src/loops/nurbs';
 import { defaultWeftLoop } from '../../../src/fabric/weft-knit/weft-loop';
 import { STITCH_LOOP_DEFAULTS } from '../../../src/fabric/weft-knit/stitch-loops';
-import { STITCH, cableOrderErrors, clearance, crossFrame, crossings, fabric, floatErrors, interlaceErrors, loopSamples, narrowestCrossingV, widestSinkerStep, type Fabric } from './stitch-geometry';
+import { STITCH, cableOrderErrors, clearance, cableEvery, crossFrame, crossings, fabric, floatErrors, interlaceErrors, loopSamples, narrowestCrossingV, widestSinkerStep, type Fabric } from './stitch-geometry';
 
 /**
  * Yarn–yarn clearance and interlacing of every stitch chart preset (issue 4, scope 2): no
@@ -70,22 +70,27 @@ describe('stitch presets: no yarn–yarn interpenetration beyond 10% of the core
   // the wrong way.)
   it.each(lone(SIZES))('%s: every loop drawn through the right way, the front group in front', (_, rows) => interlaces(rows));
 
-  // One cable crossed again and again, `every` rows apart (cable-6's frame has 8): from 7 rows
-  // apart the stacks of two crosses (3 courses each way) do not meet and each is its lone self.
-  const cable = (n: number, every: number): readonly [string, string[]] => {
-    const rows = Array.from({ length: every - 1 }, () => `pp${'k'.repeat(2 * n)}pp`);
-    rows.splice(Math.floor(every / 2) - 1, 0, `pp${'R'.repeat(2 * n)}pp`);
-    return [`a ${n}/${n} cable crossed every ${every} rows`, rows] as const;
-  };
-  it.each(SIZES.map((n) => cable(n, 6)))('%s: every loop drawn through the right way, the front group in front', (_, rows) => interlaces(rows));
-  it.each([cable(1, 6), cable(2, 6), cable(4, 6), ...SIZES.filter((n) => n !== 2).map((n) => cable(n, 7))])('%s: centerlines ≥ 0.9·D apart', (name, rows) => clears(rows, name));
+  // One cable crossed again and again, `every` rows apart (a rope; cable-6's frame has 8): from 7
+  // rows apart the stacks of two crosses (3 courses each way) do not meet and each is its lone
+  // self; closer, a loop lies in both and belongs to the later cross, but a crossing or crossed
+  // loop keeps its own (knit-topology.ts). The 1/1 and 2/2 tables were relaxed on ropes too
+  // (scripts/relax-cable-offsets.ts ROPES=…), so their tuning holds from these intervals on:
+  const CLEARS_FROM = [0, 2, 3, 7, 6, 7, 7];
+  const INTERLACES_FROM = [0, 2, 3, 5, 5, 5, 5];
+  const EVERY = [2, 3, 4, 5, 6, 7, 8];
+  const cable = (n: number, every: number): readonly [string, string[]] => [`a ${n}/${n} cable crossed every ${every} rows`, cableEvery(n, every)] as const;
+  const ropes = (keep: (n: number, every: number) => boolean): (readonly [string, string[]])[] => SIZES.flatMap((n) => EVERY.filter((every) => keep(n, every)).map((every) => cable(n, every)));
+  it.each(ropes((n, every) => every >= CLEARS_FROM[n]))('%s: centerlines ≥ 0.9·D apart', (name, rows) => clears(rows, name));
+  it.each(ropes((n, every) => every >= INTERLACES_FROM[n]))('%s: every loop drawn through the right way, the front group in front', (_, rows) => interlaces(rows));
+  it.each(ropes((n, every) => every >= CLEARS_FROM[n] && n <= 2))('%s (crossed left): centerlines ≥ 0.9·D apart', (name, rows) => clears(rows.map((r) => r.replaceAll('R', 'L')), name));
   // KNOWN DEFECTS, issue 12 item 2, kept measuring (`it.fails` turns red the day one clears):
-  // crosses closer than that are not tuned, the tables being relaxed on lone crosses: where two
-  // stacks meet their loops crowd (measured: every 4 rows 1/1 0.81·D, 2/2 0.74·D, 3/3 to 6/6
-  // 0.01–0.03·D, and those draw 2 to 14 loops through the wrong way; 2/2 every 7 rows 0.86·D;
-  // 3/3, 5/5, 6/6 every 6 rows 0.86, 0.80, 0.55·D).
-  it.fails.each([...SIZES.map((n) => cable(n, 4)), cable(2, 7), cable(3, 6), cable(5, 6), cable(6, 6)])('%s: centerlines ≥ 0.9·D apart', (name, rows) => clears(rows, name));
-  it.fails.each([3, 4, 5, 6].map((n) => cable(n, 4)))('%s: every loop drawn through the right way, the front group in front', (_, rows) => interlaces(rows));
+  // closer than that the loops of two stacks crowd (measured: 2/2 every 2 rows 0.01·D; 3/3 every
+  // 2–5 rows 0.00–0.18·D, every 6 0.86·D; 4/4 every 2–5 0.00–0.34·D; 5/5 every 2–6 0.00–0.80·D;
+  // 6/6 every 2–6 0.01–0.55·D), and crossed every 2 rows (2/2) or 2–4 (3/3 to 6/6) loops are
+  // drawn through the wrong way. (3/3 relaxed on ropes every 6 and 7 rows too reached 0.92·D
+  // there, but its lone cross, cable-6's, then left larger holes beside the cross: not kept.)
+  it.fails.each(ropes((n, every) => every < CLEARS_FROM[n]))('%s: centerlines ≥ 0.9·D apart', (name, rows) => clears(rows, name));
+  it.fails.each(ropes((n, every) => every < INTERLACES_FROM[n]))('%s: every loop drawn through the right way, the front group in front', (_, rows) => interlaces(rows));
 
   // The look of a cross at fabric scale, measured: the course through the cross may stretch past
   // the cable's edge by at most a stitch (a sinker step of 2 wales: a hole one stitch wide, as

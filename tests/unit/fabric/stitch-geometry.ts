@@ -33,6 +33,13 @@ export function crossFrame(n: number, cross: 'R' | 'L' = 'R'): string[] {
   return rows;
 }
 
+/** One n/n cable between purl borders, crossed right every `every` rows (a rope). */
+export function cableEvery(n: number, every: number): string[] {
+  const rows = Array.from({ length: every - 1 }, () => `pp${'k'.repeat(2 * n)}pp`);
+  rows.splice(Math.floor(every / 2) - 1, 0, `pp${'R'.repeat(2 * n)}pp`);
+  return rows;
+}
+
 export function fabric(rows: readonly string[], loop: WeftLoopParams, minWales = 8, minCourses = 8): Fabric {
   const chart = parseChartRows([...rows], 'rows');
   const wales = Math.max(minWales, 2 * chart.width);
