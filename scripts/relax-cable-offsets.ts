@@ -1,6 +1,7 @@
 /**
  * Relaxes the per-loop corrections of n/n cable crosses (stitch-loops.ts CableShape.offsets,
- * stored in src/fabric/weft-knit/cable-offsets.json) by contact relaxation, the way real yarns
+ * stored in src/fabric/weft-knit/cable-offsets.json, and the rope tables CableShape.ropeOffsets,
+ * ROPE_TABLE=1 below) by contact relaxation, the way real yarns
  * push each other aside: every pass builds the training fabrics, samples every loop's NURBS
  * densely, finds the pairs of samples closer than TARGET × D (on different courses, or on one
  * course far apart along it), and moves each sample of a pair half the overlap apart (all of it
@@ -22,7 +23,7 @@
  * (cable-6's frame), the presets using that size (honeycomb 2/2, cable-6 3/3) and, with
  * ROPES=every,…, the size's cable crossed right every so many rows (stitch-geometry.ts cableEvery).
  *
- *   [FREEZE=entry,…] [CHECK=passes] [ROPES=rows,…] npx tsx scripts/relax-cable-offsets.ts <n> [passes] [target] [step] [honeycomb weight] [V rate]
+ *   [FREEZE=entry,…] [CHECK=passes] [ROPES=rows,…] [ROPE_TABLE=1] npx tsx scripts/relax-cable-offsets.ts <n> [passes] [target] [step] [honeycomb weight] [V rate]
  *
  * It continues from the stored table (a zero table for a size without one); a size with its own
  * warp (CROSS_WARPS, found by scripts/search-cable-warp.ts) is relaxed from a zero table under
@@ -55,8 +56,16 @@
  *   the shared warp (0.01, 28 loops drawn through the wrong way) the first passes already added
  *   interlacing errors, so nothing was kept there.
  * CHECK (passes between interlacing checks, 10), V_KEEP (the V under which what is kept pays a
- * penalty, 23°) and ROPES (above) may be set in the environment. (3/3 relaxed on ropes every 6
- * and 7 rows reached 0.92·D there, but cable-6's cross then left larger holes beside it: not kept.)
+ * penalty, 23°) and ROPES (above) may be set in the environment. (3/3's one table relaxed on
+ * ropes every 6 and 7 rows reached 0.92·D there, but cable-6's cross then left larger holes
+ * beside it: not kept.) Instead, with ROPE_TABLE=1 the size's rope table is relaxed
+ * (cable-rope-offsets.json: the loops of stacks that meet, KnitTopology.crossRope), on the ROPES
+ * alone, from the size's lone table; the lone crosses keep theirs. The rope tables came from:
+ * - 3/3: `ROPE_TABLE=1 CHECK=2 ROPES=5,6 … 3 60` (every 6 rows 0.86 → 0.95, every 5 0.18 → 0.95),
+ *   then `ROPE_TABLE=1 CHECK=2 ROPES=4,5,6 … 3 100` (every 4 0.02 → 0.95);
+ * - 4/4, 5/5, 6/6: `ROPE_TABLE=1 CHECK=2 ROPES=5,6 … <n> 80` (every 5 rows 0.34, 0.53, 0.04 →
+ *   0.93, 0.94, 0.93; every 6 0.91, 0.80, 0.55 → 0.93, 0.94, 0.93);
+ * all with V 26°, sinker steps ≤ 1.96 wales and no loop drawn through the wrong way.
  */
 import { readFileSync, writeFileSync } from 'node:fs';
 import { STITCH_LOOP_DEFAULTS, crossTableEntry, crossTableRow, type CrossTableRow } from '../src/fabric/weft-knit/stitch-loops';
@@ -75,17 +84,22 @@ const M = 96;
 /** a shared sinker's move is taken by P8 and P2′ only up to this weight (no blow-up where they barely matter) */
 const MIN_WEIGHT = 0.3;
 
-const FILE = 'src/fabric/weft-knit/cable-offsets.json';
+/** ROPE_TABLE=1: relax the size's rope table (CableShape.ropeOffsets: the loops of stacks that meet) on the ROPES alone, not its lone table. */
+const ROPE = process.env.ROPE_TABLE === '1';
+const FILE = ROPE ? 'src/fabric/weft-knit/cable-rope-offsets.json' : 'src/fabric/weft-knit/cable-offsets.json';
 const loop = defaultWeftLoop(1);
 const { width: w, height: h, depth: d } = loop;
 // (honeycomb counted twice unless told: its crosses meet, so its contacts weigh more than a lone cross's)
-const train = crossTrainingCharts(n, Number(process.argv[6] ?? 2)).map((chart) => chart.rows);
+const train = ROPE ? [] : crossTrainingCharts(n, Number(process.argv[6] ?? 2)).map((chart) => chart.rows);
 // ROPES=4,6: a cable of the size crossed again every 4 (and 6) rows, right, trained on too
 for (const every of (process.env.ROPES ?? '').split(',').filter((v) => v !== '').map(Number)) train.push(cableEvery(n, every));
 
 const stored = JSON.parse(readFileSync(FILE, 'utf8')) as Record<string, number[]>;
-const table = Float64Array.from(stored[n] ?? new Array<number>(6 * 2 * n * 24).fill(0));
-(STITCH_LOOP_DEFAULTS.cable.offsets as (ArrayLike<number> | undefined)[])[n] = table;
+// (a rope table without a stored one starts from the size's lone table)
+const table = Float64Array.from(stored[n] ?? (ROPE ? STITCH_LOOP_DEFAULTS.cable.offsets[n] : undefined) ?? new Array<number>(6 * 2 * n * 24).fill(0));
+((ROPE ? STITCH_LOOP_DEFAULTS.cable.ropeOffsets : STITCH_LOOP_DEFAULTS.cable.offsets) as (ArrayLike<number> | undefined)[])[n] = table;
+/** Whether the loop at `cell` takes the table relaxed here (a rope's loops take the rope table where the size has one). */
+const takesTable = (f: Fabric, cell: number): boolean => f.topo.crossHalf[cell] === n && (ROPE ? f.topo.crossRope[cell] === 1 : !(f.topo.crossRope[cell] && STITCH_LOOP_DEFAULTS.cable.ropeOffsets[n]));
 
 /** FREEZE=i,j,…: table entries (a point's x index; its y and z too) the contacts do not move (a shape fixed by hand, e.g. 1/1's cross-course sinker). */
 const frozen = new Set((process.env.FREEZE ?? '').split(',').filter((v) => v !== '').map(Number));
@@ -95,7 +109,7 @@ const basis = new Float64Array(4);
 
 /** The table entry (its x; y and z follow) of control point i (1..7) of a loop, and the mirror sign; −1 when none. */
 function entryOf(f: Fabric, cell: number, i: number): [number, number] {
-  const row = f.topo.crossHalf[cell] === n && i >= 1 && i <= 7 ? crossTableRow(f.topo, cell, Math.floor(cell / f.wales)) : null;
+  const row = takesTable(f, cell) && i >= 1 && i <= 7 ? crossTableRow(f.topo, cell, Math.floor(cell / f.wales)) : null;
   return row === null ? [-1, 0] : [crossTableEntry(row, i), row.dir];
 }
 
@@ -140,7 +154,7 @@ function narrowSteps(f: Fabric, maxMove: number): void {
 /** Every stack loop of the size that has a table row: the row and the index of its P1's x in f.points. */
 function forEachStackLoop(f: Fabric, visit: (row: CrossTableRow, a: number) => void): void {
   for (let cell = 0; cell < f.topo.stitch.length; cell++) {
-    if (f.topo.crossHalf[cell] !== n) continue;
+    if (!takesTable(f, cell)) continue;
     const c = Math.floor(cell / f.wales);
     const row = crossTableRow(f.topo, cell, c);
     if (row !== null) visit(row, 3 * (c * f.pointsPerCourse + 8 * (cell % f.wales)));

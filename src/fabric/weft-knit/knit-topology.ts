@@ -53,6 +53,11 @@ export interface KnitTopology {
   crossColumn: Int8Array;
   /** stitches per group of that cross (2 for 2/2, 3 for 3/3). */
   crossHalf: Int8Array;
+  /**
+   * 1 where the loop's cross has another cross of its cable 6 rows away or closer (a rope): their
+   * stacks meet, and the loop takes its size's rope table where there is one (stitch-loops.ts).
+   */
+  crossRope: Uint8Array;
 }
 
 /** Loops of a cable stack marked on each side of a cross (see KnitTopology.crossCourse). */
@@ -88,6 +93,7 @@ export function knitTopology(src: StitchSource): KnitTopology {
     crossLayer: new Int8Array(n),
     crossColumn: new Int8Array(n),
     crossHalf: new Int8Array(n),
+    crossRope: new Uint8Array(n),
   };
   // Crosses met on the way: [new loop, old loop, travel, layer, column, half] each.
   const crosses: number[] = [];
@@ -162,13 +168,28 @@ export function knitTopology(src: StitchSource): KnitTopology {
   // cross takes the loop, except a crossing or crossed loop of another cross (its own course or
   // the one under it): those keep their cross, or a cable crossed every 2 or 3 rows would lose its
   // crosses to the stacks of the next.
-  const own = new Uint8Array(n);
+  const stacks: Stacks = { own: new Uint8Array(n), owner: new Int32Array(n).fill(-1), rope: new Uint8Array(crosses.length / 6) };
+  const ends = new Int32Array(crosses.length / 3).fill(-1);
   for (let i = 0; i < crosses.length; i += 6) {
     const [xNew, xOld, travel, group, col, size] = crosses.slice(i, i + 6);
     const course = Math.floor(xNew / wales);
-    for (let j = 0, cell = xOld; j < CROSS_REACH && cell >= 0; j++, cell = topo.below[cell]) markStack(topo, own, cell, course, travel, group, col, size, j === 0);
-    for (let j = 0, cell = xNew; j < CROSS_REACH && cell >= 0; j++, cell = topo.drawnBy[cell]) markStack(topo, own, cell, course, travel, group, col, size, j === 0);
+    const x = i / 6;
+    let cell = xOld;
+    for (let j = 0; j < CROSS_REACH && cell >= 0; j++, cell = topo.below[cell]) markStack(topo, stacks, x, cell, course, travel, group, col, size, j === 0);
+    ends[2 * x] = cell; // the loop under the stack
+    for (let j = 0, cell = xNew; j < CROSS_REACH && cell >= 0; j++, cell = topo.drawnBy[cell]) {
+      markStack(topo, stacks, x, cell, course, travel, group, col, size, j === 0);
+      ends[2 * x + 1] = topo.drawnBy[cell]; // the loop over it
+    }
   }
+  // A stack whose next loop up or down is another cross's (stacks that touch or overlap) is a rope's.
+  for (let x = 0; x < ends.length / 2; x++) {
+    for (const end of [ends[2 * x], ends[2 * x + 1]]) {
+      const other = end >= 0 ? stacks.owner[end] : -1;
+      if (other >= 0 && other !== x) stacks.rope[x] = stacks.rope[other] = 1;
+    }
+  }
+  for (let cell = 0; cell < n; cell++) if (stacks.owner[cell] >= 0) topo.crossRope[cell] = stacks.rope[stacks.owner[cell]];
   // Loops still on the needles at the top edge: free heads, shaped as if the fabric went on the
   // way it came (the stitch below stands in for the missing one above), so the edge course looks
   // like the ones inside. Likewise the first course is shaped as if drawn through loops like the
@@ -190,10 +211,23 @@ export function knitTopology(src: StitchSource): KnitTopology {
   return topo;
 }
 
-/** Marks `cell` in the stack of the cross at `course`, unless it is already a crossing or crossed loop (`own`) and this is not its own cross's. */
-function markStack(topo: KnitTopology, own: Uint8Array, cell: number, course: number, travel: number, group: number, col: number, size: number, crossing: boolean): void {
-  if (own[cell] && !crossing) return;
-  if (crossing) own[cell] = 1;
+/** Stack marking: crossing and crossed loops (own), the cross each loop is marked with (owner), crosses of a rope. */
+interface Stacks {
+  own: Uint8Array;
+  owner: Int32Array;
+  rope: Uint8Array;
+}
+
+/**
+ * Marks `cell` in the stack of cross `x` (at `course`), unless it is already a crossing or crossed
+ * loop (`own`) and this is not its own cross's; two crosses that meet in a loop are a rope's.
+ */
+function markStack(topo: KnitTopology, stacks: Stacks, x: number, cell: number, course: number, travel: number, group: number, col: number, size: number, crossing: boolean): void {
+  const other = stacks.owner[cell];
+  if (other >= 0 && other !== x) stacks.rope[x] = stacks.rope[other] = 1;
+  if (stacks.own[cell] && !crossing) return;
+  if (crossing) stacks.own[cell] = 1;
+  stacks.owner[cell] = x;
   topo.crossCourse[cell] = course;
   topo.crossTravel[cell] = travel;
   topo.crossLayer[cell] = group;

@@ -2,6 +2,7 @@ import { SHAPE_P, type WeftLoopParams } from './weft-loop';
 import { Stitch } from './chart/stitch-chart';
 import type { KnitTopology } from './knit-topology';
 import cableOffsets from './cable-offsets.json';
+import cableRopeOffsets from './cable-rope-offsets.json';
 
 /**
  * Control points of every stitch of a course from the knit topology (§4.2–4.3 of the fuzzy-yarn
@@ -90,6 +91,12 @@ export interface CableShape extends CrossWarp {
    * (x/w, y/h, z/d), for a cross whose front group moves right (mirrored for the other way).
    */
   offsets: ReadonlyArray<ArrayLike<number> | undefined>;
+  /**
+   * The same, for the loops of a rope (a cable crossed again 6 rows away or closer, whose stacks
+   * meet: KnitTopology.crossRope), per size that has its own (cable-rope-offsets.json); the other
+   * sizes' ropes take `offsets`, which were relaxed on ropes too.
+   */
+  ropeOffsets: ReadonlyArray<ArrayLike<number> | undefined>;
 }
 
 /** The warp of an n/n cross. */
@@ -163,10 +170,14 @@ const SEED: StitchShape = { points: symmetricShape([0.361, -0.046, -0.92], [0.49
  * Relaxed corrections of the n/n crosses (index n), from scripts/relax-cable-offsets.ts (contact
  * relaxation of lone left and right crosses, the presets using the size and ropes; see CableShape.offsets).
  */
-const CROSS_OFFSETS: ReadonlyArray<Float64Array | undefined> = Array.from({ length: 7 }, (_, n) => {
-  const table = (cableOffsets as Record<string, number[] | undefined>)[n];
-  return table && Float64Array.from(table);
-});
+const tables = (file: Record<string, number[] | undefined>): ReadonlyArray<Float64Array | undefined> =>
+  Array.from({ length: 7 }, (_, n) => {
+    const table = file[n];
+    return table && Float64Array.from(table);
+  });
+const CROSS_OFFSETS = tables(cableOffsets);
+/** Rope tables (CableShape.ropeOffsets), from scripts/relax-cable-offsets.ts with ROPE_TABLE=1. */
+const ROPE_OFFSETS = tables(cableRopeOffsets);
 
 /**
  * The sizes with a warp of their own, searched with scripts/search-cable-warp.ts (on lone left and
@@ -197,6 +208,7 @@ export const STITCH_LOOP_DEFAULTS: StitchLoopOptions = {
     sizes: CROSS_WARPS,
     loop: symmetricShape([0.409, 0.078, -1.394], [0.436, 0.543, 1.694], [-0.077, 1.615, 0.19], [1.844, -2.022]),
     offsets: CROSS_OFFSETS,
+    ropeOffsets: ROPE_OFFSETS,
   },
   tuck: symmetricShape([0.357, 0.042, -1.732], [0.438, 0.12, 2.226], [-0.169, 1.932, -1.525], [1.665, -3.844]),
   float: { depth: 0.979, purlDepth: 2.056, rise: 0.128, held: symmetricShape([0.401, -0.072, -1.043], [0.424, 0.098, 1.557], [-0.056, 1.641, 0.016], [1.851, -1.292]), legRise: 0 },
@@ -294,7 +306,8 @@ function writeLoop(out: Float64Array, o: number, topo: KnitTopology, cell: numbe
     const step = (column & 1 ? 0.5 : -0.5) * warp.stagger * d;
     const u0 = (topo.crossColumn[cell] - topo.crossHalf[cell] / 2) * w - xk; // a point's x across its group, less its own x
     warpCable(out, o0, P, s, cross * h, loop, topo.crossTravel[cell] * w, c >= cross ? topo.crossTravel[cell] * w : 0, topo.crossLayer[cell] * d, step, u0, warp, options.cable);
-    const table = options.cable.offsets[topo.crossHalf[cell]];
+    const half = topo.crossHalf[cell];
+    const table = (topo.crossRope[cell] ? options.cable.ropeOffsets[half] : undefined) ?? options.cable.offsets[half];
     const row = crossTableRow(topo, cell, c);
     if (table !== undefined && row !== null) {
       // (P1 is settled with the neighbour afterwards: its entry is not used.)

@@ -73,24 +73,24 @@ describe('stitch presets: no yarn–yarn interpenetration beyond 10% of the core
   // One cable crossed again and again, `every` rows apart (a rope; cable-6's frame has 8): from 7
   // rows apart the stacks of two crosses (3 courses each way) do not meet and each is its lone
   // self; closer, a loop lies in both and belongs to the later cross, but a crossing or crossed
-  // loop keeps its own (knit-topology.ts). The 1/1 and 2/2 tables were relaxed on ropes too
-  // (scripts/relax-cable-offsets.ts ROPES=…), so their tuning holds from these intervals on:
-  const CLEARS_FROM = [0, 2, 3, 7, 6, 7, 7];
-  const INTERLACES_FROM = [0, 2, 3, 5, 5, 5, 5];
+  // loop keeps its own (knit-topology.ts). The 1/1 and 2/2 tables were relaxed on ropes too, and
+  // 3/3 to 6/6 have rope tables of their own for stacks that meet (scripts/relax-cable-offsets.ts
+  // ROPES=…, ROPE_TABLE=1), so the tuning holds from these intervals on:
+  const TUNED_FROM = [0, 2, 3, 4, 5, 5, 5];
   const EVERY = [2, 3, 4, 5, 6, 7, 8];
-  const cable = (n: number, every: number): readonly [string, string[]] => [`a ${n}/${n} cable crossed every ${every} rows`, cableEvery(n, every)] as const;
-  const ropes = (keep: (n: number, every: number) => boolean): (readonly [string, string[]])[] => SIZES.flatMap((n) => EVERY.filter((every) => keep(n, every)).map((every) => cable(n, every)));
-  it.each(ropes((n, every) => every >= CLEARS_FROM[n]))('%s: centerlines ≥ 0.9·D apart', (name, rows) => clears(rows, name));
-  it.each(ropes((n, every) => every >= INTERLACES_FROM[n]))('%s: every loop drawn through the right way, the front group in front', (_, rows) => interlaces(rows));
-  it.each(ropes((n, every) => every >= CLEARS_FROM[n] && n <= 2))('%s (crossed left): centerlines ≥ 0.9·D apart', (name, rows) => clears(rows.map((r) => r.replaceAll('R', 'L')), name));
+  const cable = (n: number, every: number, cross: 'R' | 'L' = 'R'): readonly [string, string[]] =>
+    [`a ${n}/${n} cable crossed ${cross === 'R' ? 'right' : 'left'} every ${every} rows`, cableEvery(n, every).map((r) => r.replaceAll('R', cross))] as const;
+  const ropes = (tuned: boolean, cross: 'R' | 'L' = 'R'): (readonly [string, string[]])[] =>
+    SIZES.flatMap((n) => EVERY.filter((every) => (every >= TUNED_FROM[n]) === tuned).map((every) => cable(n, every, cross)));
+  const tunedRopes = [...ropes(true), ...ropes(true, 'L')];
+  it.each(tunedRopes)('%s: centerlines ≥ 0.9·D apart', (name, rows) => clears(rows, name));
+  it.each(tunedRopes)('%s: every loop drawn through the right way, the front group in front', (_, rows) => interlaces(rows));
   // KNOWN DEFECTS, issue 12 item 2, kept measuring (`it.fails` turns red the day one clears):
-  // closer than that the loops of two stacks crowd (measured: 2/2 every 2 rows 0.01·D; 3/3 every
-  // 2–5 rows 0.00–0.18·D, every 6 0.86·D; 4/4 every 2–5 0.00–0.34·D; 5/5 every 2–6 0.00–0.80·D;
-  // 6/6 every 2–6 0.01–0.55·D), and crossed every 2 rows (2/2) or 2–4 (3/3 to 6/6) loops are
-  // drawn through the wrong way. (3/3 relaxed on ropes every 6 and 7 rows too reached 0.92·D
-  // there, but its lone cross, cable-6's, then left larger holes beside the cross: not kept.)
-  it.fails.each(ropes((n, every) => every < CLEARS_FROM[n]))('%s: centerlines ≥ 0.9·D apart', (name, rows) => clears(rows, name));
-  it.fails.each(ropes((n, every) => every < INTERLACES_FROM[n]))('%s: every loop drawn through the right way, the front group in front', (_, rows) => interlaces(rows));
+  // closer than that the loops of two stacks crowd and loops are drawn through the wrong way
+  // (measured: 2/2 every 2 rows 0.01·D; 3/3 every 2–3 rows, 4/4 to 6/6 every 2–4 rows 0.00–0.08·D).
+  // The common ropes cross n/n every 2n rows or so.
+  it.fails.each(ropes(false))('%s: centerlines ≥ 0.9·D apart', (name, rows) => clears(rows, name));
+  it.fails.each(ropes(false))('%s: every loop drawn through the right way, the front group in front', (_, rows) => interlaces(rows));
 
   // The look of a cross at fabric scale, measured: the course through the cross may stretch past
   // the cable's edge by at most a stitch (a sinker step of 2 wales: a hole one stitch wide, as
@@ -107,8 +107,8 @@ describe('stitch presets: no yarn–yarn interpenetration beyond 10% of the core
   };
   const honeycomb = ['honeycomb', CHART_PRESETS.honeycomb] as const;
   const cable6 = ['cable-6', CHART_PRESETS['cable-6']] as const;
-  it.each([...lone(SIZES), honeycomb, cable6])('%s: no hole beside the cross wider than a stitch', (_, rows) => holes(rows));
-  it.each([...lone(SIZES), honeycomb, cable6])('%s: the crossing loops keep their V', (_, rows) => keepsV(rows));
+  it.each([...lone(SIZES), honeycomb, cable6, ...tunedRopes])('%s: no hole beside the cross wider than a stitch', (_, rows) => holes(rows));
+  it.each([...lone(SIZES), honeycomb, cable6, ...tunedRopes])('%s: the crossing loops keep their V', (_, rows) => keepsV(rows));
   it('jersey has no hole, and the measures see a sheared cross', () => {
     const f = fabric(['k'], defaultWeftLoop(1));
     expect(widestSinkerStep(f, 4).step).toBeCloseTo(1, 6);
