@@ -59,8 +59,9 @@
  * penalty, 23°) and ROPES (above) may be set in the environment. (3/3's one table relaxed on
  * ropes every 6 and 7 rows reached 0.92·D there, but cable-6's cross then left larger holes
  * beside it: not kept.) Instead, with ROPE_TABLE=1 the size's rope table is relaxed
- * (cable-rope-offsets.json: the loops of stacks that meet, KnitTopology.crossRope), on the ROPES
- * alone, from the size's lone table; the lone crosses keep theirs. The rope tables came from:
+ * (cable-rope-offsets.json, as its difference from the lone table to 0.001: the loops of stacks
+ * that meet, KnitTopology.crossRope), on the ROPES alone, from the size's lone table; the lone
+ * crosses keep theirs. The rope tables came from:
  * - 3/3: `ROPE_TABLE=1 CHECK=2 ROPES=5,6 … 3 60` (every 6 rows 0.86 → 0.95, every 5 0.18 → 0.95),
  *   then `ROPE_TABLE=1 CHECK=2 ROPES=4,5,6 … 3 100` (every 4 0.02 → 0.95);
  * - 4/4, 5/5, 6/6: `ROPE_TABLE=1 CHECK=2 ROPES=5,6 … <n> 80` (every 5 rows 0.34, 0.53, 0.04 →
@@ -68,7 +69,7 @@
  * all with V 26°, sinker steps ≤ 1.96 wales and no loop drawn through the wrong way.
  */
 import { readFileSync, writeFileSync } from 'node:fs';
-import { STITCH_LOOP_DEFAULTS, crossTableEntry, crossTableRow, type CrossTableRow } from '../src/fabric/weft-knit/stitch-loops';
+import { STITCH_LOOP_DEFAULTS, crossTableEntry, crossTableRow, ropeTable, type CrossTableRow } from '../src/fabric/weft-knit/stitch-loops';
 import { defaultWeftLoop } from '../src/fabric/weft-knit/weft-loop';
 import { basisFunctions, clampedUniformKnots, findSpanIn } from '../src/loops/nurbs';
 import { cableEvery, crossMeasures, crossTrainingCharts, fabric, legOpening, type Fabric } from '../tests/unit/fabric/stitch-geometry';
@@ -95,8 +96,9 @@ const train = ROPE ? [] : crossTrainingCharts(n, Number(process.argv[6] ?? 2)).m
 for (const every of (process.env.ROPES ?? '').split(',').filter((v) => v !== '').map(Number)) train.push(cableEvery(n, every));
 
 const stored = JSON.parse(readFileSync(FILE, 'utf8')) as Record<string, number[]>;
-// (a rope table without a stored one starts from the size's lone table)
-const table = Float64Array.from(stored[n] ?? (ROPE ? STITCH_LOOP_DEFAULTS.cable.offsets[n] : undefined) ?? new Array<number>(6 * 2 * n * 24).fill(0));
+// (a rope table is stored as its difference from the size's lone table, and without a stored one starts from it)
+const lone = STITCH_LOOP_DEFAULTS.cable.offsets[n];
+const table = ROPE ? ropeTable(lone, stored[n] ?? new Array<number>(6 * 2 * n * 24).fill(0)) : Float64Array.from(stored[n] ?? new Array<number>(6 * 2 * n * 24).fill(0));
 ((ROPE ? STITCH_LOOP_DEFAULTS.cable.ropeOffsets : STITCH_LOOP_DEFAULTS.cable.offsets) as (ArrayLike<number> | undefined)[])[n] = table;
 /** Whether the loop at `cell` takes the table relaxed here (a rope's loops take the rope table where the size has one). */
 const takesTable = (f: Fabric, cell: number): boolean => f.topo.crossHalf[cell] === n && (ROPE ? f.topo.crossRope[cell] === 1 : !(f.topo.crossRope[cell] && STITCH_LOOP_DEFAULTS.cable.ropeOffsets[n]));
@@ -277,7 +279,7 @@ function collect(f: Fabric, grad: Float64Array, hits: Float64Array): void {
 function save(): void {
   // Read again: another size may have been relaxed (and written) meanwhile.
   const stored = JSON.parse(readFileSync(FILE, 'utf8')) as Record<string, number[]>;
-  stored[n] = Array.from(table, (v) => Math.round(v * 1e4) / 1e4);
+  stored[n] = ROPE ? Array.from(table, (v, i) => Math.round((v - (lone?.[i] ?? 0)) * 1e3) / 1e3 + 0) : Array.from(table, (v) => Math.round(v * 1e4) / 1e4);
   const sizes = Object.keys(stored).sort((a, b) => Number(a) - Number(b));
   const rows = (v: number[]): string => Array.from({ length: v.length / 24 }, (_, r) => '    ' + v.slice(24 * r, 24 * r + 24).join(', ')).join(',\n');
   writeFileSync(FILE, `{\n${sizes.map((s) => `  "${s}": [\n${rows(stored[s])}\n  ]`).join(',\n')}\n}\n`);

@@ -13,7 +13,7 @@ import { formatChain, parseChain } from '../fabric/warp-knit/chain-notation';
 import { formatThreading, parseThreading } from '../fabric/warp-knit/threading';
 import { MAX_DRAW } from '../fabric/warp-knit/warp-knit-spec';
 import { TextDraft } from './text-draft-editor';
-import { YARN_LETTERS } from './yarn-list-editor';
+import { YARN_LETTERS } from './yarn-letters';
 
 /** "Add bar" stops here: the parser's MAX_BARS (fabric/warp-knit/warp-knit-spec.ts). */
 export const PANEL_MAX_BARS = 8;

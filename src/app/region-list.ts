@@ -11,7 +11,7 @@ import type { YarnSpec } from '../fabric/spec-types';
 import { appearanceById } from '../image/appearance-registry';
 import { CUSTOM_WEAVE, addWeaveOption, fillWeaveOptions, presetOfRows } from './weave-picker';
 import type { WeaveDocument, WovenDocument } from './woven-document';
-import { YARN_LETTERS } from './yarn-list-editor';
+import { YARN_LETTERS } from './yarn-letters';
 
 interface Region {
   symbol: string;

@@ -15,7 +15,7 @@ import type { CommonSpec, WarpKnitSpec } from '../fabric/spec-types';
 import { WARP_KNIT_PRESETS, WARP_KNIT_PRESET_NAMES, type WarpKnitPreset, type WarpPreset, type WarpPresetBar } from '../fabric/warp-knit/presets';
 import { REGISTERED_APPEARANCES } from '../image/appearance-registry';
 import { BarEditor, canonicalChain, canonicalThreading, type BarValues } from './bar-editor';
-import { YARN_LETTERS } from './yarn-list-editor';
+import { YARN_LETTERS } from './yarn-letters';
 
 /** the preset select's value for bars that are not one of the presets. */
 export const CUSTOM_BARS = 'custom';

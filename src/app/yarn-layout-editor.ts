@@ -14,7 +14,7 @@
 import type { WeftKnitSpec, YarnBlocks } from '../fabric/spec-types';
 import { chartRows } from './chart-editor';
 import { TextDraft } from './text-draft-editor';
-import { YARN_LETTERS } from './yarn-list-editor';
+import { YARN_LETTERS } from './yarn-letters';
 
 export type YarnLayout = 'in-turn' | 'stripes' | 'blocks';
 

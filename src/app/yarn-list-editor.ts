@@ -11,12 +11,11 @@
  * the first yarn's slider while the two are equal.
  */
 import type { CommonSpec, YarnModel, YarnSpec } from '../fabric/spec-types';
+import { YARN_LETTERS } from './yarn-letters';
 
 /** What the list reads and writes of a spec (any family). */
 type WithYarns = Pick<CommonSpec, 'yarns'>;
 
-/** Yarn names by position: the letter of yarn i (up to the spec's 16 yarns). */
-export const YARN_LETTERS = 'abcdefghijklmnop';
 /** "Add yarn" stops here (a spec may bring more; they are shown and kept). */
 export const PANEL_MAX_YARNS = 4;
 

@@ -5,7 +5,7 @@
  * c, …). A token that is not a letter, with or without a count, is passed on as written, so the
  * spec parser names it ("warp.yarns[2] "z?" is not a yarn id; …").
  */
-import { YARN_LETTERS } from './yarn-list-editor';
+import { YARN_LETTERS } from './yarn-letters';
 
 /** One thread's yarn: a place in the yarn list, or a token as typed that is not a letter. */
 export type OrderItem = number | string;

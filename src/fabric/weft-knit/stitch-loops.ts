@@ -176,8 +176,17 @@ const tables = (file: Record<string, number[] | undefined>): ReadonlyArray<Float
     return table && Float64Array.from(table);
   });
 const CROSS_OFFSETS = tables(cableOffsets);
-/** Rope tables (CableShape.ropeOffsets), from scripts/relax-cable-offsets.ts with ROPE_TABLE=1. */
-const ROPE_OFFSETS = tables(cableRopeOffsets);
+/**
+ * Rope tables (CableShape.ropeOffsets), from scripts/relax-cable-offsets.ts with ROPE_TABLE=1,
+ * stored as their difference from the size's lone table to 0.001 (a few µm of a loop: the
+ * embed's download budget has no room for a second table of full numbers).
+ */
+const ROPE_OFFSETS = tables(cableRopeOffsets).map((diff, n) => diff && ropeTable(CROSS_OFFSETS[n], diff));
+
+/** A rope table from its size's lone table and the difference stored (cable-rope-offsets.json). */
+export function ropeTable(lone: ArrayLike<number> | undefined, diff: ArrayLike<number>): Float64Array {
+  return Float64Array.from(diff, (d, i) => (lone?.[i] ?? 0) + d);
+}
 
 /**
  * The sizes with a warp of their own, searched with scripts/search-cable-warp.ts (on lone left and
