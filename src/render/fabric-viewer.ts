@@ -56,8 +56,8 @@ export class FabricViewer {
   private readonly backdrop = new Backdrop();
   private frameRequested = 0;
   private renderSpec: RenderSpec | null = null;
-  /** what the lights were last fitted to (applyLighting), kept to fit the shadow map again when the view's scale changes. */
-  private lit: { render: RenderSpec; bounds: BuiltFabric['bounds']; frame: ViewFrame; receiver: BackdropPlane | null } | null = null;
+  /** the fitted view's frame and the backdrop the lights were last fitted with (applyLighting), kept to fit the shadow map again when the view's scale changes. */
+  private lit: { frame: ViewFrame; receiver: BackdropPlane | null } | null = null;
   private readonly resizeObserver: ResizeObserver | null = null;
   /** the user turned, panned or zoomed the camera since the view was last fitted: a resize keeps their camera. */
   private moved = false;
@@ -221,7 +221,7 @@ export class FabricViewer {
     this.setMoved(false);
     const vsm = render.lighting === 'vsm';
     const receiver = this.backdrop.place(fabric.bounds, render.view, vsm);
-    this.lit = { render, bounds: fabric.bounds, frame: fitted.frame, receiver };
+    this.lit = { frame: fitted.frame, receiver };
     this.applyLit();
     const type = shadowMapTypeFor(render.lighting);
     if (this.renderer.shadowMap.type !== type) {
@@ -261,8 +261,9 @@ export class FabricViewer {
   }
 
   private applyLit(): void {
-    const lit = this.lit;
-    if (lit) applyLighting(this.rig, lit.render.lighting, lit.bounds, lit.frame, lit.receiver, this.pixelsPerMm());
+    const { lit, renderSpec } = this;
+    const fabric = this.fabricScene.current;
+    if (lit && renderSpec && fabric) applyLighting(this.rig, renderSpec.lighting, fabric.bounds, lit.frame, lit.receiver, this.pixelsPerMm());
   }
 
   /**
