@@ -69,10 +69,12 @@
  * all with V 26°, sinker steps ≤ 1.96 wales and no loop drawn through the wrong way.
  */
 import { readFileSync, writeFileSync } from 'node:fs';
-import { STITCH_LOOP_DEFAULTS, crossTableEntry, crossTableRow, ropeTable, type CrossTableRow } from '../src/fabric/weft-knit/stitch-loops';
+import '../src/fabric/weft-knit/cable-table-data';
+import { ropeTable } from '../src/fabric/weft-knit/cable-tables';
+import { STITCH_LOOP_DEFAULTS, crossTableEntry, crossTableOf, crossTableRow, type CrossTableRow } from '../src/fabric/weft-knit/stitch-loops';
 import { defaultWeftLoop } from '../src/fabric/weft-knit/weft-loop';
 import { basisFunctions, clampedUniformKnots, findSpanIn } from '../src/loops/nurbs';
-import { cableEvery, crossMeasures, crossTrainingCharts, fabric, legOpening, type Fabric } from '../tests/unit/fabric/stitch-geometry';
+import { cableEvery, crossLattice, crossMeasures, crossTrainingCharts, fabric, legOpening, type Fabric } from '../tests/unit/fabric/stitch-geometry';
 
 const n = Number(process.argv[2] ?? 3);
 const passes = Number(process.argv[3] ?? 300);
@@ -85,23 +87,31 @@ const M = 96;
 /** a shared sinker's move is taken by P8 and P2′ only up to this weight (no blow-up where they barely matter) */
 const MIN_WEIGHT = 0.3;
 
-/** ROPE_TABLE=1: relax the size's rope table (CableShape.ropeOffsets: the loops of stacks that meet) on the ROPES alone, not its lone table. */
-const ROPE = process.env.ROPE_TABLE === '1';
-const FILE = ROPE ? 'src/fabric/weft-knit/cable-rope-offsets.json' : 'src/fabric/weft-knit/cable-offsets.json';
+/**
+ * ROPE_TABLE=1: relax the size's rope table (CableShape.ropeOffsets: the loops of stacks that meet)
+ * on the ROPES alone, not its lone table; LATTICE_TABLE=1 its lattice table (latticeOffsets: the
+ * loops of a cross with a cross beside it) on the LATTICES alone.
+ */
+const CONTEXT = process.env.LATTICE_TABLE === '1' ? 'lattice' : process.env.ROPE_TABLE === '1' ? 'rope' : 'lone';
+const ROPE = CONTEXT !== 'lone';
+const FILE = { lone: 'src/fabric/weft-knit/cable-offsets.json', rope: 'src/fabric/weft-knit/cable-rope-offsets.json', lattice: 'src/fabric/weft-knit/cable-lattice-offsets.json' }[CONTEXT];
 const loop = defaultWeftLoop(1);
 const { width: w, height: h, depth: d } = loop;
 // (honeycomb counted twice unless told: its crosses meet, so its contacts weigh more than a lone cross's)
 const train = ROPE ? [] : crossTrainingCharts(n, Number(process.argv[6] ?? 2)).map((chart) => chart.rows);
 // ROPES=4,6: a cable of the size crossed again every 4 (and 6) rows, right, trained on too
-for (const every of (process.env.ROPES ?? '').split(',').filter((v) => v !== '').map(Number)) train.push(cableEvery(n, every));
+if (CONTEXT !== 'lattice') for (const every of (process.env.ROPES ?? '').split(',').filter((v) => v !== '').map(Number)) train.push(cableEvery(n, every));
+// LATTICES=8,10: the size's crosses side by side (stitch-geometry.ts crossLattice), crossed every 8 (and 10) rows
+if (CONTEXT !== 'rope') for (const every of (process.env.LATTICES ?? '').split(',').filter((v) => v !== '').map(Number)) train.push(crossLattice(n, every));
 
 const stored = JSON.parse(readFileSync(FILE, 'utf8')) as Record<string, number[]>;
-// (a rope table is stored as its difference from the size's lone table, and without a stored one starts from it)
+// (a rope or lattice table is stored as its difference from the size's lone table, and without a stored one starts from it)
 const lone = STITCH_LOOP_DEFAULTS.cable.offsets[n];
 const table = ROPE ? ropeTable(lone, stored[n] ?? new Array<number>(6 * 2 * n * 24).fill(0)) : Float64Array.from(stored[n] ?? new Array<number>(6 * 2 * n * 24).fill(0));
-((ROPE ? STITCH_LOOP_DEFAULTS.cable.ropeOffsets : STITCH_LOOP_DEFAULTS.cable.offsets) as (ArrayLike<number> | undefined)[])[n] = table;
-/** Whether the loop at `cell` takes the table relaxed here (a rope's loops take the rope table where the size has one). */
-const takesTable = (f: Fabric, cell: number): boolean => f.topo.crossHalf[cell] === n && (ROPE ? f.topo.crossRope[cell] === 1 : !(f.topo.crossRope[cell] && STITCH_LOOP_DEFAULTS.cable.ropeOffsets[n]));
+const cable = STITCH_LOOP_DEFAULTS.cable;
+({ lone: cable.offsets, rope: cable.ropeOffsets, lattice: cable.latticeOffsets }[CONTEXT] as (ArrayLike<number> | undefined)[])[n] = table;
+/** Whether the loop at `cell` takes the table relaxed here (crossTableOf: a lattice's loops take the lattice table, a rope's the rope table, where the size has one). */
+const takesTable = (f: Fabric, cell: number): boolean => f.topo.crossHalf[cell] === n && crossTableOf(cable, f.topo, cell, n) === table;
 
 /** FREEZE=i,j,…: table entries (a point's x index; its y and z too) the contacts do not move (a shape fixed by hand, e.g. 1/1's cross-course sinker). */
 const frozen = new Set((process.env.FREEZE ?? '').split(',').filter((v) => v !== '').map(Number));
@@ -125,7 +135,7 @@ function measure(): Measure {
   let step = 0;
   for (const rows of train) {
     const m = crossMeasures(fabric(rows, loop, 8, 8), w);
-    if (m.clearance < min) [min, where] = [m.clearance, `${rows[3]}: ${m.where}`];
+    if (m.clearance < min) [min, where] = [m.clearance, `${rows.find((r) => /[LR]/.test(r))} of ${rows.length} rows: ${m.where}`];
     errors += m.errors;
     v = Math.min(v, m.v);
     step = Math.max(step, m.step);
@@ -245,6 +255,22 @@ function collect(f: Fabric, grad: Float64Array, hits: Float64Array): void {
       hits[e / 3]++;
     });
   };
+  // Crosses side by side are mirror images across the wale line between them, so a loop that
+  // reaches past that line meets its mirror there whatever its depth: the loops of a lattice's
+  // cross are kept within its wales, half a TARGET from each line (pairs of samples cannot see
+  // this: past the line, the pair's push drives them further over).
+  if (CONTEXT === 'lattice') {
+    const span = 2 * n * w;
+    for (let s = 0; s < N; s++) {
+      const c = Math.floor(s / (W * M));
+      const k = Math.floor(s / M) % W;
+      if (!takesTable(f, c * W + k) || !movable(s)) continue;
+      const left = Math.floor((k * w) / span) * span;
+      const x = pos[3 * s];
+      const over = Math.max(0, left + TARGET / 2 - x) - Math.max(0, x - (left + span - TARGET / 2));
+      if (over !== 0) push(s, over, 0, 0);
+    }
+  }
   const cell = TARGET * 1.2;
   const grid = new Map<string, number[]>();
   const key = (s: number, a = 0, b = 0, g = 0): string => `${Math.floor(pos[3 * s] / cell) + a},${Math.floor(pos[3 * s + 1] / cell) + b},${Math.floor(pos[3 * s + 2] / cell) + g}`;

@@ -5,6 +5,7 @@
  * view up to 4096 px wide (tiled where the GPU draws less). Each answers a file, or throws one
  * sentence (a fabric over an export's limit).
  */
+import '../fabric/weft-knit/cable-table-data'; // exports build the CPU mesh here, cables included (a chunk loaded on demand)
 import { centerlineCsvChunks } from '../fabric/centerline-csv';
 import { MAX_DUMP_POINTS, centerlineDumpPoints, dumpCenterlines } from '../fabric/centerline-dump';
 import { ExportLimitError, glbBytes, glbVertices } from '../fabric/glb-export';

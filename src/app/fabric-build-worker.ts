@@ -6,6 +6,7 @@
  * transferred; retired fabrics come back (`recycle`) and their storage joins this worker's
  * typed-array pool, so repeated big builds reuse memory instead of faulting in fresh pages.
  */
+import '../fabric/weft-knit/cable-table-data'; // the worker builds every spec it is sent: the cross tables with it
 import { buildFabric } from '../image/registered-build';
 import type { YarnSpec } from '../fabric/spec-types';
 import { adoptBuffers } from '../yarn/typed-array-pool';

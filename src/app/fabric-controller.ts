@@ -21,6 +21,7 @@
  * load() whose first frame was already drawn when it was superseded still resolves.
  */
 import { buildFabric } from '../image/registered-build';
+import { cableTablesInstalled, loadCableTables, needsCableTables } from '../fabric/weft-knit/cable-tables';
 import type { BuiltFabric } from '../fabric/built-fabric';
 import { appearanceById, isKnownAppearance, REGISTERED_APPEARANCES } from '../image/appearance-registry';
 import { parseSpec } from '../fabric/spec';
@@ -144,6 +145,11 @@ export class FabricController {
       this.runInWorker(spec, gen, true).catch(() => undefined);
       return false;
     }
+    if (this.awaitsCableTables(spec)) {
+      // the first cross: its tables load first (cable-tables.ts), then it builds
+      this.load(input).catch(() => undefined);
+      return false;
+    }
     this.cancelBuild();
     try {
       this.applySync(spec, true);
@@ -183,7 +189,23 @@ export class FabricController {
     // superseded worker build stops now, not a frame later.
     const spec = this.parse(input);
     if (this.inWorker(spec)) return this.runInWorker(spec, gen, live);
+    if (this.awaitsCableTables(spec)) {
+      this.cancelBuild();
+      try {
+        await loadCableTables();
+      } catch (error) {
+        this.check(gen);
+        // (a browser keeps a failed import failed until the page reloads)
+        throw this.fail(new Error(`The cable crossings' shapes could not be loaded (${error instanceof Error ? error.message : String(error)}); check the connection and reload the page.`));
+      }
+      this.check(gen);
+    }
     return this.runHere(spec, gen, live);
+  }
+
+  /** A build here (not in the worker, which has them) of a chart with a cross, before the cross tables are in. */
+  private awaitsCableTables(spec: FabricSpec): boolean {
+    return !cableTablesInstalled() && needsCableTables(spec);
   }
 
   private async runHere(spec: FabricSpec, gen: number, live: boolean): Promise<FabricStats> {

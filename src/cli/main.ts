@@ -1,3 +1,4 @@
+import '../fabric/weft-knit/cable-table-data'; // a Node entry: the cross tables in at once (cable-tables.ts)
 import { once } from 'node:events';
 import { open, readdir, stat, writeFile } from 'node:fs/promises';
 import { basename, dirname, join } from 'node:path';

@@ -58,7 +58,16 @@ export interface KnitTopology {
    * stacks meet, and the loop takes its size's rope table where there is one (stitch-loops.ts).
    */
   crossRope: Uint8Array;
+  /**
+   * 1 where the loop's cross has another cross beside it in its course (a lattice, as honeycomb):
+   * its outer loops meet that cross's instead of a knit or purl border, and the loop takes its
+   * size's lattice table where there is one (stitch-loops.ts).
+   */
+  crossLattice: Uint8Array;
 }
+
+/** Numbers kept per crossing loop met: new loop, old loop, travel, layer, column, half, beside. */
+const CROSS_FIELDS = 7;
 
 /** Loops of a cable stack marked on each side of a cross (see KnitTopology.crossCourse). */
 export const CROSS_REACH = 3;
@@ -94,8 +103,9 @@ export function knitTopology(src: StitchSource): KnitTopology {
     crossColumn: new Int8Array(n),
     crossHalf: new Int8Array(n),
     crossRope: new Uint8Array(n),
+    crossLattice: new Uint8Array(n),
   };
-  // Crosses met on the way: [new loop, old loop, travel, layer, column, half] each.
+  // Crosses met on the way: [new loop, old loop, travel, layer, column, half, beside] each.
   const crosses: number[] = [];
   // held[w]: cells (course·wales + wale) of loops on needle w, waiting to be knocked over.
   let held: number[][] = Array.from({ length: wales }, () => []);
@@ -103,11 +113,14 @@ export function knitTopology(src: StitchSource): KnitTopology {
   const layer = new Int8Array(wales);
   const column = new Int8Array(wales);
   const half = new Int8Array(wales);
+  const beside = new Uint8Array(wales);
   for (let c = 0; c < courses; c++) {
     // Cable rows: the new loop at needle w is drawn through the loops from needle source[w].
     for (let w = 0; w < wales; w++) source[w] = w;
     layer.fill(0);
-    for (const cross of src.cablesAt(c)) {
+    beside.fill(0);
+    const cables = src.cablesAt(c);
+    for (const cross of cables) {
       const a = cross.column;
       const h = cross.half;
       for (let i = 0; i < h; i++) {
@@ -122,6 +135,9 @@ export function knitTopology(src: StitchSource): KnitTopology {
         layer[a + h + i] = cross.direction;
         layer[a + i] = -cross.direction as -1 | 1;
       }
+      // a cross whose neighbour wale is another cross's (a lattice)
+      const right = a + 2 * h;
+      if (cables.some((o) => o !== cross && (o.column === right || o.column + 2 * o.half === a))) beside.fill(1, a, right);
     }
     const next: number[][] = held.map((_, w) => held[source[w]]);
     for (let w = 0; w < wales; w++) {
@@ -139,7 +155,7 @@ export function knitTopology(src: StitchSource): KnitTopology {
           // The crossing is shared: the old head moves half-way toward the new loop, the new neck half-way back.
           topo.headShift[old] = -shift / 2;
           topo.headLayer[old] = layer[w];
-          if (shift !== 0) crosses.push(cell, old, -shift, layer[w], column[w], half[w]);
+          if (shift !== 0) crosses.push(cell, old, -shift, layer[w], column[w], half[w], beside[w]);
         }
         const first = next[w][0];
         if (first !== undefined) {
@@ -168,12 +184,14 @@ export function knitTopology(src: StitchSource): KnitTopology {
   // cross takes the loop, except a crossing or crossed loop of another cross (its own course or
   // the one under it): those keep their cross, or a cable crossed every 2 or 3 rows would lose its
   // crosses to the stacks of the next.
-  const stacks: Stacks = { own: new Uint8Array(n), owner: new Int32Array(n).fill(-1), rope: new Uint8Array(crosses.length / 6) };
-  const ends = new Int32Array(crosses.length / 3).fill(-1);
-  for (let i = 0; i < crosses.length; i += 6) {
-    const [xNew, xOld, travel, group, col, size] = crosses.slice(i, i + 6);
+  const stacks: Stacks = { own: new Uint8Array(n), owner: new Int32Array(n).fill(-1), rope: new Uint8Array(crosses.length / CROSS_FIELDS) };
+  const ends = new Int32Array((2 * crosses.length) / CROSS_FIELDS).fill(-1);
+  const lattice = new Uint8Array(crosses.length / CROSS_FIELDS);
+  for (let i = 0; i < crosses.length; i += CROSS_FIELDS) {
+    const [xNew, xOld, travel, group, col, size, besideCross] = crosses.slice(i, i + CROSS_FIELDS);
     const course = Math.floor(xNew / wales);
-    const x = i / 6;
+    const x = i / CROSS_FIELDS;
+    lattice[x] = besideCross;
     let cell = xOld;
     for (let j = 0; j < CROSS_REACH && cell >= 0; j++, cell = topo.below[cell]) markStack(topo, stacks, x, cell, course, travel, group, col, size, j === 0);
     ends[2 * x] = cell; // the loop under the stack
@@ -189,7 +207,12 @@ export function knitTopology(src: StitchSource): KnitTopology {
       if (other >= 0 && other !== x) stacks.rope[x] = stacks.rope[other] = 1;
     }
   }
-  for (let cell = 0; cell < n; cell++) if (stacks.owner[cell] >= 0) topo.crossRope[cell] = stacks.rope[stacks.owner[cell]];
+  for (let cell = 0; cell < n; cell++) {
+    const owner = stacks.owner[cell];
+    if (owner < 0) continue;
+    topo.crossRope[cell] = stacks.rope[owner];
+    topo.crossLattice[cell] = lattice[owner];
+  }
   // Loops still on the needles at the top edge: free heads, shaped as if the fabric went on the
   // way it came (the stitch below stands in for the missing one above), so the edge course looks
   // like the ones inside. Likewise the first course is shaped as if drawn through loops like the

@@ -1,8 +1,7 @@
 import { SHAPE_P, type WeftLoopParams } from './weft-loop';
 import { Stitch } from './chart/stitch-chart';
 import type { KnitTopology } from './knit-topology';
-import cableOffsets from './cable-offsets.json';
-import cableRopeOffsets from './cable-rope-offsets.json';
+import { CROSS_OFFSETS, LATTICE_OFFSETS, ROPE_OFFSETS, cableTablesInstalled } from './cable-tables';
 
 /**
  * Control points of every stitch of a course from the knit topology (§4.2–4.3 of the fuzzy-yarn
@@ -97,6 +96,17 @@ export interface CableShape extends CrossWarp {
    * sizes' ropes take `offsets`, which were relaxed on ropes too.
    */
   ropeOffsets: ReadonlyArray<ArrayLike<number> | undefined>;
+  /**
+   * The same, for the loops of a cross with another cross beside it (a lattice:
+   * KnitTopology.crossLattice), per size that has its own (cable-lattice-offsets.json); they
+   * take it before a rope table. 2/2's lattice is honeycomb, on which its `offsets` were relaxed.
+   */
+  latticeOffsets: ReadonlyArray<ArrayLike<number> | undefined>;
+}
+
+/** The table of corrections the loop at `cell` (in a cable stack of `half` stitches a group) takes, if any. */
+export function crossTableOf(cable: CableShape, topo: Pick<KnitTopology, 'crossLattice' | 'crossRope'>, cell: number, half: number): ArrayLike<number> | undefined {
+  return (topo.crossLattice[cell] ? cable.latticeOffsets[half] : undefined) ?? (topo.crossRope[cell] ? cable.ropeOffsets[half] : undefined) ?? cable.offsets[half];
 }
 
 /** The warp of an n/n cross. */
@@ -161,33 +171,6 @@ const RIB_UNDER_PURL: StitchShape = { points: symmetricShape([0.456, -0.014, -0.
 const RIB_OVER_PURL: StitchShape = { points: symmetricShape([0.326, 0.323, -1.793], [0.521, 0.221, 2.722], [-0.082, 1.18, 1.182], [1.663, -0.106]), ribLayer: 0.022 };
 const SEED: StitchShape = { points: symmetricShape([0.361, -0.046, -0.92], [0.496, 0.454, 2.211], [-0.079, 1.127, -3.513], [1.767, 4.27]), ribLayer: 0.146 };
 
-
-
-
-
-
-/**
- * Relaxed corrections of the n/n crosses (index n), from scripts/relax-cable-offsets.ts (contact
- * relaxation of lone left and right crosses, the presets using the size and ropes; see CableShape.offsets).
- */
-const tables = (file: Record<string, number[] | undefined>): ReadonlyArray<Float64Array | undefined> =>
-  Array.from({ length: 7 }, (_, n) => {
-    const table = file[n];
-    return table && Float64Array.from(table);
-  });
-const CROSS_OFFSETS = tables(cableOffsets);
-/**
- * Rope tables (CableShape.ropeOffsets), from scripts/relax-cable-offsets.ts with ROPE_TABLE=1,
- * stored as their difference from the size's lone table to 0.001 (a few µm of a loop: the
- * embed's download budget has no room for a second table of full numbers).
- */
-const ROPE_OFFSETS = tables(cableRopeOffsets).map((diff, n) => diff && ropeTable(CROSS_OFFSETS[n], diff));
-
-/** A rope table from its size's lone table and the difference stored (cable-rope-offsets.json). */
-export function ropeTable(lone: ArrayLike<number> | undefined, diff: ArrayLike<number>): Float64Array {
-  return Float64Array.from(diff, (d, i) => (lone?.[i] ?? 0) + d);
-}
-
 /**
  * The sizes with a warp of their own, searched with scripts/search-cable-warp.ts (on lone left and
  * right crosses and the presets using the size: legs that open ≥ 25°, or 23° for 4/4 and 5/5, and
@@ -218,6 +201,7 @@ export const STITCH_LOOP_DEFAULTS: StitchLoopOptions = {
     loop: symmetricShape([0.409, 0.078, -1.394], [0.436, 0.543, 1.694], [-0.077, 1.615, 0.19], [1.844, -2.022]),
     offsets: CROSS_OFFSETS,
     ropeOffsets: ROPE_OFFSETS,
+    latticeOffsets: LATTICE_OFFSETS,
   },
   tuck: symmetricShape([0.357, 0.042, -1.732], [0.438, 0.12, 2.226], [-0.169, 1.932, -1.525], [1.665, -3.844]),
   float: { depth: 0.979, purlDepth: 2.056, rise: 0.128, held: symmetricShape([0.401, -0.072, -1.043], [0.424, 0.098, 1.557], [-0.056, 1.641, 0.016], [1.851, -1.292]), legRise: 0 },
@@ -316,7 +300,8 @@ function writeLoop(out: Float64Array, o: number, topo: KnitTopology, cell: numbe
     const u0 = (topo.crossColumn[cell] - topo.crossHalf[cell] / 2) * w - xk; // a point's x across its group, less its own x
     warpCable(out, o0, P, s, cross * h, loop, topo.crossTravel[cell] * w, c >= cross ? topo.crossTravel[cell] * w : 0, topo.crossLayer[cell] * d, step, u0, warp, options.cable);
     const half = topo.crossHalf[cell];
-    const table = (topo.crossRope[cell] ? options.cable.ropeOffsets[half] : undefined) ?? options.cable.offsets[half];
+    if (!cableTablesInstalled()) throw new Error('the cable tables are not loaded (cable-tables.ts): import cable-table-data.ts or await loadCableTables() before building a cross.');
+    const table = crossTableOf(options.cable, topo, cell, half);
     const row = crossTableRow(topo, cell, c);
     if (table !== undefined && row !== null) {
       // (P1 is settled with the neighbour afterwards: its entry is not used.)

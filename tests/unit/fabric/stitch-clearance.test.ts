@@ -3,7 +3,7 @@ import { CHART_PRESETS, CHART_PRESET_NAMES, type ChartPreset } from '../../../sr
 import { clampedUniformKnots, evaluateNurbsDerivative, type NurbsCurve } from '../../../src/loops/nurbs';
 import { defaultWeftLoop } from '../../../src/fabric/weft-knit/weft-loop';
 import { STITCH_LOOP_DEFAULTS } from '../../../src/fabric/weft-knit/stitch-loops';
-import { STITCH, cableOrderErrors, clearance, cableEvery, crossFrame, crossings, fabric, floatErrors, interlaceErrors, loopSamples, narrowestCrossingV, widestSinkerStep, type Fabric } from './stitch-geometry';
+import { STITCH, cableOrderErrors, clearance, cableEvery, crossFrame, crossLattice, crossings, fabric, floatErrors, interlaceErrors, loopSamples, narrowestCrossingV, widestSinkerStep, type Fabric } from './stitch-geometry';
 
 /**
  * Yarn–yarn clearance and interlacing of every stitch chart preset (issue 4, scope 2): no
@@ -92,6 +92,23 @@ describe('stitch presets: no yarn–yarn interpenetration beyond 10% of the core
   it.fails.each(ropes(false))('%s: centerlines ≥ 0.9·D apart', (name, rows) => clears(rows, name));
   it.fails.each(ropes(false))('%s: every loop drawn through the right way, the front group in front', (_, rows) => interlaces(rows));
 
+  // Crosses side by side (lattices: a left and a right cross that touch, crossed again half a
+  // repeat over; honeycomb is 2/2's, every 4 rows): the outer loops of two crosses meet, not a
+  // purl border. 2/2's table was relaxed on honeycomb; 3/3 has a lattice table of its own
+  // (KnitTopology.crossLattice, scripts/relax-cable-offsets.ts LATTICE_TABLE=1), tuned crossed
+  // every 6 rows or more (its stacks then meet as a rope's every 6; every 4 they crowd).
+  const lattice = (n: number, every: number): readonly [string, string[]] => [`a ${n}/${n} lattice crossed every ${every} rows`, crossLattice(n, every)] as const;
+  const tunedLattices = [...[4, 6, 8, 12].map((every) => lattice(2, every)), ...[6, 8, 12].map((every) => lattice(3, every))];
+  it.each(tunedLattices)('%s: centerlines ≥ 0.9·D apart', (name, rows) => clears(rows, name));
+  it.each(tunedLattices)('%s: every loop drawn through the right way, the front group in front', (_, rows) => interlaces(rows));
+  // KNOWN DEFECTS, issue 12 item 2 (measured with the lone tables, `it.fails` until one clears):
+  // the outer loops of neighbouring 1/1 and 4/4 to 6/6 crosses meet on the line between the two
+  // crosses (0.00·D at every interval tried; 5/5 and 6/6 also draw loops through the wrong way),
+  // and relaxing a lattice table for them from the lone one adds loops drawn through the wrong way
+  // before they part. 3/3 crossed every 4 rows crowds as its ropes do.
+  const untunedLattices = [lattice(1, 4), lattice(1, 8), lattice(3, 4), lattice(4, 8), lattice(5, 10), lattice(6, 12)];
+  it.fails.each(untunedLattices)('%s: centerlines ≥ 0.9·D apart', (name, rows) => clears(rows, name));
+
   // The look of a cross at fabric scale, measured: the course through the cross may stretch past
   // the cable's edge by at most a stitch (a sinker step of 2 wales: a hole one stitch wide, as
   // beside the crosses of the real swatch in ../shared/references/), and a crossing loop keeps
@@ -107,8 +124,9 @@ describe('stitch presets: no yarn–yarn interpenetration beyond 10% of the core
   };
   const honeycomb = ['honeycomb', CHART_PRESETS.honeycomb] as const;
   const cable6 = ['cable-6', CHART_PRESETS['cable-6']] as const;
-  it.each([...lone(SIZES), honeycomb, cable6, ...tunedRopes])('%s: no hole beside the cross wider than a stitch', (_, rows) => holes(rows));
-  it.each([...lone(SIZES), honeycomb, cable6, ...tunedRopes])('%s: the crossing loops keep their V', (_, rows) => keepsV(rows));
+  const tuned = [...lone(SIZES), honeycomb, cable6, ...tunedRopes, ...tunedLattices];
+  it.each(tuned)('%s: no hole beside the cross wider than a stitch', (_, rows) => holes(rows));
+  it.each(tuned)('%s: the crossing loops keep their V', (_, rows) => keepsV(rows));
   it('jersey has no hole, and the measures see a sheared cross', () => {
     const f = fabric(['k'], defaultWeftLoop(1));
     expect(widestSinkerStep(f, 4).step).toBeCloseTo(1, 6);

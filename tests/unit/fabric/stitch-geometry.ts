@@ -3,6 +3,7 @@
  * scripts/relax-cable-offsets.ts: centerline clearance (segment to segment), the interlacing of
  * every loop with the loop it is drawn through, the cable groups' front/back order, floats.
  */
+import '../../../src/fabric/weft-knit/cable-table-data';
 import { CHART_PRESETS } from '../../../src/fabric/weft-knit/chart/chart-presets';
 import { parseChartRows } from '../../../src/fabric/weft-knit/chart/stitch-chart';
 import { tiledChart } from '../../../src/fabric/weft-knit/chart/tiled-chart';
@@ -37,6 +38,19 @@ export function crossFrame(n: number, cross: 'R' | 'L' = 'R'): string[] {
 export function cableEvery(n: number, every: number): string[] {
   const rows = Array.from({ length: every - 1 }, () => `pp${'k'.repeat(2 * n)}pp`);
   rows.splice(Math.floor(every / 2) - 1, 0, `pp${'R'.repeat(2 * n)}pp`);
+  return rows;
+}
+
+/**
+ * n/n crosses side by side (a lattice; honeycomb is 2/2's, crossed every 4 rows): a left and a
+ * right cross that touch, crossed again `every` rows later half a repeat over, so each group of 2n
+ * wales is crossed left and right in turn and meets a cross beside it, not a purl border.
+ */
+export function crossLattice(n: number, every: number): string[] {
+  const plain = 'k'.repeat(4 * n);
+  const [left, right] = ['L'.repeat(2 * n), 'R'.repeat(2 * n)];
+  const rows: string[] = [];
+  for (const cross of [left + right, right + left]) rows.push(...Array.from({ length: every - 1 }, () => plain), cross);
   return rows;
 }
 
