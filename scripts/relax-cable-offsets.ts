@@ -67,6 +67,23 @@
  * - 4/4, 5/5, 6/6: `ROPE_TABLE=1 CHECK=2 ROPES=5,6 … <n> 80` (every 5 rows 0.34, 0.53, 0.04 →
  *   0.93, 0.94, 0.93; every 6 0.91, 0.80, 0.55 → 0.93, 0.94, 0.93);
  * all with V 26°, sinker steps ≤ 1.96 wales and no loop drawn through the wrong way.
+ * With LATTICE_TABLE=1 the size's lattice table is relaxed likewise (cable-lattice-offsets.json:
+ * the loops of a cross with a cross beside it, KnitTopology.crossLattice), on the LATTICES
+ * (stitch-geometry.ts crossLattice) alone. Two crosses side by side are mirror images across the
+ * wale line between them, so every sample of a lattice loop past half a TARGET from its cross's
+ * edge lines is also pushed back inside (pairs of samples cannot part a loop from its mirror once
+ * it is past the line). Every lattice table starts from its size's lone table (0.00–0.02·D, the
+ * loops of the lone tables reach past the line; 5/5 and 6/6 also drew 6 and 16 loops through the
+ * wrong way). They came from `LATTICE_TABLE=1 CHECK=2 LATTICES=… npx tsx
+ * scripts/relax-cable-offsets.ts <n> <passes>` with:
+ * - 1/1: `4,8 … 1 60` then `2,3,4,8 … 1 60` (every 2 to 12 rows ≥ 0.96);
+ * - 2/2: `3,4,6,8 … 2 60` (every 3 rows 0.63 → 0.96, honeycomb 0.91 → 0.96);
+ * - 3/3: `6,8 … 3 80` before the edge lines (0.00 → 0.94), then `4,6,8 … 3 60` (every 4 rows
+ *   0.02 → 0.94, every 6 to 12 0.96);
+ * - 4/4: `8 … 4 40` then `6,8 … 4 40` (every 6 to 12 rows 0.96);
+ * - 5/5: `10 … 5 60` (every 8 to 14 rows 0.92);
+ * - 6/6: `12 … 6 60` then `12 … 6 80` (every 8 to 16 rows 0.92);
+ * V 26°, sinker steps ≤ 1.96 wales, no loop drawn through the wrong way.
  */
 import { readFileSync, writeFileSync } from 'node:fs';
 import '../src/fabric/weft-knit/cable-table-data';

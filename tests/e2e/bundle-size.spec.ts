@@ -21,7 +21,7 @@ test('embed.html loads at most 250 KB of gzipped JavaScript before its first fra
   expect(measureEntry(DIST, 'index.html').jsGzipBytes).toBeGreaterThan(embed.jsGzipBytes);
 });
 
-// The cross tables (~20 KB gzipped) are one of those later loads: fetched the first time a spec
+// The cross tables (~27 KB gzipped) are one of those later loads: fetched the first time a spec
 // has a cable cross, before it is built, and never for a fabric without one.
 test('the embed fetches the cable tables only for a chart with a cross, once', async ({ page }) => {
   const fetched: string[] = [];

@@ -2,7 +2,7 @@ import { chartOf } from './chart/chart-spec';
 
 /**
  * The relaxed corrections of the n/n crosses (stitch-loops.ts CableShape.offsets, ropeOffsets,
- * latticeOffsets; index n), from scripts/relax-cable-offsets.ts. They are data, ~20 KB
+ * latticeOffsets; index n), from scripts/relax-cable-offsets.ts. They are data, ~27 KB
  * gzipped, and only a chart with a cable needs them, so they load apart from the code
  * (cable-table-data.ts): Node entries (the CLI, the bench, scripts, the tests' setup) and the
  * build worker import that module, the page loads it when a spec has a cross (loadCableTables),

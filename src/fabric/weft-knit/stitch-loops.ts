@@ -99,7 +99,8 @@ export interface CableShape extends CrossWarp {
   /**
    * The same, for the loops of a cross with another cross beside it (a lattice:
    * KnitTopology.crossLattice), per size that has its own (cable-lattice-offsets.json); they
-   * take it before a rope table. 2/2's lattice is honeycomb, on which its `offsets` were relaxed.
+   * take it before a rope table. Relaxed with each cross held within its wales: neighbours are
+   * mirror images across the wale line between them, so a loop past it meets its mirror.
    */
   latticeOffsets: ReadonlyArray<ArrayLike<number> | undefined>;
 }

@@ -93,20 +93,21 @@ describe('stitch presets: no yarn–yarn interpenetration beyond 10% of the core
   it.fails.each(ropes(false))('%s: every loop drawn through the right way, the front group in front', (_, rows) => interlaces(rows));
 
   // Crosses side by side (lattices: a left and a right cross that touch, crossed again half a
-  // repeat over; honeycomb is 2/2's, every 4 rows): the outer loops of two crosses meet, not a
-  // purl border. 2/2's table was relaxed on honeycomb; 3/3 has a lattice table of its own
-  // (KnitTopology.crossLattice, scripts/relax-cable-offsets.ts LATTICE_TABLE=1), tuned crossed
-  // every 6 rows or more (its stacks then meet as a rope's every 6; every 4 they crowd).
+  // repeat over; honeycomb is 2/2's, every 4 rows): the outer loops of two crosses are mirror
+  // images across the wale line between them, so a loop reaching past it meets its mirror
+  // there, whatever its depth (the lone tables reach past: 0.00–0.02·D). The loops of a cross
+  // with a cross beside it take a lattice table (KnitTopology.crossLattice), relaxed with each
+  // cross held within its wales (scripts/relax-cable-offsets.ts LATTICE_TABLE=1), tuned from:
+  const LATTICE_FROM = [0, 3, 3, 4, 6, 8, 8];
   const lattice = (n: number, every: number): readonly [string, string[]] => [`a ${n}/${n} lattice crossed every ${every} rows`, crossLattice(n, every)] as const;
-  const tunedLattices = [...[4, 6, 8, 12].map((every) => lattice(2, every)), ...[6, 8, 12].map((every) => lattice(3, every))];
+  const tunedLattices = SIZES.flatMap((n) => [LATTICE_FROM[n], LATTICE_FROM[n] + 4].map((every) => lattice(n, every)));
+  tunedLattices.push(lattice(1, 2)); // 1/1 every 2 rows too (a closer 1/1 lattice, crossed on every right-side row)
   it.each(tunedLattices)('%s: centerlines ≥ 0.9·D apart', (name, rows) => clears(rows, name));
   it.each(tunedLattices)('%s: every loop drawn through the right way, the front group in front', (_, rows) => interlaces(rows));
-  // KNOWN DEFECTS, issue 12 item 2 (measured with the lone tables, `it.fails` until one clears):
-  // the outer loops of neighbouring 1/1 and 4/4 to 6/6 crosses meet on the line between the two
-  // crosses (0.00·D at every interval tried; 5/5 and 6/6 also draw loops through the wrong way),
-  // and relaxing a lattice table for them from the lone one adds loops drawn through the wrong way
-  // before they part. 3/3 crossed every 4 rows crowds as its ropes do.
-  const untunedLattices = [lattice(1, 4), lattice(1, 8), lattice(3, 4), lattice(4, 8), lattice(5, 10), lattice(6, 12)];
+  // KNOWN DEFECTS, issue 12 item 2 (`it.fails` until one clears): closer, the stacks crowd as a
+  // rope's do (measured: 2/2 every 2 rows 0.07·D with loops drawn through the wrong way, 5/5
+  // every 6 rows 0.57·D).
+  const untunedLattices = [lattice(2, 2), lattice(5, 6), lattice(6, 6)];
   it.fails.each(untunedLattices)('%s: centerlines ≥ 0.9·D apart', (name, rows) => clears(rows, name));
 
   // The look of a cross at fabric scale, measured: the course through the cross may stretch past
