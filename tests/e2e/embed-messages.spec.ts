@@ -180,12 +180,13 @@ test('URL parameters: a base64url spec with its view, lighting and background; a
   // (and with controls the same drag does)
   frame = await shopPage(page, shop.origin, `?spec=${spec}`);
   await drag();
-  await expect.poll(() => frame.evaluate(() => document.getElementById('view-reset')!.hidden)).toBe(false);
+  await expect.poll(() => frame.evaluate(() => document.getElementById('view-reset')!.hidden), { timeout: 30_000 }).toBe(false);
 
   // autorotate: the camera turns on its own, frame after frame
   frame = await shopPage(page, shop.origin, `?spec=${spec}&autorotate`);
   const frames = await frame.evaluate(() => window.yarnlab!.renderInfo().frames);
-  await expect.poll(() => frame.evaluate(() => window.yarnlab!.renderInfo().frames)).toBeGreaterThan(frames + 3);
+  // (a frame of software GL on a loaded machine can take a second or more: the poll waits for frames, not for a time)
+  await expect.poll(() => frame.evaluate(() => window.yarnlab!.renderInfo().frames), { timeout: 30_000 }).toBeGreaterThan(frames + 3);
 
   // a parameter it cannot read is said over the fabric, which is fine: data-state is ready
   frame = await shopPage(page, shop.origin, `?spec=${spec}&view=top&lighting=ambient`);
