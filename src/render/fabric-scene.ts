@@ -210,12 +210,13 @@ export class FabricScene {
     mesh.receiveShadow = true;
     this.group.add(mesh);
     if (fuzz) {
-      // the opaque pass casts the whole yarn's shadow (hashed fuzz included)
+      // The opaque pass casts the whole yarn's shadow (hashed fuzz included). A VSM map draws the
+      // meshes that only receive shadows too (three.js), so the fuzz pass is drawn into it as
+      // well: with the same hashed materials (the same texels again), not three's own depth
+      // material, which would cut the fuzz at its alpha test and cast it near solid.
       fuzz.name = `${mesh.name}:fuzz`;
-      if (set.fuzzShadow) {
-        fuzz.customDepthMaterial = set.fuzzShadow.depth;
-        fuzz.customDistanceMaterial = set.fuzzShadow.distance;
-      }
+      fuzz.customDepthMaterial = set.depth;
+      fuzz.customDistanceMaterial = set.distance;
       fuzz.castShadow = false;
       fuzz.receiveShadow = true;
       this.group.add(fuzz);
@@ -344,10 +345,10 @@ export class FabricScene {
       mesh.material = set.material;
       mesh.customDepthMaterial = set.depth;
       mesh.customDistanceMaterial = set.distance;
-      if (fuzz && set.fuzz) fuzz.material = set.fuzz;
-      if (fuzz && set.fuzzShadow) {
-        fuzz.customDepthMaterial = set.fuzzShadow.depth;
-        fuzz.customDistanceMaterial = set.fuzzShadow.distance;
+      if (fuzz && set.fuzz) {
+        fuzz.material = set.fuzz;
+        fuzz.customDepthMaterial = set.depth;
+        fuzz.customDistanceMaterial = set.distance;
       }
     }
   }

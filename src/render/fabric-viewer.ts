@@ -14,6 +14,7 @@ import { drawnTriangles } from './swept-geometry';
 import { FabricScene } from './fabric-scene';
 import type { AppearanceResolver, FabricGeometryInfo, YarnLook } from './fabric-scene';
 import { applyLighting, createLightRig, shadowMapSizeFor, shadowMapTypeFor } from './lights';
+import { SHADOW_TEXTURE_LOD_BIAS } from './yarn-material';
 import type { BackdropPlane } from './backdrop';
 import type { ViewFrame } from './views';
 import type { LightRig } from './lights';
@@ -263,7 +264,9 @@ export class FabricViewer {
   private applyLit(): void {
     const { lit, renderSpec } = this;
     const fabric = this.fabricScene.current;
-    if (lit && renderSpec && fabric) applyLighting(this.rig, renderSpec.lighting, fabric.bounds, lit.frame, lit.receiver, this.pixelsPerMm());
+    if (!lit || !renderSpec || !fabric) return;
+    applyLighting(this.rig, renderSpec.lighting, fabric.bounds, lit.frame, lit.receiver, this.pixelsPerMm());
+    SHADOW_TEXTURE_LOD_BIAS.value = this.rig.shadowTextureLodBias;
   }
 
   /**

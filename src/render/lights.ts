@@ -62,6 +62,13 @@ export interface LightRig {
   key: DirectionalLight;
   /** the fabric's extent across the key light's shadow camera, mm (0 while it casts no shadow). */
   shadowExtentMm: number;
+  /**
+   * log2 of the map's size over the size it would have at full detail (shadowMapSizeFor without the
+   * screen's cap): 0, or −1 for a map half as fine. A texture the shadow pass samples is read that
+   * much finer than the map's own texels would ask, so what casts shadow does not change with the
+   * map's resolution (yarn-material.ts hashed shadows).
+   */
+  shadowTextureLodBias: number;
 }
 
 export function createLightRig(): LightRig {
@@ -71,7 +78,7 @@ export function createLightRig(): LightRig {
   const key = new DirectionalLight(0xffffff, 1);
   key.name = 'key';
   group.add(ambient, key, key.target);
-  return { group, ambient, key, shadowExtentMm: 0 };
+  return { group, ambient, key, shadowExtentMm: 0, shadowTextureLodBias: 0 };
 }
 
 export function shadowMapTypeFor(preset: LightingPreset): ShadowMapType {
@@ -114,6 +121,7 @@ export function applyLighting(
   key.updateMatrixWorld();
   key.target.updateMatrixWorld();
   rig.shadowExtentMm = key.castShadow ? fitShadowCamera(key, min, max, receiver, pixelsPerMm, options) : 0;
+  rig.shadowTextureLodBias = key.castShadow ? Math.log2(key.shadow.mapSize.x / shadowMapSizeFor(rig.shadowExtentMm, Infinity, options)) : 0;
 }
 
 /** Orthographic shadow frustum around the eight corners of the bounds, in light space; returns the bounds' extent across it. */

@@ -9,7 +9,7 @@ import type { Box3, BufferGeometry } from 'three';
 import type { GpuSweep } from '../yarn/gpu-sweep';
 import { addGpuSweep, type SweepUniforms } from './sweep-shader';
 import { disposeSweepUniforms, sweepUniforms, sweptGeometries } from './swept-geometry';
-import { disposeYarnMaterial, plainShadowMaterials, type YarnMaterialSet } from './yarn-material';
+import { disposeYarnMaterial, type YarnMaterialSet } from './yarn-material';
 
 interface Swept {
   uniforms: SweepUniforms;
@@ -40,8 +40,7 @@ export class SweptYarns {
   materials(gpu: GpuSweep, make: () => YarnMaterialSet): YarnMaterialSet {
     const set = make();
     const { uniforms } = this.entry(gpu);
-    if (set.fuzz) set.fuzzShadow = plainShadowMaterials();
-    for (const m of [set.material, set.fuzz, set.depth, set.distance, set.fuzzShadow?.depth, set.fuzzShadow?.distance]) if (m) addGpuSweep(m, uniforms);
+    for (const m of [set.material, set.fuzz, set.depth, set.distance]) if (m) addGpuSweep(m, uniforms);
     this.sets.push(set);
     return set;
   }

@@ -73,22 +73,10 @@ export interface YarnMaterialSet {
   material: Material;
   /** soft mode, fuzzy models: the blended fuzz pass, drawn with the same geometry; else null. */
   fuzz: Material | null;
-  /** depth material for directional/spot shadow maps, with the same alpha cut-out. */
+  /** depth material for directional/spot shadow maps, with the same alpha cut-out (soft mode: hashed; the fuzz pass casts with it too). */
   depth: MeshDepthMaterial;
   /** distance material for point-light shadows, with the same alpha cut-out. */
   distance: MeshDistanceMaterial;
-  /**
-   * GPU-swept yarns only: the fuzz pass's own shadow materials. A VSM shadow map draws the
-   * meshes that only receive shadows too (three.js), so the fuzz pass is drawn into it as well,
-   * with three's plain depth material (alpha map and test copied from the fuzz material); a
-   * swept yarn needs that material patched to place its vertices.
-   */
-  fuzzShadow?: { depth: MeshDepthMaterial; distance: MeshDistanceMaterial };
-}
-
-/** The shadow materials three.js draws a mesh with when it has none of its own (WebGLShadowMap). */
-export function plainShadowMaterials(): { depth: MeshDepthMaterial; distance: MeshDistanceMaterial } {
-  return { depth: new MeshDepthMaterial({ depthPacking: RGBADepthPacking }), distance: new MeshDistanceMaterial() };
 }
 
 export function sideForModel(model: YarnModel): Side {
@@ -244,8 +232,30 @@ function hashedShadowMaterials(t: YarnTextures, side: Side, gain: number): { dep
   const depth = new MeshDepthMaterial({ depthPacking: RGBADepthPacking, alphaMap: t.opacity, alphaTest: 0.01, side });
   const distance = new MeshDistanceMaterial({ alphaMap: t.opacity, alphaTest: 0.01, side });
   const hash = 'float shadowHash = fract( 52.9829189 * fract( dot( floor( gl_FragCoord.xy ), vec2( 0.06711056, 0.00583715 ) ) ) );\n';
-  for (const m of [depth, distance]) patchAlphaTest(m, 'yarn-shadow-hashed', { shadowGain: gain }, hash + 'if ( diffuseColor.a * shadowGain <= shadowHash ) discard;');
+  for (const m of [depth, distance]) {
+    patchAlphaTest(m, 'yarn-shadow-hashed', { shadowGain: gain }, hash + 'if ( diffuseColor.a * shadowGain <= shadowHash ) discard;');
+    readOpacityAtFullDetail(m);
+  }
   return { depth, distance };
+}
+
+/**
+ * The shadow pass's texture LOD bias (LightRig.shadowTextureLodBias), shared by every hashed
+ * shadow material of the page (one viewer a page: the embed and the designer each have one).
+ * The gain above lifts the opacity read from the mip level of a shadow texel's footprint; a
+ * coarser map reads a coarser level, whose hairs and gaps are already averaged, and
+ * min(1, gain · mean) ≥ mean of min(1, gain · α): its fuzz shadow would come out denser. Read at
+ * the level the full-detail map would read, each texel casts with the same probability at any
+ * map size, and the blur (kept in mm) averages them to the same density.
+ */
+export const SHADOW_TEXTURE_LOD_BIAS = { value: 0 };
+
+function readOpacityAtFullDetail(material: Material): void {
+  addShaderPatch(material, 'yarn-shadow-lod', (shader) => {
+    shader.uniforms.shadowTextureLodBias = SHADOW_TEXTURE_LOD_BIAS;
+    const fs = replaceInShader(shader.fragmentShader, '#include <common>', '#include <common>\nuniform float shadowTextureLodBias;');
+    shader.fragmentShader = replaceInShader(fs, '#include <alphamap_fragment>', '#ifdef USE_ALPHAMAP\n\tdiffuseColor.a *= texture2D( alphaMap, vAlphaMapUv, shadowTextureLodBias ).g;\n#endif');
+  });
 }
 
 /**
@@ -265,6 +275,4 @@ export function disposeYarnMaterial(set: YarnMaterialSet): void {
   set.fuzz?.dispose();
   set.depth.dispose();
   set.distance.dispose();
-  set.fuzzShadow?.depth.dispose();
-  set.fuzzShadow?.distance.dispose();
 }

@@ -361,6 +361,10 @@ describe('FabricScene, soft fuzz', () => {
     expect(plain.castShadow).toBe(true);
     expect(fuzz[0].castShadow).toBe(false);
     expect(fuzz[0].receiveShadow).toBe(true);
+    // (a VSM map draws receivers too: the fuzz pass with the same hashed materials, not three's
+    // own depth material, which would cut the fuzz at its alpha test and cast it near solid)
+    expect(fuzz[0].customDepthMaterial).toBe(plain.customDepthMaterial);
+    expect(fuzz[0].customDistanceMaterial).toBe(plain.customDistanceMaterial);
     expect(scene.geometryInfo().fuzzMeshes).toBe(1);
     scene.dispose();
     expect(scene.group.children).toHaveLength(0);
@@ -405,7 +409,13 @@ describe('FabricScene, soft fuzz', () => {
     );
     expect(patchedShaders(set.material).fragment).toMatch(/diffuseColor\.a \* coverageGain < opaqueCut \) discard;\s*diffuseColor\.a = 1\.0;/);
     expect(patchedShaders(set.fuzz!).fragment).toMatch(/diffuseColor\.a >= opaqueCut \|\| diffuseColor\.a < fuzzFloor \) discard;/);
-    for (const m of [set.depth, set.distance]) expect(patchedShaders(m).fragment).toMatch(/diffuseColor\.a \* shadowGain <= shadowHash \) discard;/);
+    for (const m of [set.depth, set.distance]) {
+      const { fragment } = patchedShaders(m);
+      expect(fragment).toMatch(/diffuseColor\.a \* shadowGain <= shadowHash \) discard;/);
+      // the opacity read at the full-detail map's mip level, whatever the map's size (lights.ts shadowTextureLodBias)
+      expect(fragment).toContain('diffuseColor.a *= texture2D( alphaMap, vAlphaMapUv, shadowTextureLodBias ).g;');
+      expect(fragment).not.toContain('texture2D( alphaMap, vAlphaMapUv ).g');
+    }
     // a tube has no fuzz band: one cut-out pass even in soft mode.
     const tube = createYarnMaterial({ textures: createYarnTextures(appearance('builtin:test')), model: 'tube', color: '#ffffff', meanColor: [0.5, 0.5, 0.5], coreRatio: 0.6, unlit: false });
     expect(tube.fuzz).toBeNull();

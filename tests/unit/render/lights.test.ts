@@ -43,6 +43,11 @@ describe('applyLighting', () => {
     const texelsPerMm = (rig: typeof sharp) => rig.key.shadow.mapSize.x / rig.shadowExtentMm;
     expect(sharp.key.shadow.radius).toBeCloseTo(LIGHTING_DEFAULTS.shadowPenumbraMm * texelsPerMm(sharp), 9);
     expect(coarse.key.shadow.radius).toBe(1.5);
+    // textures the shadow pass reads are read at the full-detail map's mip level: two levels finer for a map a quarter as fine
+    expect(sharp.shadowTextureLodBias).toBe(0);
+    expect(coarse.shadowTextureLodBias).toBe(-2);
+    applyLighting(coarse, 'vsm', bounds(50), front, null, 8);
+    expect([coarse.key.shadow.mapSize.x, coarse.shadowTextureLodBias]).toEqual([1024, -1]);
   });
 
   it('says no shadow extent where the preset casts no shadow', () => {
@@ -50,6 +55,7 @@ describe('applyLighting', () => {
     applyLighting(rig, 'vsm', bounds(50), front);
     applyLighting(rig, 'directional', bounds(50), front);
     expect(rig.shadowExtentMm).toBe(0);
+    expect(rig.shadowTextureLodBias).toBe(0);
     expect(rig.key.castShadow).toBe(false);
   });
 });
