@@ -114,13 +114,17 @@ export function knitTopology(src: StitchSource): KnitTopology {
   const column = new Int8Array(wales);
   const half = new Int8Array(wales);
   const beside = new Uint8Array(wales);
+  const crossAt = new Int32Array(wales);
   for (let c = 0; c < courses; c++) {
     // Cable rows: the new loop at needle w is drawn through the loops from needle source[w].
     for (let w = 0; w < wales; w++) source[w] = w;
     layer.fill(0);
     beside.fill(0);
     const cables = src.cablesAt(c);
-    for (const cross of cables) {
+    // (crossAt: 1 + the index of the cross each wale of this course is in, 0 for none)
+    crossAt.fill(0);
+    cables.forEach((x, i) => crossAt.fill(i + 1, x.column, x.column + 2 * x.half));
+    for (const [i, cross] of cables.entries()) {
       const a = cross.column;
       const h = cross.half;
       for (let i = 0; i < h; i++) {
@@ -137,7 +141,8 @@ export function knitTopology(src: StitchSource): KnitTopology {
       }
       // a cross whose neighbour wale is another cross's (a lattice)
       const right = a + 2 * h;
-      if (cables.some((o) => o !== cross && (o.column === right || o.column + 2 * o.half === a))) beside.fill(1, a, right);
+      const other = (w: number): boolean => w >= 0 && w < wales && crossAt[w] !== 0 && crossAt[w] !== i + 1;
+      if (other(a - 1) || other(right)) beside.fill(1, a, right);
     }
     const next: number[][] = held.map((_, w) => held[source[w]]);
     for (let w = 0; w < wales; w++) {
