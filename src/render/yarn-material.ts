@@ -240,7 +240,7 @@ function hashedShadowMaterials(t: YarnTextures, side: Side, gain: number): { dep
 }
 
 /**
- * The shadow pass's texture LOD bias (LightRig.shadowTextureLodBias), shared by every hashed
+ * The shadow pass's texture LOD bias (LightRig.shadowTextureLodBias), shared by every yarn
  * shadow material of the page (one viewer a page: the embed and the designer each have one).
  * The gain above lifts the opacity read from the mip level of a shadow texel's footprint; a
  * coarser map reads a coarser level, whose hairs and gaps are already averaged, and
@@ -266,7 +266,10 @@ function readOpacityAtFullDetail(material: Material): void {
 function shadowMaterials(t: YarnTextures, side: Side, cut: number): { depth: MeshDepthMaterial; distance: MeshDistanceMaterial } {
   const depth = new MeshDepthMaterial({ depthPacking: RGBADepthPacking, alphaMap: t.opacity, alphaTest: cut, side });
   const distance = new MeshDistanceMaterial({ alphaMap: t.opacity, alphaTest: cut, side });
-  for (const m of [depth, distance]) patchAlphaTest(m, 'yarn-shadow-cut', { shadowAlphaCut: cut }, 'if ( diffuseColor.a < shadowAlphaCut ) discard;');
+  for (const m of [depth, distance]) {
+    patchAlphaTest(m, 'yarn-shadow-cut', { shadowAlphaCut: cut }, 'if ( diffuseColor.a < shadowAlphaCut ) discard;');
+    readOpacityAtFullDetail(m); // (the cut, too, would pass more of a coarser mip)
+  }
   return { depth, distance };
 }
 

@@ -420,6 +420,8 @@ describe('FabricScene, soft fuzz', () => {
     const tube = createYarnMaterial({ textures: createYarnTextures(appearance('builtin:test')), model: 'tube', color: '#ffffff', meanColor: [0.5, 0.5, 0.5], coreRatio: 0.6, unlit: false });
     expect(tube.fuzz).toBeNull();
     expect(tube.material.alphaToCoverage).toBe(true);
+    // its shadow's cut, too, reads the opacity at the full-detail map's mip level
+    expect(patchedShaders(tube.depth).fragment).toMatch(/texture2D\( alphaMap, vAlphaMapUv, shadowTextureLodBias \)\.g;[\s\S]*diffuseColor\.a < shadowAlphaCut \) discard;/);
   });
 });
 
