@@ -76,7 +76,7 @@
  * loops of the lone tables reach past the line; 5/5 and 6/6 also drew 6 and 16 loops through the
  * wrong way). They came from `LATTICE_TABLE=1 CHECK=2 LATTICES=… npx tsx
  * scripts/relax-cable-offsets.ts <n> <passes>` with:
- * - 1/1: `4,8 … 1 60` then `2,3,4,8 … 1 60` (every 2 to 12 rows ≥ 0.96);
+ * - 1/1: `4,8 … 1 60`, `2,4,8 … 1 60` then `2,3,4,8 … 1 60` (every 2 to 12 rows ≥ 0.96);
  * - 2/2: `3,4,6,8 … 2 60` (every 3 rows 0.63 → 0.96, honeycomb 0.91 → 0.96);
  * - 3/3: `6,8 … 3 80` before the edge lines (0.00 → 0.94), then `4,6,8 … 3 60` (every 4 rows
  *   0.02 → 0.94, every 6 to 12 0.96);
