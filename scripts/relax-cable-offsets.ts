@@ -110,12 +110,13 @@ const MIN_WEIGHT = 0.3;
  * loops of a cross with a cross beside it) on the LATTICES alone.
  */
 const CONTEXT = process.env.LATTICE_TABLE === '1' ? 'lattice' : process.env.ROPE_TABLE === '1' ? 'rope' : 'lone';
-const ROPE = CONTEXT !== 'lone';
+/** a rope or lattice table: trained on its own fabrics alone, stored as its difference from the lone table */
+const DIFF_TABLE = CONTEXT !== 'lone';
 const FILE = { lone: 'src/fabric/weft-knit/cable-offsets.json', rope: 'src/fabric/weft-knit/cable-rope-offsets.json', lattice: 'src/fabric/weft-knit/cable-lattice-offsets.json' }[CONTEXT];
 const loop = defaultWeftLoop(1);
 const { width: w, height: h, depth: d } = loop;
 // (honeycomb counted twice unless told: its crosses meet, so its contacts weigh more than a lone cross's)
-const train = ROPE ? [] : crossTrainingCharts(n, Number(process.argv[6] ?? 2)).map((chart) => chart.rows);
+const train = DIFF_TABLE ? [] : crossTrainingCharts(n, Number(process.argv[6] ?? 2)).map((chart) => chart.rows);
 // ROPES=4,6: a cable of the size crossed again every 4 (and 6) rows, right, trained on too
 if (CONTEXT !== 'lattice') for (const every of (process.env.ROPES ?? '').split(',').filter((v) => v !== '').map(Number)) train.push(cableEvery(n, every));
 // LATTICES=8,10: the size's crosses side by side (stitch-geometry.ts crossLattice), crossed every 8 (and 10) rows
@@ -124,7 +125,7 @@ if (CONTEXT !== 'rope') for (const every of (process.env.LATTICES ?? '').split('
 const stored = JSON.parse(readFileSync(FILE, 'utf8')) as Record<string, number[]>;
 // (a rope or lattice table is stored as its difference from the size's lone table, and without a stored one starts from it)
 const lone = STITCH_LOOP_DEFAULTS.cable.offsets[n];
-const table = ROPE ? ropeTable(lone, stored[n] ?? new Array<number>(6 * 2 * n * 24).fill(0)) : Float64Array.from(stored[n] ?? new Array<number>(6 * 2 * n * 24).fill(0));
+const table = DIFF_TABLE ? ropeTable(lone, stored[n] ?? new Array<number>(6 * 2 * n * 24).fill(0)) : Float64Array.from(stored[n] ?? new Array<number>(6 * 2 * n * 24).fill(0));
 const cable = STITCH_LOOP_DEFAULTS.cable;
 ({ lone: cable.offsets, rope: cable.ropeOffsets, lattice: cable.latticeOffsets }[CONTEXT] as (ArrayLike<number> | undefined)[])[n] = table;
 /** Whether the loop at `cell` takes the table relaxed here (crossTableOf: a lattice's loops take the lattice table, a rope's the rope table, where the size has one). */
@@ -322,7 +323,7 @@ function collect(f: Fabric, grad: Float64Array, hits: Float64Array): void {
 function save(): void {
   // Read again: another size may have been relaxed (and written) meanwhile.
   const stored = JSON.parse(readFileSync(FILE, 'utf8')) as Record<string, number[]>;
-  stored[n] = ROPE ? Array.from(table, (v, i) => Math.round((v - (lone?.[i] ?? 0)) * 1e3) / 1e3 + 0) : Array.from(table, (v) => Math.round(v * 1e4) / 1e4);
+  stored[n] = DIFF_TABLE ? Array.from(table, (v, i) => Math.round((v - (lone?.[i] ?? 0)) * 1e3) / 1e3 + 0) : Array.from(table, (v) => Math.round(v * 1e4) / 1e4);
   const sizes = Object.keys(stored).sort((a, b) => Number(a) - Number(b));
   const rows = (v: number[]): string => Array.from({ length: v.length / 24 }, (_, r) => '    ' + v.slice(24 * r, 24 * r + 24).join(', ')).join(',\n');
   writeFileSync(FILE, `{\n${sizes.map((s) => `  "${s}": [\n${rows(stored[s])}\n  ]`).join(',\n')}\n}\n`);

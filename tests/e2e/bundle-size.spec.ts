@@ -23,13 +23,14 @@ test('embed.html loads at most 250 KB of gzipped JavaScript before its first fra
 
 // The cross tables (~27 KB gzipped) are one of those later loads: fetched the first time a spec
 // has a cable cross, before it is built, and never for a fabric without one.
+const jersey = { version: 1, kind: 'weft-knit', wales: 8, courses: 6, render: { lighting: 'none' } };
+
 test('the embed fetches the cable tables only for a chart with a cross, once', async ({ page }) => {
   const fetched: string[] = [];
   page.on('request', (r) => {
     if (r.url().includes('cable-table-data')) fetched.push(r.url());
   });
   await openPage(page, `/embed.html${QUIET_START}`);
-  const jersey = { version: 1, kind: 'weft-knit', wales: 8, courses: 6, render: { lighting: 'none' } };
   expect((await loadSpec(page, jersey)).error).toBeNull();
   expect(fetched, 'no cable tables for jersey').toEqual([]);
   const cable = { ...jersey, wales: 12, courses: 10, chart: { preset: 'cable-6' } };
@@ -42,7 +43,6 @@ test('the embed fetches the cable tables only for a chart with a cross, once', a
 test('offline, a cable spec says its crosses could not be loaded and the fabric shown stays', async ({ page }) => {
   await page.route('**/cable-table-data-*.js', (route) => route.abort('internetdisconnected'));
   await openPage(page, `/embed.html${QUIET_START}`);
-  const jersey = { version: 1, kind: 'weft-knit', wales: 8, courses: 6, render: { lighting: 'none' } };
   expect((await loadSpec(page, jersey)).error).toBeNull();
   const offline = await loadSpec(page, { ...jersey, chart: { preset: 'cable-6' }, wales: 12 });
   expect(offline.error).toMatch(/^The cable crossings' shapes could not be loaded \(.+\); check the connection and reload the page\.$/);
